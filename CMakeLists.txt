@@ -1,0 +1,23 @@
+cmake_minimum_required(VERSION 3.22)
+project(camera-editor VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CAMERA_EDITOR_BUILD_APP "Build the camera-editor executable (needs GLFW, ImGui, epoxy)" ON)
+option(CAMERA_EDITOR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+include(CTest)
+
+add_subdirectory(third_party)
+add_subdirectory(core)
+if(CAMERA_EDITOR_BUILD_APP)
+  add_subdirectory(app)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

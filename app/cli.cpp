@@ -1,0 +1,150 @@
+#include "cli.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "campath/camera_path.h"
+#include "campath/scene_file.h"
+
+namespace app {
+namespace {
+
+constexpr const char* kInfoHelp =
+    "usage: camera-editor info FILE\n"
+    "Prints the baked path of scene FILE as JSON:\n"
+    "  {\"duration\": S, \"segments\": [{\"length\": L, \"duration\": T}, ...]}\n"
+    "Lengths in scene units, times in seconds. Warnings go to stderr.\n";
+
+constexpr const char* kSampleHelp =
+    "usage: camera-editor sample FILE --fps N\n"
+    "Prints CSV with header time,px,py,pz,lx,ly,lz: the camera position and look-at point\n"
+    "at t = k/N for every t <= duration, and a last row at t = duration. N > 0 (may be fractional).\n";
+
+bool wantsHelp(const std::vector<std::string>& args) {
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h") return true;
+    return false;
+}
+
+int usageError(const std::string& message, const char* help) {
+    std::cerr << "camera-editor: " << message << "\n" << help;
+    return 2;
+}
+
+// Loads and bakes FILE; prints the first error (or warnings) to stderr. nullopt on error.
+std::optional<campath::CameraPath> loadPath(const std::string& file) {
+    const campath::LoadResult loaded = campath::loadSceneFile(file);
+    for (const campath::Diagnostic& d : loaded.diagnostics)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
+    if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics)) {
+        std::cerr << "error: " << e->text() << "\n";
+        return std::nullopt;
+    }
+    campath::CameraPath path(*loaded.document);
+    const campath::Diagnostics baked = path.diagnostics();
+    for (const campath::Diagnostic& d : baked)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
+    if (const campath::Diagnostic* e = campath::firstError(baked)) {
+        std::cerr << "error: " << file << ": " << e->text() << "\n";
+        return std::nullopt;
+    }
+    return path;
+}
+
+int runInfo(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::cout << kInfoHelp;
+        return 0;
+    }
+    if (args.size() != 2) return usageError("info takes exactly one FILE", kInfoHelp);
+    const auto path = loadPath(args[1]);
+    if (!path) return 1;
+    nlohmann::json out;
+    out["duration"] = path->duration();
+    out["segments"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < path->segmentCount(); ++i) {
+        const campath::SegmentInfo s = path->segment(i);
+        out["segments"].push_back({{"length", s.length}, {"duration", s.duration}});
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+}
+
+int runSample(const std::vector<std::string>& args) {
+    if (wantsHelp(args)) {
+        std::cout << kSampleHelp;
+        return 0;
+    }
+    std::string file;
+    std::optional<double> fps;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == "--fps") {
+            if (i + 1 >= args.size()) return usageError("--fps needs a value", kSampleHelp);
+            char* end = nullptr;
+            errno = 0;
+            const double v = std::strtod(args[i + 1].c_str(), &end);
+            if (errno != 0 || end == args[i + 1].c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
+                return usageError("--fps must be a positive number, got '" + args[i + 1] + "'", kSampleHelp);
+            fps = v;
+            ++i;
+        } else if (file.empty() && (args[i].empty() || args[i][0] != '-')) {
+            file = args[i];
+        } else {
+            return usageError("unexpected argument '" + args[i] + "'", kSampleHelp);
+        }
+    }
+    if (file.empty()) return usageError("sample needs a FILE", kSampleHelp);
+    if (!fps) return usageError("sample needs --fps N", kSampleHelp);
+    const auto path = loadPath(file);
+    if (!path) return 1;
+    if (path->keyframeCount() == 0) std::cerr << "warning: " << file << ": no keyframes, no samples\n";
+    const double duration = path->duration();
+    std::string out = "time,px,py,pz,lx,ly,lz\n";
+    char line[512];
+    const auto row = [&](double t) {
+        const campath::CameraPose p = path->evaluate(t);
+        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, p.position.x,
+                      p.position.y, p.position.z, p.lookAt.x, p.lookAt.y, p.lookAt.z);
+        out += line;
+    };
+    if (path->keyframeCount() > 0) {
+        double last = -1.0;
+        for (long long k = 0;; ++k) {
+            const double t = static_cast<double>(k) / *fps;
+            if (t > duration) break;
+            row(t);
+            last = t;
+        }
+        if (last != duration) row(duration);
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return 0;
+}
+
+}  // namespace
+
+bool isCommand(const std::vector<std::string>& args) {
+    return !args.empty() && (args[0] == "info" || args[0] == "sample");
+}
+
+std::string usage() {
+    return "usage: camera-editor [FILE]                 open the editor (on FILE)\n"
+           "       camera-editor info FILE              segment lengths and durations as JSON\n"
+           "       camera-editor sample FILE --fps N    camera position and look-at as CSV\n"
+           "       camera-editor COMMAND --help         help for one command\n";
+}
+
+int runCommand(const std::vector<std::string>& args) {
+    if (args.empty()) return usageError("no command", usage().c_str());
+    if (args[0] == "info") return runInfo(args);
+    if (args[0] == "sample") return runSample(args);
+    return usageError("unknown command '" + args[0] + "'", usage().c_str());
+}
+
+}  // namespace app

@@ -1,0 +1,122 @@
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "campath/arc_length_table.h"
+#include "campath/camera_frame.h"
+#include "campath/diagnostic.h"
+#include "campath/document.h"
+#include "campath/hermite_segment.h"
+#include "campath/segment_time_index.h"
+#include "campath/speed_ramp.h"
+#include "campath/view_direction.h"
+
+namespace campath {
+
+// The camera at one moment of the animation.
+struct CameraPose {
+    glm::dvec3 position{0.0};
+    // position + look distance * forward: the interpolated center of interest.
+    glm::dvec3 lookAt{0.0, 0.0, -1.0};
+    CameraFrame frame;
+    // Vertical field of view (degrees) and roll (degrees), interpolated linearly in u.
+    double fov = 60.0;
+    double roll = 0.0;
+    // Speed of the camera along the path (scene units per second) from the speed profile.
+    double speed = 0.0;
+    // Segment index and curve parameter u in [0, 1] (segment 0, u 0 for paths of < 2 keys).
+    std::size_t segment = 0;
+    double u = 0.0;
+};
+
+// Baked facts about one segment, for display and the CLI.
+struct SegmentInfo {
+    double length = 0.0;     // arc length L_i (scene units)
+    double duration = 0.0;   // T_i = L_i / m_i (seconds); 0 when L_i == 0 or both speeds are 0
+    double startTime = 0.0;  // start_i (seconds)
+    double viewTurnDegrees = 0.0;  // angle between D_i and D_{i+1}
+    bool neverArrives = false;     // both velocities 0 with L_i > 0 or not: an error
+    bool ambiguousTurn = false;    // Slerp turn of ~180 degrees: a warning
+};
+
+// A baked camera path: immutable tables (tangents, arc length, speed ramps, segment times) made
+// from a Document, evaluated in O(log n) by the const, allocation-free evaluate(). n keyframes
+// give n - 1 segments; n == 0 is an empty path (evaluate returns a default pose at the origin
+// looking down -Z), n == 1 a still camera of duration 0. Time t is clamped to [0, duration()].
+// Input is sanitised, never trusted: negative or non-finite velocity and tangent length count as
+// 0, fov is clamped into (0, 180); validate the document (scene_file.h) to report such values.
+class CameraPath {
+public:
+    CameraPath() = default;
+    explicit CameraPath(const Document& document) { rebuild(document); }
+
+    // Bake everything from scratch: O(n).
+    void rebuild(const Document& document);
+    // Re-bake after keyframe k (< keyframeCount()) of `document` changed, with the same key count
+    // and settings as the last bake: only the segments that depend on key k, their times in the
+    // index (O(log n)), and the frame references after k while they change.
+    void updateKeyframe(const Document& document, std::size_t k);
+
+    std::size_t keyframeCount() const { return keys_.size(); }
+    std::size_t segmentCount() const { return segments_.size(); }
+    // Total duration in seconds (0 for fewer than 2 keys).
+    double duration() const { return times_.total(); }
+    const PathSettings& settings() const { return settings_; }
+
+    // Segment facts; i < segmentCount().
+    SegmentInfo segment(std::size_t i) const;
+    // Start time of key i (i < keyframeCount()): start_i, and duration() for the last key.
+    double keyframeTime(std::size_t i) const;
+
+    // The pose at time t (seconds).
+    CameraPose evaluate(double t) const;
+    // Only the position at time t: cheaper than evaluate().
+    glm::dvec3 positionAt(double t) const;
+    // Speed from the profile at time t (scene units per second); 0 for fewer than 2 keys.
+    double speedAt(double t) const;
+    // Curve point of segment i at parameter u (for drawing the path geometry).
+    glm::dvec3 curvePoint(std::size_t i, double u) const { return segments_[i].curve.position(u); }
+    // Hermite tangent T_i of key i, as baked.
+    glm::dvec3 keyTangent(std::size_t i) const { return keys_[i].tangent; }
+
+    // Errors (a segment whose camera never arrives) and warnings (ambiguous view turns), each
+    // addressed as "segments[i]".
+    Diagnostics diagnostics() const;
+
+private:
+    struct BakedKey {
+        glm::dvec3 position{0.0};
+        glm::dvec3 direction{0.0, 0.0, -1.0};  // D_i
+        glm::dvec3 tangent{0.0};               // T_i
+        glm::dvec3 rightReference{1.0, 0.0, 0.0};  // level right at the key, carried along
+        double lookDistance = 0.0;
+        double velocity = 0.0;
+        double fov = 60.0;
+        double roll = 0.0;
+    };
+    struct BakedSegment {
+        HermiteSegment curve;
+        ArcLengthTable arc;
+        SpeedRamp ramp;
+        ViewCurve view;
+        double duration = 0.0;
+        bool neverArrives = false;
+    };
+
+    // Bake key i from keys[local] and its neighbours in `keys` (a window of the list).
+    void bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i);
+    void bakeSegment(std::size_t i);
+    glm::dvec3 transportedReference(std::size_t i) const;  // R_{i-1} carried to D_i
+    // Segment and local parameters at time t: returns segment index, writes tau-derived u.
+    std::size_t locate(double t, double& u, double& tau) const;
+    CameraPose stillPose(std::size_t key) const;
+
+    PathSettings settings_;
+    std::vector<BakedKey> keys_;
+    std::vector<BakedSegment> segments_;
+    SegmentTimeIndex times_;
+};
+
+}  // namespace campath

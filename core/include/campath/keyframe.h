@@ -1,0 +1,26 @@
+#pragma once
+#include <glm/vec3.hpp>
+
+namespace campath {
+
+// One key of a camera path, as the user enters it. Units are scene units and seconds.
+struct Keyframe {
+    // Camera position P (scene units).
+    glm::dvec3 position{0.0};
+    // Point the camera looks at, B (scene units). B == P is allowed: the view direction then
+    // falls back to the path direction (see tangents.h).
+    glm::dvec3 lookAt{0.0};
+    // Speed with which the camera passes this key, in scene units per second; >= 0.
+    double velocity = 0.0;
+    // Length lambda of the Hermite tangent at this key (scene units); >= 0. Larger bulges the path.
+    double tangentLength = 0.0;
+    // Vertical field of view in degrees, in (0, 180).
+    double fov = 60.0;
+    // Roll about the view direction in degrees (any finite value; positive turns the camera
+    // counter-clockwise as seen from behind it, i.e. about its local +Z axis).
+    double roll = 0.0;
+
+    friend bool operator==(const Keyframe&, const Keyframe&) = default;
+};
+
+}  // namespace campath

@@ -1,0 +1,52 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace campath {
+
+// How the tangent direction at a key is chosen.
+enum class TangentMode { View, CatmullRom };
+// Shape of the speed ramp between two keys: w(x) = x or (1 - cos(pi x)) / 2.
+enum class SpeedProfile { Linear, Sine };
+// How the view direction is interpolated along a segment.
+enum class ViewInterpolation { Slerp, Smooth };
+// How arc length is measured and inverted.
+enum class ArcLengthMethod { Accurate, Table };
+
+// Settings of a whole path (the "settings" object of a scene file).
+struct PathSettings {
+    // Fraction of a segment's duration spent at constant speed at each end, in [0, 0.5].
+    double easeFraction = 0.25;
+    SpeedProfile speedProfile = SpeedProfile::Linear;
+    TangentMode tangentMode = TangentMode::View;
+    ViewInterpolation viewInterpolation = ViewInterpolation::Slerp;
+    ArcLengthMethod arcLength = ArcLengthMethod::Accurate;
+    // Number of equal u-steps per segment for ArcLengthMethod::Table, in [1, kMaxArcLengthSamples].
+    int arcLengthSamples = 10;
+
+    friend bool operator==(const PathSettings&, const PathSettings&) = default;
+};
+
+// Largest accepted arcLengthSamples (keeps a table's memory bounded).
+inline constexpr int kMaxArcLengthSamples = 100000;
+
+// File names of the enum values ("view", "catmullRom", ...), as written in scene files.
+std::string_view toString(TangentMode mode);
+std::string_view toString(SpeedProfile profile);
+std::string_view toString(ViewInterpolation mode);
+std::string_view toString(ArcLengthMethod method);
+
+// Parse a file name back; std::nullopt for an unknown name (names are case-sensitive).
+std::optional<TangentMode> parseTangentMode(std::string_view name);
+std::optional<SpeedProfile> parseSpeedProfile(std::string_view name);
+std::optional<ViewInterpolation> parseViewInterpolation(std::string_view name);
+std::optional<ArcLengthMethod> parseArcLengthMethod(std::string_view name);
+
+// The accepted names of each enum, joined as "\"a\", \"b\"" for error messages.
+std::string tangentModeNames();
+std::string speedProfileNames();
+std::string viewInterpolationNames();
+std::string arcLengthMethodNames();
+
+}  // namespace campath

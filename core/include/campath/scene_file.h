@@ -1,0 +1,48 @@
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "campath/diagnostic.h"
+#include "campath/document.h"
+
+namespace campath {
+
+// The scene file format version this build reads and writes.
+inline constexpr int kSceneFileVersion = 1;
+// Limits checked before anything large is allocated.
+inline constexpr std::size_t kMaxSceneFileBytes = 64u * 1024u * 1024u;
+inline constexpr std::size_t kMaxKeyframes = 1000000;
+inline constexpr int kMaxJsonNesting = 32;
+
+// Outcome of reading a scene: a document only when there is no error; warnings (unknown keys,
+// a missing "version") may accompany a document. Nothing is half-applied.
+struct LoadResult {
+    std::optional<Document> document;
+    Diagnostics diagnostics;
+};
+
+// Parse scene JSON text. `sourceName` (a file name) prefixes the place of malformed-JSON errors as
+// "NAME:LINE:COLUMN"; every other diagnostic is placed by its JSON path ("keyframes[3].velocity").
+LoadResult parseScene(std::string_view text, std::string_view sourceName);
+// Read and parse a file; errors name the file (unreadable, too large, and all parse errors).
+LoadResult loadSceneFile(const std::string& path);
+
+// The document as scene JSON (with "version" and every setting written out).
+nlohmann::json sceneToJson(const Document& document);
+// sceneToJson pretty-printed with 2-space indentation and a final newline.
+std::string serializeScene(const Document& document);
+
+// Outcome of a save: ok, or a message that names the file and the failing step.
+struct SaveResult {
+    bool ok = false;
+    std::string message;
+};
+// Write atomically: a temporary file in the same folder, fsync, then rename over `path` (the
+// previous file is first kept as PATH.bak). Never leaves a half-written file at `path`.
+SaveResult saveSceneFile(const std::string& path, const Document& document);
+
+}  // namespace campath

@@ -1,0 +1,195 @@
+#include "campath/arc_length_table.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace campath {
+namespace {
+
+// Gauss-Kronrod 7/15 on [-1, 1] (QUADPACK qk15). Kronrod nodes; odd indices are the Gauss nodes.
+constexpr std::array<double, 8> kKronrodNodes{
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.000000000000000000000000000000000};
+constexpr std::array<double, 8> kKronrodWeights{
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+// 7-point Gauss weights for nodes kKronrodNodes[1], [3], [5] (each +-) and [7] (= 0).
+constexpr std::array<double, 4> kGaussWeights{
+    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+
+// Relative accuracy asked of the arc length, against the control-polygon length.
+constexpr double kRelativeTolerance = 1e-13;
+// Initial equal pieces per segment (more pieces: better inverse guesses, slower bake).
+constexpr int kInitialPieces = 8;
+constexpr int kMaxDepth = 40;
+
+struct QuadratureResult {
+    double kronrod;
+    double gauss;
+};
+
+QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
+    const double half = 0.5 * (hi - lo);
+    const double mid = 0.5 * (hi + lo);
+    const double fc = c.speed(mid);
+    double kronrod = fc * kKronrodWeights[7];
+    double gauss = fc * kGaussWeights[3];
+    for (int j = 0; j < 7; ++j) {
+        const double dx = half * kKronrodNodes[j];
+        const double f = c.speed(mid - dx) + c.speed(mid + dx);
+        kronrod += kKronrodWeights[j] * f;
+        if (j % 2 == 1) gauss += kGaussWeights[j / 2] * f;
+    }
+    return {kronrod * half, gauss * half};
+}
+
+// 7-point Gauss-Legendre integral of |C'| over [lo, hi] (lo > hi gives the negative).
+double gauss7(const HermiteSegment& c, double lo, double hi) {
+    const double half = 0.5 * (hi - lo);
+    const double mid = 0.5 * (hi + lo);
+    double sum = c.speed(mid) * kGaussWeights[3];
+    for (int j = 0; j < 3; ++j) {
+        const double dx = half * kKronrodNodes[2 * j + 1];
+        sum += kGaussWeights[j] * (c.speed(mid - dx) + c.speed(mid + dx));
+    }
+    return sum * half;
+}
+
+// Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 (clamped to [0, 3]).
+double monotoneCubic(double x, double m0, double m1) {
+    m0 = std::clamp(m0, 0.0, 3.0);
+    m1 = std::clamp(m1, 0.0, 3.0);
+    const double x2 = x * x;
+    const double x3 = x2 * x;
+    return (-2.0 * x3 + 3.0 * x2) + (x3 - 2.0 * x2 + x) * m0 + (x3 - x2) * m1;
+}
+
+}  // namespace
+
+ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
+    : method_(method) {
+    if (curve.isPoint()) {
+        entries_ = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+        length_ = 0.0;
+        return;
+    }
+    if (method == ArcLengthMethod::Table) {
+        const int n = std::max(1, tableSamples);
+        entries_.reserve(static_cast<std::size_t>(n) + 1);
+        glm::dvec3 prev = curve.position(0.0);
+        double s = 0.0;
+        entries_.push_back({0.0, 0.0, 0.0});
+        for (int k = 1; k <= n; ++k) {
+            const double u = k == n ? 1.0 : static_cast<double>(k) / n;
+            const glm::dvec3 p = curve.position(u);
+            s += glm::length(p - prev);
+            prev = p;
+            entries_.push_back({u, s, 0.0});
+        }
+        length_ = s;
+        return;
+    }
+
+    // Accurate: adaptive Gauss-Kronrod, depth-first so the pieces come out in order of u.
+    const double scale = curve.controlPolygonLength();
+    const double tolerance = kRelativeTolerance * scale;  // absolute, for the whole segment
+    entries_.reserve(kInitialPieces + 2);
+    entries_.push_back({0.0, 0.0, curve.speed(0.0)});
+    double s = 0.0;
+    struct Piece {
+        double lo, hi;
+        int depth;
+    };
+    std::array<Piece, kMaxDepth + 2> stack{};
+    for (int p = 0; p < kInitialPieces; ++p) {
+        int top = 0;
+        const double lo = static_cast<double>(p) / kInitialPieces;
+        const double hi = p + 1 == kInitialPieces ? 1.0 : static_cast<double>(p + 1) / kInitialPieces;
+        stack[top++] = {lo, hi, 0};
+        while (top > 0) {
+            const Piece piece = stack[--top];
+            const QuadratureResult q = gaussKronrod15(curve, piece.lo, piece.hi);
+            const double allowed = tolerance * (piece.hi - piece.lo);
+            if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth) {
+                s += q.kronrod;
+                entries_.push_back({piece.hi, s, curve.speed(piece.hi)});
+                continue;
+            }
+            const double mid = 0.5 * (piece.lo + piece.hi);
+            stack[top++] = {mid, piece.hi, piece.depth + 1};  // right half later
+            stack[top++] = {piece.lo, mid, piece.depth + 1};  // left half first
+        }
+    }
+    length_ = s;
+}
+
+double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {
+    u = std::clamp(u, 0.0, 1.0);
+    if (length_ == 0.0) return 0.0;
+    if (method_ == ArcLengthMethod::Table) {
+        // Chord sum to the entry before u plus the chord to C(u).
+        const auto it = std::upper_bound(entries_.begin(), entries_.end(), u,
+                                         [](double x, const Entry& e) { return x < e.u; });
+        const Entry& e = *(it - 1);
+        return e.s + glm::length(curve.position(u) - curve.position(e.u));
+    }
+    const auto it = std::upper_bound(entries_.begin(), entries_.end(), u,
+                                     [](double x, const Entry& e) { return x < e.u; });
+    if (it == entries_.end()) return length_;
+    const Entry& e = *(it - 1);
+    return e.s + gauss7(curve, e.u, u);
+}
+
+double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance) const {
+    if (!(distance > 0.0) || length_ == 0.0) return 0.0;
+    if (distance >= length_) return 1.0;
+    // First entry with s > distance; the piece is [it - 1, it].
+    const auto it = std::upper_bound(entries_.begin(), entries_.end(), distance,
+                                     [](double d, const Entry& e) { return d < e.s; });
+    assert(it != entries_.begin() && it != entries_.end());
+    const Entry& e0 = *(it - 1);
+    const Entry& e1 = *it;
+
+    if (method_ == ArcLengthMethod::Table)  // nearest entry, as in the thesis
+        return (distance - e0.s) <= (e1.s - distance) ? e0.u : e1.u;
+
+    const double h = e1.u - e0.u;
+    const double ds = e1.s - e0.s;
+    const double x = (distance - e0.s) / ds;
+    // Initial guess from the end slopes du/ds = 1 / |C'| (normalised to the piece).
+    const double m0 = e0.speed > 0.0 ? ds / (h * e0.speed) : 3.0;
+    const double m1 = e1.speed > 0.0 ? ds / (h * e1.speed) : 3.0;
+    double u = e0.u + h * monotoneCubic(x, m0, m1);
+
+    // Safeguarded Newton on f(u) = s(u) - distance, bracket [lo, hi] with f(lo) < 0 < f(hi).
+    double lo = e0.u, hi = e1.u;
+    const double tolerance = 1e-12 * length_;
+    for (int iter = 0; iter < 100; ++iter) {
+        // The partial integral from the nearer end of the piece.
+        const double su = (u - e0.u) <= (e1.u - u) ? e0.s + gauss7(curve, e0.u, u)
+                                                   : e1.s - gauss7(curve, u, e1.u);
+        const double f = su - distance;
+        const double speed = curve.speed(u);
+        if (std::abs(f) <= tolerance) {  // one last Newton step squares the remaining error
+            if (speed > 0.0) u = std::clamp(u - f / speed, lo, hi);
+            break;
+        }
+        if (f < 0.0) lo = u; else hi = u;
+        double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        u = next;
+        if (hi - lo <= 1e-15) break;
+    }
+    return u;
+}
+
+}  // namespace campath

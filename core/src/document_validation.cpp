@@ -1,0 +1,44 @@
+#include "campath/document_validation.h"
+
+#include <cmath>
+#include <string>
+
+namespace campath {
+namespace {
+
+std::string keyPlace(std::size_t i, const char* field) {
+    return "keyframes[" + std::to_string(i) + "]." + field;
+}
+
+void error(Diagnostics& out, std::string place, std::string message) {
+    out.push_back({Diagnostic::Severity::Error, std::move(place), std::move(message)});
+}
+
+bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+Diagnostics validateDocument(const Document& document) {
+    Diagnostics out;
+    const PathSettings& s = document.settings;
+    if (!std::isfinite(s.easeFraction) || s.easeFraction < 0.0 || s.easeFraction > 0.5)
+        error(out, "settings.easeFraction", "must be in [0, 0.5]");
+    if (s.arcLengthSamples < 1 || s.arcLengthSamples > kMaxArcLengthSamples)
+        error(out, "settings.arcLengthSamples", "must be an integer in [1, " + std::to_string(kMaxArcLengthSamples) + "]");
+    const auto& keys = document.keyframes.keys();
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const Keyframe& k = keys[i];
+        if (!finite3(k.position)) error(out, keyPlace(i, "position"), "must be finite");
+        if (!finite3(k.lookAt)) error(out, keyPlace(i, "lookAt"), "must be finite");
+        if (!std::isfinite(k.velocity)) error(out, keyPlace(i, "velocity"), "must be finite");
+        else if (k.velocity < 0.0) error(out, keyPlace(i, "velocity"), "must be >= 0");
+        if (!std::isfinite(k.tangentLength)) error(out, keyPlace(i, "tangentLength"), "must be finite");
+        else if (k.tangentLength < 0.0) error(out, keyPlace(i, "tangentLength"), "must be >= 0");
+        if (!std::isfinite(k.fov) || k.fov <= 0.0 || k.fov >= 180.0)
+            error(out, keyPlace(i, "fov"), "must be in (0, 180) degrees");
+        if (!std::isfinite(k.roll)) error(out, keyPlace(i, "roll"), "must be finite");
+    }
+    return out;
+}
+
+}  // namespace campath

@@ -1,0 +1,40 @@
+#include "campath/hermite_segment.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace campath {
+
+HermiteSegment::HermiteSegment(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& t0,
+                               const glm::dvec3& t1)
+    : p0_(p0), p1_(p1), t0_(t0), t1_(t1) {
+    a_ = 2.0 * p0 - 2.0 * p1 + t0 + t1;
+    b_ = -3.0 * p0 + 3.0 * p1 - 2.0 * t0 - t1;
+    c_ = t0;
+    a3_ = 3.0 * a_;
+    b2_ = 2.0 * b_;
+}
+
+glm::dvec3 HermiteSegment::position(double u) const {
+    if (u == 0.0) return p0_;
+    if (u == 1.0) return p1_;
+    return ((a_ * u + b_) * u + c_) * u + p0_;
+}
+
+double HermiteSegment::speed(double u) const {
+    const glm::dvec3 d = derivative(u);
+    return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+}
+
+double HermiteSegment::controlPolygonLength() const {
+    const glm::dvec3 q1 = p0_ + t0_ / 3.0;
+    const glm::dvec3 q2 = p1_ - t1_ / 3.0;
+    return glm::length(q1 - p0_) + glm::length(q2 - q1) + glm::length(p1_ - q2);
+}
+
+bool HermiteSegment::isPoint() const {
+    return p0_ == p1_ && t0_ == glm::dvec3(0.0) && t1_ == glm::dvec3(0.0);
+}
+
+}  // namespace campath

@@ -1,0 +1,367 @@
+#include "campath/scene_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "campath/document_validation.h"
+
+namespace campath {
+namespace {
+
+using nlohmann::json;
+
+// Collects diagnostics while walking the JSON tree; every check names its place.
+class Reader {
+public:
+    explicit Reader(Diagnostics& out) : out_(out) {}
+
+    void error(const std::string& place, const std::string& message) {
+        out_.push_back({Diagnostic::Severity::Error, place, message});
+    }
+    void warning(const std::string& place, const std::string& message) {
+        out_.push_back({Diagnostic::Severity::Warning, place, message});
+    }
+
+    static const char* typeName(const json& j) {
+        switch (j.type()) {
+            case json::value_t::null: return "null";
+            case json::value_t::boolean: return "a boolean";
+            case json::value_t::string: return "a string";
+            case json::value_t::array: return "an array";
+            case json::value_t::object: return "an object";
+            case json::value_t::discarded: return "invalid";
+            default: return "a number";
+        }
+    }
+
+    // A finite number; reports and returns false otherwise.
+    bool number(const json& j, const std::string& place, double& out) {
+        if (!j.is_number()) {
+            error(place, std::string("must be a number, not ") + typeName(j));
+            return false;
+        }
+        out = j.get<double>();
+        if (!std::isfinite(out)) {
+            error(place, "must be a finite number");
+            return false;
+        }
+        return true;
+    }
+
+    bool vec3(const json& j, const std::string& place, glm::dvec3& out) {
+        if (!j.is_array() || j.size() != 3) {
+            error(place, j.is_array() ? "must have exactly 3 numbers, has " + std::to_string(j.size())
+                                      : std::string("must be an array of 3 numbers, not ") + typeName(j));
+            return false;
+        }
+        bool ok = true;
+        for (int c = 0; c < 3; ++c) ok = number(j[static_cast<std::size_t>(c)], place + "[" + std::to_string(c) + "]", out[c]) && ok;
+        return ok;
+    }
+
+    void unknownKeys(const json& object, const std::string& place, std::initializer_list<const char*> known) {
+        for (const auto& item : object.items()) {
+            bool isKnown = false;
+            for (const char* k : known) isKnown = isKnown || item.key() == k;
+            if (!isKnown) warning(place.empty() ? item.key() : place + "." + item.key(), "unknown key, ignored");
+        }
+    }
+
+    template <class E>
+    void enumeration(const json& object, const char* key, const std::string& place,
+                     std::optional<E> (*parse)(std::string_view), const std::string& names, E& out) {
+        const auto it = object.find(key);
+        if (it == object.end()) return;
+        if (!it->is_string()) {
+            error(place, std::string("must be a string (one of ") + names + "), not " + typeName(*it));
+            return;
+        }
+        const std::string value = it->get<std::string>();
+        if (const auto parsed = parse(value))
+            out = *parsed;
+        else
+            error(place, "unknown value \"" + value + "\" (expected one of " + names + ")");
+    }
+
+private:
+    Diagnostics& out_;
+};
+
+// Depth of [ and { nesting outside strings, to refuse absurd nesting before parsing.
+int maxNesting(std::string_view text) {
+    int depth = 0, deepest = 0;
+    bool inString = false, escaped = false;
+    for (char c : text) {
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') inString = false;
+            continue;
+        }
+        if (c == '"') inString = true;
+        else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+        else if (c == ']' || c == '}') --depth;
+    }
+    return deepest;
+}
+
+// 1-based line and column of byte offset `byte` (nlohmann reports one past the bad character).
+std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
+    for (std::size_t i = 0; i < end; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
+std::string parseErrorReason(const std::string& what) {
+    const std::size_t colon = what.find(": ");
+    return colon == std::string::npos ? what : what.substr(colon + 2);
+}
+
+void readSettings(Reader& r, const json& j, PathSettings& s) {
+    if (!j.is_object()) {
+        r.error("settings", std::string("must be an object, not ") + Reader::typeName(j));
+        return;
+    }
+    r.unknownKeys(j, "settings", {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength", "arcLengthSamples"});
+    if (const auto it = j.find("easeFraction"); it != j.end()) {
+        double v = 0.0;
+        if (r.number(*it, "settings.easeFraction", v)) {
+            if (v < 0.0 || v > 0.5) r.error("settings.easeFraction", "must be in [0, 0.5]");
+            else s.easeFraction = v;
+        }
+    }
+    r.enumeration(j, "speedProfile", "settings.speedProfile", &parseSpeedProfile, speedProfileNames(), s.speedProfile);
+    r.enumeration(j, "tangentMode", "settings.tangentMode", &parseTangentMode, tangentModeNames(), s.tangentMode);
+    r.enumeration(j, "viewInterpolation", "settings.viewInterpolation", &parseViewInterpolation,
+                  viewInterpolationNames(), s.viewInterpolation);
+    r.enumeration(j, "arcLength", "settings.arcLength", &parseArcLengthMethod, arcLengthMethodNames(), s.arcLength);
+    if (const auto it = j.find("arcLengthSamples"); it != j.end()) {
+        double v = 0.0;
+        if (r.number(*it, "settings.arcLengthSamples", v)) {
+            if (v != std::floor(v) || v < 1 || v > kMaxArcLengthSamples)
+                r.error("settings.arcLengthSamples", "must be an integer in [1, " + std::to_string(kMaxArcLengthSamples) + "]");
+            else
+                s.arcLengthSamples = static_cast<int>(v);
+        }
+    }
+}
+
+void readKeyframe(Reader& r, const json& j, const std::string& place, Keyframe& k) {
+    if (!j.is_object()) {
+        r.error(place, std::string("must be an object, not ") + Reader::typeName(j));
+        return;
+    }
+    r.unknownKeys(j, place, {"position", "lookAt", "velocity", "tangentLength", "fov", "roll"});
+    const auto required = [&](const char* key) -> const json* {
+        const auto it = j.find(key);
+        if (it == j.end()) {
+            r.error(place + "." + key, "missing (required)");
+            return nullptr;
+        }
+        return &*it;
+    };
+    if (const json* v = required("position")) r.vec3(*v, place + ".position", k.position);
+    if (const json* v = required("lookAt")) r.vec3(*v, place + ".lookAt", k.lookAt);
+    if (const json* v = required("velocity"); v && r.number(*v, place + ".velocity", k.velocity) && k.velocity < 0.0)
+        r.error(place + ".velocity", "must be >= 0");
+    if (const json* v = required("tangentLength");
+        v && r.number(*v, place + ".tangentLength", k.tangentLength) && k.tangentLength < 0.0)
+        r.error(place + ".tangentLength", "must be >= 0");
+    if (const auto it = j.find("fov"); it != j.end() && r.number(*it, place + ".fov", k.fov) && (k.fov <= 0.0 || k.fov >= 180.0))
+        r.error(place + ".fov", "must be in (0, 180) degrees");
+    if (const auto it = j.find("roll"); it != j.end()) r.number(*it, place + ".roll", k.roll);
+}
+
+}  // namespace
+
+LoadResult parseScene(std::string_view text, std::string_view sourceName) {
+    LoadResult result;
+    Reader r(result.diagnostics);
+    const std::string source(sourceName);
+    if (text.size() > kMaxSceneFileBytes) {
+        r.error(source, "file is larger than 64 MiB (" + std::to_string(text.size()) + " bytes); refused");
+        return result;
+    }
+    if (maxNesting(text) > kMaxJsonNesting) {
+        r.error(source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused");
+        return result;
+    }
+    json root;
+    try {
+        root = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        const auto [line, column] = lineAndColumn(text, e.byte);
+        r.error(source + ":" + std::to_string(line) + ":" + std::to_string(column),
+                "malformed JSON: " + parseErrorReason(e.what()));
+        return result;
+    }
+    if (!root.is_object()) {
+        r.error("", std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
+        return result;
+    }
+    r.unknownKeys(root, "", {"version", "settings", "keyframes"});
+    if (const auto it = root.find("version"); it == root.end()) {
+        r.warning("version", "missing; reading as version 1");
+    } else if (!it->is_number_integer() || it->get<long long>() != kSceneFileVersion) {
+        r.error("version", "unsupported version " + it->dump() + " (this build reads version 1)");
+    }
+    Document doc;
+    if (const auto it = root.find("settings"); it != root.end()) readSettings(r, *it, doc.settings);
+    std::vector<Keyframe> keys;
+    if (const auto it = root.find("keyframes"); it == root.end()) {
+        r.error("keyframes", "missing (required; may be an empty array)");
+    } else if (!it->is_array()) {
+        r.error("keyframes", std::string("must be an array, not ") + Reader::typeName(*it));
+    } else if (it->size() > kMaxKeyframes) {
+        r.error("keyframes", "has " + std::to_string(it->size()) + " entries; at most 1000000 are accepted");
+    } else {
+        keys.resize(it->size());
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            readKeyframe(r, (*it)[i], "keyframes[" + std::to_string(i) + "]", keys[i]);
+    }
+    if (hasErrors(result.diagnostics)) return result;
+    doc.keyframes = KeyframeList(std::move(keys));
+    // The reader checks the same rules; this keeps file and API validation from drifting apart.
+    Diagnostics rules = validateDocument(doc);
+    if (!rules.empty()) {
+        result.diagnostics.insert(result.diagnostics.end(), rules.begin(), rules.end());
+        return result;
+    }
+    result.document = std::move(doc);
+    return result;
+}
+
+LoadResult loadSceneFile(const std::string& path) {
+    LoadResult result;
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        result.diagnostics.push_back({Diagnostic::Severity::Error, path, std::string("cannot open: ") + std::strerror(errno)});
+        return result;
+    }
+    if (S_ISDIR(st.st_mode)) {
+        result.diagnostics.push_back({Diagnostic::Severity::Error, path, "is a folder, not a scene file"});
+        return result;
+    }
+    if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes) {
+        result.diagnostics.push_back({Diagnostic::Severity::Error, path,
+                                      "file is larger than 64 MiB (" + std::to_string(st.st_size) + " bytes); refused"});
+        return result;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        result.diagnostics.push_back({Diagnostic::Severity::Error, path, std::string("cannot open: ") + std::strerror(errno)});
+        return result;
+    }
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    result = parseScene(buffer.str(), path);
+    // Name the file in every message that is placed inside the JSON.
+    for (Diagnostic& d : result.diagnostics)
+        if (d.place.rfind(path, 0) != 0) d.place = d.place.empty() ? path : path + ": " + d.place;
+    return result;
+}
+
+json sceneToJson(const Document& document) {
+    const PathSettings& s = document.settings;
+    json settings = {{"easeFraction", s.easeFraction},
+                     {"speedProfile", std::string(toString(s.speedProfile))},
+                     {"tangentMode", std::string(toString(s.tangentMode))},
+                     {"viewInterpolation", std::string(toString(s.viewInterpolation))},
+                     {"arcLength", std::string(toString(s.arcLength))},
+                     {"arcLengthSamples", s.arcLengthSamples}};
+    json keys = json::array();
+    for (const Keyframe& k : document.keyframes.keys()) {
+        keys.push_back({{"position", {k.position.x, k.position.y, k.position.z}},
+                        {"lookAt", {k.lookAt.x, k.lookAt.y, k.lookAt.z}},
+                        {"velocity", k.velocity},
+                        {"tangentLength", k.tangentLength},
+                        {"fov", k.fov},
+                        {"roll", k.roll}});
+    }
+    json root;
+    root["version"] = kSceneFileVersion;
+    root["settings"] = std::move(settings);
+    root["keyframes"] = std::move(keys);
+    return root;
+}
+
+std::string serializeScene(const Document& document) {
+    return sceneToJson(document).dump(2) + "\n";
+}
+
+SaveResult saveSceneFile(const std::string& path, const Document& document) {
+    const std::string text = serializeScene(document);
+    const std::size_t slash = path.find_last_of('/');
+    const std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+    std::string tmp = folder + "/." + base + ".tmp-XXXXXX";
+    const auto fail = [&](const std::string& step) {
+        return SaveResult{false, path + ": " + step + ": " + std::strerror(errno)};
+    };
+    const int fd = ::mkstemp(tmp.data());
+    if (fd < 0) return fail("cannot create a temporary file in " + folder);
+    std::size_t written = 0;
+    while (written < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            const SaveResult r = fail("write failed");
+            ::close(fd);
+            ::unlink(tmp.c_str());
+            return r;
+        }
+        written += static_cast<std::size_t>(n);
+    }
+    if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
+        const SaveResult r = fail("fsync failed");
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        return r;
+    }
+    ::close(fd);
+    // Keep the previous version as PATH.bak (a hard link: `path` itself is never absent).
+    const std::string backup = path + ".bak";
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+        ::unlink(backup.c_str());
+        if (::link(path.c_str(), backup.c_str()) != 0) {
+            // Filesystems without hard links: copy instead.
+            std::ifstream src(path, std::ios::binary);
+            std::ofstream dst(backup, std::ios::binary | std::ios::trunc);
+            dst << src.rdbuf();
+        }
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        const SaveResult r = fail("rename failed");
+        ::unlink(tmp.c_str());
+        return r;
+    }
+    // Make the rename itself durable.
+    const int dirFd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+    if (dirFd >= 0) {
+        ::fsync(dirFd);
+        ::close(dirFd);
+    }
+    return {true, ""};
+}
+
+}  // namespace campath

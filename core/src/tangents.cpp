@@ -1,0 +1,50 @@
+#include "campath/tangents.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace campath {
+namespace {
+
+// normalize(v), or the zero vector when v is too short to have a direction.
+glm::dvec3 directionOrZero(const glm::dvec3& v) {
+    const double len = glm::length(v);
+    if (!(len > 1e-300) || !std::isfinite(len)) return glm::dvec3(0.0);
+    return v / len;
+}
+
+}  // namespace
+
+double lookDistance(const Keyframe& key) {
+    return glm::length(key.lookAt - key.position);
+}
+
+glm::dvec3 catmullRomDirection(const std::vector<Keyframe>& keys, std::size_t i) {
+    assert(i < keys.size());
+    const std::size_t prev = i == 0 ? 0 : i - 1;
+    const std::size_t next = std::min(i + 1, keys.size() - 1);
+    return directionOrZero(keys[next].position - keys[prev].position);
+}
+
+glm::dvec3 viewDirection(const std::vector<Keyframe>& keys, std::size_t i) {
+    assert(i < keys.size());
+    glm::dvec3 d = directionOrZero(keys[i].lookAt - keys[i].position);
+    if (d == glm::dvec3(0.0)) d = catmullRomDirection(keys, i);
+    if (d == glm::dvec3(0.0)) d = glm::dvec3(0.0, 0.0, -1.0);
+    return d;
+}
+
+glm::dvec3 tangent(const std::vector<Keyframe>& keys, std::size_t i, TangentMode mode) {
+    assert(i < keys.size());
+    const double lambda = keys[i].tangentLength;
+    if (!(lambda > 0.0) || !std::isfinite(lambda)) return glm::dvec3(0.0);
+    glm::dvec3 dir(0.0);
+    if (mode == TangentMode::View) dir = directionOrZero(keys[i].lookAt - keys[i].position);
+    if (dir == glm::dvec3(0.0)) dir = catmullRomDirection(keys, i);
+    return lambda * dir;
+}
+
+}  // namespace campath

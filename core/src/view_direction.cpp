@@ -1,0 +1,103 @@
+#include "campath/view_direction.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace campath {
+namespace {
+
+// Below this |cross| the two directions count as numerically parallel or antipodal.
+constexpr double kParallelSine = 1e-9;
+
+glm::dvec3 normalizedOr(const glm::dvec3& v, const glm::dvec3& fallback) {
+    const double len = glm::length(v);
+    return len > 1e-300 ? v / len : fallback;
+}
+
+// Rodrigues: rotate v about unit axis k by the angle with cosine c and sine s.
+glm::dvec3 rotateAbout(const glm::dvec3& v, const glm::dvec3& k, double c, double s) {
+    return v * c + glm::cross(k, v) * s + k * (glm::dot(k, v) * (1.0 - c));
+}
+
+}  // namespace
+
+GreatCircleArc::GreatCircleArc(const glm::dvec3& from, const glm::dvec3& to) : from_(from), to_(to) {
+    const glm::dvec3 k = glm::cross(from, to);
+    const double s = glm::length(k);
+    const double c = glm::dot(from, to);
+    angle_ = std::atan2(s, c);
+    if (s > kParallelSine) {
+        axis_ = k / s;
+        perp_ = glm::cross(axis_, from);
+        return;
+    }
+    if (c > 0.0) {  // same direction: stay at `from`
+        angle_ = 0.0;
+        perp_ = glm::dvec3(0.0);
+        axis_ = glm::dvec3(0.0, 1.0, 0.0);
+        return;
+    }
+    // Antipodal: turn about world up (its part normal to `from`), or world +X when from || up.
+    ambiguous_ = true;
+    glm::dvec3 axis = kWorldUp - glm::dot(kWorldUp, from) * from;
+    if (glm::length(axis) < 1e-6) {
+        const glm::dvec3 x(1.0, 0.0, 0.0);
+        axis = x - glm::dot(x, from) * from;
+    }
+    axis_ = glm::normalize(axis);
+    perp_ = glm::cross(axis_, from);
+}
+
+glm::dvec3 GreatCircleArc::at(double u) const {
+    if (u >= 1.0) return to_;
+    if (angle_ == 0.0 || u <= 0.0) return from_;
+    const double phi = u * angle_;
+    return std::cos(phi) * from_ + std::sin(phi) * perp_;
+}
+
+glm::dvec3 GreatCircleArc::rotate(const glm::dvec3& v, double u) const {
+    if (angle_ == 0.0 || u <= 0.0) return v;
+    const double phi = std::min(u, 1.0) * angle_;
+    return rotateAbout(v, axis_, std::cos(phi), std::sin(phi));
+}
+
+glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double u) {
+    return GreatCircleArc(a, b).at(u);
+}
+
+glm::dvec3 rotateMinimal(const glm::dvec3& v, const glm::dvec3& from, const glm::dvec3& to) {
+    const glm::dvec3 k = glm::cross(from, to);
+    const double c = glm::dot(from, to);
+    if (c <= -1.0 + 1e-12) return v;
+    // Rodrigues with the unnormalised axis k = sin * axis: v c + k x v + k (k.v) / (1 + c).
+    return v * c + glm::cross(k, v) + k * (glm::dot(k, v) / (1.0 + c));
+}
+
+ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm::dvec3& start,
+                     const glm::dvec3& end, const glm::dvec3& after)
+    : mode_(mode), startToEnd_(start, end), start_(start) {
+    if (mode_ != ViewInterpolation::Smooth) return;
+    const glm::dvec3 x = normalizedOr(start + (end - before) / 6.0, start);
+    const glm::dvec3 y = normalizedOr(end - (after - start) / 6.0, end);
+    legs_[0] = GreatCircleArc(start, x);
+    legs_[1] = GreatCircleArc(x, y);
+    legs_[2] = GreatCircleArc(y, end);
+}
+
+glm::dvec3 ViewCurve::at(double u) const {
+    if (mode_ == ViewInterpolation::Slerp) return startToEnd_.at(u);
+    if (u <= 0.0) return start_;
+    if (u >= 1.0) return startToEnd_.at(1.0);
+    // De Casteljau with slerp: level 1 on precomputed arcs, then two more levels.
+    const glm::dvec3 a = legs_[0].at(u), b = legs_[1].at(u), c = legs_[2].at(u);
+    const glm::dvec3 ab = slerp(a, b, u), bc = slerp(b, c, u);
+    return slerp(ab, bc, u);
+}
+
+glm::dvec3 ViewCurve::transport(const glm::dvec3& v, double u, const glm::dvec3& directionAtU) const {
+    if (mode_ == ViewInterpolation::Slerp) return startToEnd_.rotate(v, u);
+    return rotateMinimal(v, start_, directionAtU);
+}
+
+}  // namespace campath

@@ -1,0 +1,13 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+add_subdirectory(unit)
+if(CAMERA_EDITOR_BUILD_APP)
+  add_subdirectory(cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+    add_subdirectory(gui)
+  endif()
+endif()
+if(CAMERA_EDITOR_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
