@@ -137,6 +137,9 @@ std::string usage() {
     return "usage: camera-editor [FILE]                 open the editor (on FILE)\n"
            "       camera-editor info FILE              segment lengths and durations as JSON\n"
            "       camera-editor sample FILE --fps N    camera position and look-at as CSV\n"
+           "       camera-editor --screenshot OUT.png [--frames N] [--overview] FILE\n"
+           "                                            render N frames (default 3), save the window as PNG\n"
+           "       camera-editor --bench-frames N FILE  render N frames, print median and p95 frame time\n"
            "       camera-editor COMMAND --help         help for one command\n";
 }
 

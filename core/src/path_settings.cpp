@@ -46,10 +46,10 @@ std::string namesOf(const NameTable<E, N>& table) {
 
 }  // namespace
 
-std::string_view toString(TangentMode mode) { return nameOf(kTangentModes, mode); }
-std::string_view toString(SpeedProfile profile) { return nameOf(kSpeedProfiles, profile); }
-std::string_view toString(ViewInterpolation mode) { return nameOf(kViewModes, mode); }
-std::string_view toString(ArcLengthMethod method) { return nameOf(kArcMethods, method); }
+std::string_view settingName(TangentMode mode) { return nameOf(kTangentModes, mode); }
+std::string_view settingName(SpeedProfile profile) { return nameOf(kSpeedProfiles, profile); }
+std::string_view settingName(ViewInterpolation mode) { return nameOf(kViewModes, mode); }
+std::string_view settingName(ArcLengthMethod method) { return nameOf(kArcMethods, method); }
 
 std::optional<TangentMode> parseTangentMode(std::string_view n) { return valueOf(kTangentModes, n); }
 std::optional<SpeedProfile> parseSpeedProfile(std::string_view n) { return valueOf(kSpeedProfiles, n); }

@@ -213,6 +213,17 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         r.error(source + ":" + std::to_string(line) + ":" + std::to_string(column),
                 "malformed JSON: " + parseErrorReason(e.what()));
         return result;
+    } catch (const json::exception& e) {
+        // Number overflow ("1e999") is reported without a position: find the literal instead.
+        const std::string what = e.what();
+        const std::size_t q0 = what.find('\''), q1 = what.rfind('\'');
+        const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
+        const std::size_t at = literal.empty() ? std::string_view::npos : text.find(literal);
+        const auto [line, column] = lineAndColumn(text, at == std::string_view::npos ? 1 : at + 1);
+        r.error(source + ":" + std::to_string(line) + ":" + std::to_string(column),
+                literal.empty() ? "malformed JSON: " + parseErrorReason(what)
+                                : "number out of range: " + literal + " (not a finite double)");
+        return result;
     }
     if (!root.is_object()) {
         r.error("", std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
@@ -283,10 +294,10 @@ LoadResult loadSceneFile(const std::string& path) {
 json sceneToJson(const Document& document) {
     const PathSettings& s = document.settings;
     json settings = {{"easeFraction", s.easeFraction},
-                     {"speedProfile", std::string(toString(s.speedProfile))},
-                     {"tangentMode", std::string(toString(s.tangentMode))},
-                     {"viewInterpolation", std::string(toString(s.viewInterpolation))},
-                     {"arcLength", std::string(toString(s.arcLength))},
+                     {"speedProfile", std::string(settingName(s.speedProfile))},
+                     {"tangentMode", std::string(settingName(s.tangentMode))},
+                     {"viewInterpolation", std::string(settingName(s.viewInterpolation))},
+                     {"arcLength", std::string(settingName(s.arcLength))},
                      {"arcLengthSamples", s.arcLengthSamples}};
     json keys = json::array();
     for (const Keyframe& k : document.keyframes.keys()) {

@@ -32,10 +32,10 @@ struct PathSettings {
 inline constexpr int kMaxArcLengthSamples = 100000;
 
 // File names of the enum values ("view", "catmullRom", ...), as written in scene files.
-std::string_view toString(TangentMode mode);
-std::string_view toString(SpeedProfile profile);
-std::string_view toString(ViewInterpolation mode);
-std::string_view toString(ArcLengthMethod method);
+std::string_view settingName(TangentMode mode);
+std::string_view settingName(SpeedProfile profile);
+std::string_view settingName(ViewInterpolation mode);
+std::string_view settingName(ArcLengthMethod method);
 
 // Parse a file name back; std::nullopt for an unknown name (names are case-sensitive).
 std::optional<TangentMode> parseTangentMode(std::string_view name);

@@ -1,0 +1,102 @@
+#include <cmath>
+#include <random>
+
+#include <doctest/doctest.h>
+#include <glm/geometric.hpp>
+
+#include "campath/arc_length_table.h"
+#include "reference_arc_length.h"
+
+using campath::ArcLengthMethod;
+using campath::ArcLengthTable;
+using campath::HermiteSegment;
+
+TEST_CASE("arc length: straight segment with uniform parametrization") {
+    const HermiteSegment c({0, 0, 0}, {3, 4, 0}, {3, 4, 0}, {3, 4, 0});
+    const ArcLengthTable arc(c, ArcLengthMethod::Accurate, 10);
+    CHECK(arc.length() == doctest::Approx(5.0).epsilon(1e-15));
+    for (double d : {0.0, 0.5, 1.25, 2.5, 4.999, 5.0}) CHECK(arc.parameterAt(c, d) == doctest::Approx(d / 5.0).epsilon(1e-14));
+}
+
+TEST_CASE("arc length: straight segment with zero tangents, s(u) = 3u^2 - 2u^3 (speed 0 at both ends)") {
+    const HermiteSegment c({0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 0, 0});
+    const ArcLengthTable arc(c, ArcLengthMethod::Accurate, 10);
+    CHECK(arc.length() == doctest::Approx(1.0).epsilon(1e-15));
+    for (int k = 0; k <= 200; ++k) {
+        const double u = k / 200.0;
+        const double s = 3 * u * u - 2 * u * u * u;
+        CHECK(arc.distanceAt(c, u) == doctest::Approx(s).epsilon(1e-13));
+        CHECK(std::abs(arc.parameterAt(c, s) - u) < 1e-9);
+        CHECK(std::abs(c.position(arc.parameterAt(c, s)).x - s) < 1e-12);
+    }
+}
+
+TEST_CASE("arc length: a cusp (C'(1/2) = 0, the path goes out and comes back)") {
+    // T0 = +x, T1 = -x, P0 = P1: C'(u) = (1 - 2u, 0, 0); s(u) = u - u^2, then u^2 - u + 1/2.
+    const HermiteSegment c({0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {-1, 0, 0});
+    const ArcLengthTable arc(c, ArcLengthMethod::Accurate, 10);
+    CHECK(arc.length() == doctest::Approx(0.5).epsilon(1e-14));
+    for (int k = 0; k <= 100; ++k) {
+        const double d = 0.5 * k / 100.0;
+        const double u = arc.parameterAt(c, d);
+        const double s = u <= 0.5 ? u - u * u : u * u - u + 0.5;
+        CHECK(std::abs(s - d) < 1e-12);
+    }
+}
+
+TEST_CASE("arc length: a point segment has length 0 and returns u = 0") {
+    const HermiteSegment c({1, 2, 3}, {1, 2, 3}, {0, 0, 0}, {0, 0, 0});
+    for (ArcLengthMethod m : {ArcLengthMethod::Accurate, ArcLengthMethod::Table}) {
+        const ArcLengthTable arc(c, m, 10);
+        CHECK(arc.length() == 0.0);
+        CHECK(arc.parameterAt(c, 0.0) == 0.0);
+        CHECK(arc.parameterAt(c, 1.0) == 0.0);
+    }
+}
+
+TEST_CASE("arc length: accurate mode matches an independent reference on random segments (1e-9 L)") {
+    std::mt19937_64 rng(2003);
+    std::uniform_real_distribution<double> p(-10, 10), t(-30, 30);
+    double worstLength = 0.0, worstPosition = 0.0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const glm::dvec3 p0(p(rng), p(rng), p(rng)), p1(p(rng), p(rng), p(rng));
+        glm::dvec3 t0(t(rng), t(rng), t(rng)), t1(t(rng), t(rng), t(rng));
+        if (trial % 8 == 1) t0 = glm::dvec3(0.0);              // zero tangent
+        if (trial % 8 == 2) t1 = -t0, t0 = 3.0 * (p1 - p0);    // tight turn
+        if (trial % 8 == 3) t0 = t1 = 12.0 * glm::normalize(p0 - p1);  // loop with near-cusps
+        const HermiteSegment c(p0, p1, t0, t1);
+        const testing::ReferenceArcLength ref(p0, p1, t0, t1);
+        const ArcLengthTable arc(c, ArcLengthMethod::Accurate, 10);
+        const double L = static_cast<double>(ref.length());
+        worstLength = std::max(worstLength, std::abs(arc.length() - L) / L);
+        for (int k = 1; k < 25; ++k) {
+            const double d = L * k / 25.0;
+            const glm::dvec3 mine = c.position(arc.parameterAt(c, d));
+            const glm::dvec3 exact = ref.position(ref.parameterAt(d));
+            worstPosition = std::max(worstPosition, glm::length(mine - exact) / L);
+        }
+    }
+    MESSAGE("worst relative length error " << worstLength << ", worst position error / L " << worstPosition);
+    CHECK(worstLength < 1e-11);
+    CHECK(worstPosition < 1e-9);
+}
+
+TEST_CASE("arc length: table mode is the thesis' uniform chord table with nearest-entry lookup") {
+    const HermiteSegment c({0, 0, 0}, {10, 0, 0}, {0, 0, 20}, {0, 0, -20});
+    for (int n : {1, 4, 10, 37}) {
+        const ArcLengthTable arc(c, ArcLengthMethod::Table, n);
+        CHECK(arc.entryCount() == static_cast<std::size_t>(n) + 1);
+        std::vector<double> s(n + 1, 0.0);
+        for (int k = 1; k <= n; ++k) s[k] = s[k - 1] + glm::length(c.position(double(k) / n) - c.position(double(k - 1) / n));
+        CHECK(arc.length() == doctest::Approx(s[n]).epsilon(1e-14));
+        for (int q = 0; q <= 50; ++q) {
+            const double d = s[n] * q / 50.0;
+            const double u = arc.parameterAt(c, d);
+            // u is one of the table's u values, and its s is the nearest to d.
+            const double k = u * n;
+            REQUIRE(std::abs(k - std::round(k)) < 1e-12);
+            const int ki = static_cast<int>(std::round(k));
+            for (int j = 0; j <= n; ++j) CHECK(std::abs(s[ki] - d) <= std::abs(s[j] - d) + 1e-12);
+        }
+    }
+}

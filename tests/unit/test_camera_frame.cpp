@@ -1,0 +1,91 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <doctest/doctest.h>
+#include <glm/geometric.hpp>
+
+#include "campath/camera_frame.h"
+#include "campath/camera_path.h"
+#include "test_support.h"
+
+using campath::CameraFrame;
+using campath::makeFrame;
+
+namespace {
+void checkOrthonormal(const CameraFrame& f) {
+    CHECK(testing::finite(f.forward));
+    CHECK(testing::finite(f.right));
+    CHECK(testing::finite(f.up));
+    CHECK(glm::length(f.right) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(glm::length(f.up) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(std::abs(glm::dot(f.right, f.forward)) < 1e-12);
+    CHECK(std::abs(glm::dot(f.up, f.forward)) < 1e-12);
+    CHECK(std::abs(glm::dot(f.up, f.right)) < 1e-12);
+    CHECK(glm::dot(glm::cross(f.forward, f.up), f.right) == doctest::Approx(1.0).epsilon(1e-12));
+}
+}  // namespace
+
+TEST_CASE("camera frame: level, upright for a horizontal view; roll turns it counter-clockwise") {
+    const CameraFrame f = makeFrame({0, 0, -1}, {1, 0, 0}, 0.0);
+    checkOrthonormal(f);
+    CHECK(glm::length(f.right - glm::dvec3(1, 0, 0)) < 1e-15);
+    CHECK(glm::length(f.up - glm::dvec3(0, 1, 0)) < 1e-15);
+    const CameraFrame r = makeFrame({0, 0, -1}, {1, 0, 0}, 90.0);
+    checkOrthonormal(r);
+    CHECK(glm::length(r.right - glm::dvec3(0, 1, 0)) < 1e-12);   // right turned up
+    CHECK(glm::length(r.up - glm::dvec3(-1, 0, 0)) < 1e-12);
+}
+
+TEST_CASE("camera frame: looking exactly up or down is defined (uses the reference)") {
+    for (const glm::dvec3 f : {glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0)}) {
+        const CameraFrame frame = makeFrame(f, {1, 0, 0}, 0.0);
+        checkOrthonormal(frame);
+        CHECK(glm::length(frame.right - glm::dvec3(1, 0, 0)) < 1e-12);
+        checkOrthonormal(makeFrame(f, {0, 1, 0}, 30.0));  // a reference parallel to forward
+        checkOrthonormal(makeFrame(f, {0, 0, 0}, 0.0));   // no reference at all
+    }
+}
+
+TEST_CASE("camera path: a view that goes straight up and over neither flips nor produces NaN") {
+    using testing::key;
+    // The camera moves along +x; its view turns from +z through straight up to -z.
+    const campath::Document doc = testing::documentOf({
+        key({0, 2, 0}, {0, 2, 10}, 2, 2),
+        key({2, 2, 0}, {2, 2 + 10 * std::sin(1.2), 10 * std::cos(1.2)}, 2, 2),
+        key({4, 2, 0}, {4, 12, 0}, 2, 2),  // straight up
+        key({6, 2, 0}, {6, 2 + 10 * std::sin(1.9), 10 * std::cos(1.9)}, 2, 2),
+        key({8, 2, 0}, {8, 2, -10}, 2, 2),
+    });
+    for (campath::ViewInterpolation mode : {campath::ViewInterpolation::Slerp, campath::ViewInterpolation::Smooth}) {
+        campath::Document d = doc;
+        d.settings.viewInterpolation = mode;
+        const campath::CameraPath path(d);
+        const int steps = 4000;
+        CameraFrame prev = path.evaluate(0.0).frame;
+        double worstTurn = 0.0;
+        for (int k = 1; k <= steps; ++k) {
+            const CameraFrame f = path.evaluate(path.duration() * k / steps).frame;
+            checkOrthonormal(f);
+            worstTurn = std::max(worstTurn, std::acos(std::clamp(glm::dot(prev.up, f.up), -1.0, 1.0)));
+            prev = f;
+        }
+        // A flip would turn `up` by ~180 degrees in one step; the whole turn here is 180 degrees
+        // spread over the path, so each step is tiny.
+        CHECK(worstTurn < 0.02);
+        // It went over the top: it ends upside down rather than rolling back.
+        CHECK(path.evaluate(path.duration()).frame.up.y < -0.99);
+    }
+}
+
+TEST_CASE("camera path: a horizontal pan keeps the horizon level") {
+    using testing::key;
+    const campath::Document doc = testing::documentOf({
+        key({0, 2, 0}, {10, 3, 0}, 2, 2), key({5, 2, 0}, {5, 1, 10}, 2, 2), key({10, 2, 0}, {0, 2, 3}, 2, 2)});
+    const campath::CameraPath path(doc);
+    for (int k = 0; k <= 200; ++k) {
+        const CameraFrame f = path.evaluate(path.duration() * k / 200).frame;
+        CHECK(std::abs(f.right.y) < 1e-12);
+        CHECK(f.up.y > 0.0);
+    }
+}

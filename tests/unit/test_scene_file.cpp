@@ -1,0 +1,162 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include "campath/scene_file.h"
+#include "test_support.h"
+
+using campath::Diagnostic;
+using campath::LoadResult;
+using campath::parseScene;
+
+namespace {
+const char* kGoodScene = R"({
+  "version": 1,
+  "settings": {"easeFraction": 0.2, "speedProfile": "sine", "tangentMode": "catmullRom",
+               "viewInterpolation": "smooth", "arcLength": "table", "arcLengthSamples": 20},
+  "keyframes": [
+    {"position": [0, 1.7, 8], "lookAt": [0, 1, 0], "velocity": 2.0, "tangentLength": 4.0, "fov": 50, "roll": 5},
+    {"position": [4, 2, 0], "lookAt": [0, 1, 0], "velocity": 1.0, "tangentLength": 3.0}
+  ]
+})";
+
+std::string errorText(const LoadResult& r) {
+    const Diagnostic* e = campath::firstError(r.diagnostics);
+    return e ? e->text() : std::string("(no error)");
+}
+}  // namespace
+
+TEST_CASE("scene file: reads every field, defaults the optional ones") {
+    const LoadResult r = parseScene(kGoodScene, "good.json");
+    REQUIRE(r.document);
+    CHECK(r.diagnostics.empty());
+    const campath::Document& d = *r.document;
+    CHECK(d.settings.easeFraction == 0.2);
+    CHECK(d.settings.speedProfile == campath::SpeedProfile::Sine);
+    CHECK(d.settings.tangentMode == campath::TangentMode::CatmullRom);
+    CHECK(d.settings.viewInterpolation == campath::ViewInterpolation::Smooth);
+    CHECK(d.settings.arcLength == campath::ArcLengthMethod::Table);
+    CHECK(d.settings.arcLengthSamples == 20);
+    REQUIRE(d.keyframes.size() == 2);
+    CHECK(d.keyframes[0].position == glm::dvec3(0, 1.7, 8));
+    CHECK(d.keyframes[0].fov == 50);
+    CHECK(d.keyframes[0].roll == 5);
+    CHECK(d.keyframes[1].fov == 60);  // default
+    CHECK(d.keyframes[1].roll == 0);
+    CHECK(d.keyframes.current() == 0);
+
+    const LoadResult minimal = parseScene(R"({"version": 1, "keyframes": []})", "m.json");
+    REQUIRE(minimal.document);
+    CHECK(minimal.document->settings == campath::PathSettings{});
+    CHECK(minimal.document->keyframes.empty());
+}
+
+TEST_CASE("scene file: JSON round trip is exact") {
+    std::mt19937_64 rng(8);
+    campath::PathSettings s;
+    s.easeFraction = 0.123456789;
+    s.viewInterpolation = campath::ViewInterpolation::Smooth;
+    const campath::Document doc = testing::randomDocument(rng, 17, s);
+    const LoadResult back = parseScene(campath::serializeScene(doc), "rt.json");
+    REQUIRE(back.document);
+    CHECK(back.diagnostics.empty());
+    CHECK(*back.document == doc);
+    const auto j = nlohmann::json::parse(campath::serializeScene(doc));
+    CHECK(j["version"].get<int>() == 1);
+    CHECK(j["settings"]["viewInterpolation"].get<std::string>() == "smooth");
+}
+
+TEST_CASE("scene file: unknown keys warn but load") {
+    const LoadResult r = parseScene(
+        R"({"version": 1, "colour": "red", "settings": {"wobble": 1},
+            "keyframes": [{"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "note": "x"}]})",
+        "u.json");
+    REQUIRE(r.document);
+    REQUIRE(r.diagnostics.size() == 3);
+    for (const Diagnostic& d : r.diagnostics) CHECK(d.severity == Diagnostic::Severity::Warning);
+    CHECK(r.diagnostics[0].text() == "colour: unknown key, ignored");
+    CHECK(r.diagnostics[1].text() == "settings.wobble: unknown key, ignored");
+    CHECK(r.diagnostics[2].text() == "keyframes[0].note: unknown key, ignored");
+}
+
+TEST_CASE("scene file: every class of bad input is refused with a message that names the place") {
+    const std::string k = R"("position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1)";
+    const auto scene = [&](const std::string& keyframes) {
+        return R"({"version": 1, "keyframes": [{)" + k + "}, " + keyframes + "]}";
+    };
+    struct Case {
+        std::string text;
+        std::string expected;  // the first error, exactly
+    };
+    const Case cases[] = {
+        {"{\"version\": 1,\n  \"keyframes\": [}", "bad.json:2:17: malformed JSON: syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal"},
+        {"", "bad.json:1:1: malformed JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+        {"[1, 2]", "the scene must be a JSON object, not an array"},
+        {R"({"version": 2, "keyframes": []})", "version: unsupported version 2 (this build reads version 1)"},
+        {R"({"version": 1})", "keyframes: missing (required; may be an empty array)"},
+        {R"({"version": 1, "keyframes": {}})", "keyframes: must be an array, not an object"},
+        {scene(R"(7)"), "keyframes[1]: must be an object, not a number"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "tangentLength": 1})"), "keyframes[1].velocity: missing (required)"},
+        {scene(R"({"position": [0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1})"), "keyframes[1].position: must have exactly 3 numbers, has 2"},
+        {scene(R"({"position": [0,"a",0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1})"), "keyframes[1].position[1]: must be a number, not a string"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": -1, "tangentLength": 1})"), "keyframes[1].velocity: must be >= 0"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": -0.5})"), "keyframes[1].tangentLength: must be >= 0"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": "fast", "tangentLength": 1})"), "keyframes[1].velocity: must be a number, not a string"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1e999], "velocity": 1, "tangentLength": 1})"), "bad.json:1:144: number out of range: 1e999 (not a finite double)"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "fov": 180})"), "keyframes[1].fov: must be in (0, 180) degrees"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "roll": null})"), "keyframes[1].roll: must be a number, not null"},
+        {R"({"version": 1, "settings": {"easeFraction": 0.7}, "keyframes": []})", "settings.easeFraction: must be in [0, 0.5]"},
+        {R"({"version": 1, "settings": {"speedProfile": "cubic"}, "keyframes": []})", "settings.speedProfile: unknown value \"cubic\" (expected one of \"linear\", \"sine\")"},
+        {R"({"version": 1, "settings": {"tangentMode": 3}, "keyframes": []})", "settings.tangentMode: must be a string (one of \"view\", \"catmullRom\"), not a number"},
+        {R"({"version": 1, "settings": {"arcLength": "exact"}, "keyframes": []})", "settings.arcLength: unknown value \"exact\" (expected one of \"accurate\", \"table\")"},
+        {R"({"version": 1, "settings": {"arcLengthSamples": 2.5}, "keyframes": []})", "settings.arcLengthSamples: must be an integer in [1, 100000]"},
+        {R"({"version": 1, "settings": [], "keyframes": []})", "settings: must be an object, not an array"},
+        {std::string(40, '[') + std::string(40, ']'), "bad.json: JSON is nested deeper than 32 levels; refused"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.text);
+        const LoadResult r = parseScene(c.text, "bad.json");
+        CHECK_FALSE(r.document);  // nothing is half-applied
+        CHECK(errorText(r) == c.expected);
+    }
+}
+
+TEST_CASE("scene file: save is atomic, keeps a .bak, and loads back; load errors name the file") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("campath-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string file = (dir / "scene.json").string();
+    std::mt19937_64 rng(4);
+    const campath::Document first = testing::randomDocument(rng, 3), second = testing::randomDocument(rng, 4);
+    REQUIRE(campath::saveSceneFile(file, first).ok);
+    REQUIRE(campath::saveSceneFile(file, second).ok);
+    const LoadResult now = campath::loadSceneFile(file), before = campath::loadSceneFile(file + ".bak");
+    REQUIRE(now.document);
+    REQUIRE(before.document);
+    CHECK(*now.document == second);
+    CHECK(*before.document == first);
+    // No temporary files are left behind.
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+    CHECK(entries == 2);
+
+    const LoadResult missing = campath::loadSceneFile((dir / "nope.json").string());
+    CHECK_FALSE(missing.document);
+    CHECK(errorText(missing).find("nope.json: cannot open") != std::string::npos);
+    {
+        std::ofstream bad(dir / "bad.json");
+        bad << R"({"version": 1, "keyframes": [{"position": [0,0,0]}]})";
+    }
+    const LoadResult bad = campath::loadSceneFile((dir / "bad.json").string());
+    CHECK(errorText(bad) == (dir / "bad.json").string() + ": keyframes[0].lookAt: missing (required)");
+    const campath::SaveResult denied = campath::saveSceneFile((dir / "no-such-folder" / "x.json").string(), first);
+    CHECK_FALSE(denied.ok);
+    CHECK(denied.message.find("x.json") != std::string::npos);
+    fs::remove_all(dir);
+}
