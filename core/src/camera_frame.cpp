@@ -48,8 +48,9 @@ CameraFrame makeFrame(const glm::dvec3& forward, const glm::dvec3& reference, do
     if (rollDegrees != 0.0) {
         const double r = rollDegrees * (std::numbers::pi / 180.0);
         const double c = std::cos(r), s = std::sin(r);
-        const glm::dvec3 rolledRight = right * c + up * s;
-        up = up * c - right * s;
+        // Right-hand rotation about forward: up turns towards right.
+        const glm::dvec3 rolledRight = right * c - up * s;
+        up = up * c + right * s;
         right = rolledRight;
     }
     frame.right = right;

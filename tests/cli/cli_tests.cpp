@@ -170,7 +170,7 @@ TEST_CASE("bad input: non-zero exit and one clear line on stderr naming the plac
     CHECK(missing.err.find("/nonexistent/scene.json: cannot open") != std::string::npos);
 }
 
-TEST_CASE("usage errors exit 2; --help exits 0 everywhere") {
+TEST_CASE("usage errors exit 2, --help exits 0 everywhere") {
     struct Case {
         std::vector<std::string> args;
         int exitCode;

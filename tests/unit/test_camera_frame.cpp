@@ -26,15 +26,15 @@ void checkOrthonormal(const CameraFrame& f) {
 }
 }  // namespace
 
-TEST_CASE("camera frame: level, upright for a horizontal view; roll turns it counter-clockwise") {
+TEST_CASE("camera frame: level, upright for a horizontal view, roll turns up towards right") {
     const CameraFrame f = makeFrame({0, 0, -1}, {1, 0, 0}, 0.0);
     checkOrthonormal(f);
     CHECK(glm::length(f.right - glm::dvec3(1, 0, 0)) < 1e-15);
     CHECK(glm::length(f.up - glm::dvec3(0, 1, 0)) < 1e-15);
     const CameraFrame r = makeFrame({0, 0, -1}, {1, 0, 0}, 90.0);
     checkOrthonormal(r);
-    CHECK(glm::length(r.right - glm::dvec3(0, 1, 0)) < 1e-12);   // right turned up
-    CHECK(glm::length(r.up - glm::dvec3(-1, 0, 0)) < 1e-12);
+    CHECK(glm::length(r.up - glm::dvec3(1, 0, 0)) < 1e-12);     // up turned to the right
+    CHECK(glm::length(r.right - glm::dvec3(0, -1, 0)) < 1e-12);
 }
 
 TEST_CASE("camera frame: looking exactly up or down is defined (uses the reference)") {

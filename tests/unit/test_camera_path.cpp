@@ -66,7 +66,7 @@ TEST_CASE("camera path: straight segment at constant speed is exact") {
     CHECK(path.evaluate(99.0).position == glm::dvec3(10, 1, 0));
 }
 
-TEST_CASE("camera path: symmetric ramps give T = 2L / (va + vb); durations add up") {
+TEST_CASE("camera path: symmetric ramps give T = 2L / (va + vb), durations add up") {
     std::mt19937_64 rng(11);
     for (double alpha : {0.0, 0.1, 0.25, 0.5}) {
         for (auto profile : {campath::SpeedProfile::Linear, campath::SpeedProfile::Sine}) {
@@ -153,7 +153,7 @@ TEST_CASE("camera path properties over random paths (accurate mode)") {
     }
 }
 
-TEST_CASE("camera path: fov and roll are linear in u; look distance interpolates") {
+TEST_CASE("camera path: fov and roll are linear in u, look distance interpolates") {
     const Document doc = testing::documentOf({key({0, 0, 0}, {0, 0, -2}, 1, 1, 30, 0), key({4, 0, 0}, {4, 0, -6}, 1, 1, 90, 40)});
     const CameraPath path(doc);
     for (int k = 0; k <= 20; ++k) {

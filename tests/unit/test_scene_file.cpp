@@ -127,7 +127,7 @@ TEST_CASE("scene file: every class of bad input is refused with a message that n
     }
 }
 
-TEST_CASE("scene file: save is atomic, keeps a .bak, and loads back; load errors name the file") {
+TEST_CASE("scene file: save is atomic, keeps a .bak, and loads back, load errors name the file") {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("campath-test-" + std::to_string(::getpid()));
     fs::create_directories(dir);

@@ -42,7 +42,7 @@ TEST_CASE("slerp: constant angular speed along the great circle, exact ends") {
     }
 }
 
-TEST_CASE("slerp: angle ~ 0 stays put; angle 180 turns about world up and is flagged") {
+TEST_CASE("slerp: angle ~ 0 stays put, angle 180 turns about world up and is flagged") {
     const glm::dvec3 z(0, 0, 1);
     const GreatCircleArc same(z, z);
     CHECK(same.angle() == 0.0);
@@ -64,7 +64,7 @@ TEST_CASE("slerp: angle ~ 0 stays put; angle 180 turns about world up and is fla
     for (double u = 0; u <= 1.0; u += 0.05) CHECK(testing::finite(overTheTop.at(u)));
 }
 
-TEST_CASE("smooth view interpolation passes through the keys and is G1 across them; C1 where the turns are even") {
+TEST_CASE("smooth view interpolation passes through the keys and is G1 across them, C1 where the turns are even") {
     std::mt19937_64 rng(5);
     for (int trial = 0; trial < 100; ++trial) {
         glm::dvec3 d[5];

@@ -20,7 +20,8 @@ struct CameraFrame {
 glm::dvec3 levelRight(const glm::dvec3& forward, const glm::dvec3& reference);
 
 // The frame for unit `forward`, level right from `reference` (see levelRight), then rolled by
-// `rollDegrees` about the camera's local +Z (counter-clockwise seen from behind the camera).
+// `rollDegrees` about forward by the right-hand rule (up turns towards right: the camera turns
+// clockwise as seen from behind it, the image counter-clockwise).
 CameraFrame makeFrame(const glm::dvec3& forward, const glm::dvec3& reference, double rollDegrees);
 
 }  // namespace campath

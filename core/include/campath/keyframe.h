@@ -16,8 +16,8 @@ struct Keyframe {
     double tangentLength = 0.0;
     // Vertical field of view in degrees, in (0, 180).
     double fov = 60.0;
-    // Roll about the view direction in degrees (any finite value; positive turns the camera
-    // counter-clockwise as seen from behind it, i.e. about its local +Z axis).
+    // Roll in degrees about the view direction by the right-hand rule (any finite value): positive
+    // turns the camera's up towards its right, clockwise as seen from behind the camera.
     double roll = 0.0;
 
     friend bool operator==(const Keyframe&, const Keyframe&) = default;

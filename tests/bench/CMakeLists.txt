@@ -1,0 +1,22 @@
+# Benchmarks of the core (issue 2, "Speed of the core") and the table-vs-accurate accuracy check.
+# Figures: build Release, then
+#   core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#   core_accuracy
+find_package(benchmark REQUIRED)
+
+add_library(campath_bench_support STATIC bench_support.cpp)
+target_link_libraries(campath_bench_support PUBLIC camera::core)
+target_compile_options(campath_bench_support PRIVATE -Wall -Wextra)
+
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE campath_bench_support benchmark::benchmark)
+
+add_executable(core_accuracy core_accuracy.cpp)
+target_link_libraries(core_accuracy PRIVATE campath_bench_support)
+
+# CTest: prove the benchmarks run (a very short run, no timing assertions: speed targets are
+# benchmarks, not timed tests) and check accuracy, which is not timing and may fail.
+add_test(NAME bench.core_bench.smoke
+         COMMAND core_bench --benchmark_min_time=0.001)
+add_test(NAME bench.core_accuracy COMMAND core_accuracy)
+set_tests_properties(bench.core_bench.smoke bench.core_accuracy PROPERTIES LABELS bench TIMEOUT 300)

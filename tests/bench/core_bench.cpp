@@ -1,0 +1,183 @@
+// Speed of the core (issue 2): Google Benchmark programs for the camera path.
+//
+//   BM_Evaluate/<method>     CameraPath::evaluate(t), one sample per iteration, on a random
+//                            1,000-key path, t from a pre-generated random sequence. Target
+//                            <= 100 ns per sample in accurate mode. The accuracy of the same
+//                            configuration on the same path is attached as counters and label
+//                            (see bench_support.h for how it is measured).
+//   BM_PositionAt/<method>   the same for positionAt(t).
+//   BM_Rebuild/<method>/n    CameraPath::rebuild of n keys. Target <= 1 ms for n = 1,000.
+//   BM_EditKeyframe/<method>/n
+//                            change key k of an n-key Document (k random over the path) and
+//                            CameraPath::updateKeyframe(doc, k). Target <= 20 us at n = 10,000,
+//                            flat in n (1,000 .. 100,000).
+//
+// Run (Release):  core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "bench_support.h"
+#include "campath/camera_path.h"
+
+namespace {
+
+using campath::ArcLengthMethod;
+using campath::CameraPath;
+using campath::Document;
+using campath_bench::Accuracy;
+
+constexpr std::uint64_t kPathSeed = 20240601;
+constexpr std::size_t kEvaluateKeys = 1000;
+constexpr std::size_t kTimeCount = 1 << 16;  // random sample times, cycled through
+
+struct EvaluateFixture {
+    Document doc;
+    CameraPath path;
+    std::vector<double> times;
+    Accuracy accuracy;
+};
+
+const campath_bench::ReferencePath& reference() {
+    static const campath_bench::ReferencePath ref(campath_bench::randomDocument(kEvaluateKeys, kPathSeed));
+    return ref;
+}
+
+// One fixture per (method, samples), built on first use and kept for all repetitions.
+const EvaluateFixture& evaluateFixture(ArcLengthMethod method, int samples) {
+    static std::map<std::pair<int, int>, std::unique_ptr<EvaluateFixture>> cache;
+    auto& slot = cache[{static_cast<int>(method), samples}];
+    if (!slot) {
+        slot = std::make_unique<EvaluateFixture>();
+        slot->doc = campath_bench::randomDocument(kEvaluateKeys, kPathSeed, campath_bench::settingsFor(method, samples));
+        slot->path.rebuild(slot->doc);
+        slot->times = campath_bench::randomTimes(slot->path.duration(), kTimeCount, kPathSeed + 1);
+        slot->accuracy = campath_bench::measureAccuracy(slot->doc, reference(), method, samples);
+    }
+    return *slot;
+}
+
+void setAccuracyCounters(benchmark::State& state, const Accuracy& a) {
+    state.counters["pos_err_max"] = a.maxPositionError;
+    state.counters["speed_err_max"] = a.maxSpeedError;
+    state.SetLabel(campath_bench::accuracyLabel(a));
+}
+
+void BM_Evaluate(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const EvaluateFixture& fx = evaluateFixture(method, samples);
+    const CameraPath& path = fx.path;
+    const double* times = fx.times.data();
+    std::size_t j = 0;
+    for (auto _ : state) {
+        campath::CameraPose pose = path.evaluate(times[j]);
+        benchmark::DoNotOptimize(pose);
+        j = (j + 1) & (kTimeCount - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
+    setAccuracyCounters(state, fx.accuracy);
+}
+
+void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const EvaluateFixture& fx = evaluateFixture(method, samples);
+    const CameraPath& path = fx.path;
+    const double* times = fx.times.data();
+    std::size_t j = 0;
+    for (auto _ : state) {
+        glm::dvec3 p = path.positionAt(times[j]);
+        benchmark::DoNotOptimize(p);
+        j = (j + 1) & (kTimeCount - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
+    setAccuracyCounters(state, fx.accuracy);
+}
+
+void BM_Rebuild(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    const Document doc = campath_bench::randomDocument(n, kPathSeed, campath_bench::settingsFor(method, samples));
+    CameraPath path;
+    for (auto _ : state) {
+        path.rebuild(doc);
+        benchmark::DoNotOptimize(path);
+        benchmark::ClobberMemory();
+    }
+    state.counters["keys"] = static_cast<double>(n);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));  // keys per second
+}
+
+struct EditFixture {
+    Document doc;
+    std::vector<campath::Keyframe> original;
+    CameraPath path;
+    // Pre-generated edits: key index and the changed key.
+    std::vector<std::size_t> index;
+    std::vector<campath::Keyframe> edited;
+};
+
+constexpr std::size_t kEditCount = 1 << 12;
+
+EditFixture& editFixture(ArcLengthMethod method, int samples, std::size_t n) {
+    static std::map<std::tuple<int, int, std::size_t>, std::unique_ptr<EditFixture>> cache;
+    auto& slot = cache[{static_cast<int>(method), samples, n}];
+    if (!slot) {
+        slot = std::make_unique<EditFixture>();
+        EditFixture& fx = *slot;
+        fx.doc = campath_bench::randomDocument(n, kPathSeed, campath_bench::settingsFor(method, samples));
+        fx.original = fx.doc.keyframes.keys();
+        fx.path.rebuild(fx.doc);
+        campath_bench::Random r(kPathSeed + 2);
+        fx.index.resize(kEditCount);
+        fx.edited.resize(kEditCount);
+        for (std::size_t e = 0; e < kEditCount; ++e) {
+            // Like dragging a key in the editor: position, look-at, velocity and tangent change.
+            const std::size_t k = r.index(n);
+            campath::Keyframe key = fx.original[k];
+            const glm::dvec3 move(r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0));
+            key.position += move;
+            key.lookAt += 0.5 * move + glm::dvec3(r.uniform(-1.0, 1.0), 0.0, r.uniform(-1.0, 1.0));
+            key.velocity = key.velocity == 0.0 ? 0.0 : key.velocity * r.uniform(0.8, 1.25);
+            key.tangentLength *= r.uniform(0.8, 1.25);
+            fx.index[e] = k;
+            fx.edited[e] = key;
+        }
+    }
+    return *slot;
+}
+
+void BM_EditKeyframe(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    EditFixture& fx = editFixture(method, samples, n);
+    std::size_t e = 0;
+    for (auto _ : state) {
+        const std::size_t k = fx.index[e];
+        fx.doc.keyframes.set(k, fx.edited[e]);
+        fx.path.updateKeyframe(fx.doc, k);
+        benchmark::ClobberMemory();
+        e = (e + 1) & (kEditCount - 1);
+    }
+    state.counters["keys"] = static_cast<double>(n);
+    state.SetItemsProcessed(state.iterations());
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Evaluate, accurate, ArcLengthMethod::Accurate, 10);
+BENCHMARK_CAPTURE(BM_Evaluate, table10, ArcLengthMethod::Table, 10);
+BENCHMARK_CAPTURE(BM_Evaluate, table100, ArcLengthMethod::Table, 100);
+BENCHMARK_CAPTURE(BM_PositionAt, accurate, ArcLengthMethod::Accurate, 10);
+BENCHMARK_CAPTURE(BM_PositionAt, table10, ArcLengthMethod::Table, 10);
+BENCHMARK_CAPTURE(BM_PositionAt, table100, ArcLengthMethod::Table, 100);
+
+BENCHMARK_CAPTURE(BM_Rebuild, accurate, ArcLengthMethod::Accurate, 10)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Rebuild, table10, ArcLengthMethod::Table, 10)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Rebuild, table100, ArcLengthMethod::Table, 100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_EditKeyframe, accurate, ArcLengthMethod::Accurate, 10)
+    ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EditKeyframe, table10, ArcLengthMethod::Table, 10)
+    ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
