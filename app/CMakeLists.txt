@@ -1,7 +1,42 @@
 # camera-editor: one executable. Headless commands (cli.cpp) need no display; the editor needs GL.
+# The editor's GUI-free parts live in camera_editor_model so tests can link them without a window.
+add_library(camera_editor_model STATIC
+  editor_config.cpp
+  editor_options.cpp
+  fly_camera.cpp
+  frame_stats.cpp
+  keyframe_capture.cpp
+  playback.cpp
+  test_scene.cpp
+  undo_history.cpp
+  document_edits.cpp
+  view_framing.cpp
+)
+target_include_directories(camera_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(camera_editor_model PUBLIC camera::core)
+target_compile_options(camera_editor_model PRIVATE -Wall -Wextra)
+
 add_executable(camera-editor
   main.cpp
   cli.cpp
+  editor_frame.cpp
+  editor_window.cpp
+  file_actions.cpp
+  file_browser.cpp
+  gl_program.cpp
+  keyframe_sheet_panel.cpp
+  main_menu.cpp
+  panel_layout.cpp
+  path_renderer.cpp
+  scene_renderer.cpp
+  screenshot.cpp
+  shortcuts.cpp
+  status_bar.cpp
+  toolbar_panel.cpp
+  velocity_panel.cpp
+  viewport_panel.cpp
+  viewport_renderer.cpp
+  widget_edit.cpp
 )
-target_link_libraries(camera-editor PRIVATE camera::core)
+target_link_libraries(camera-editor PRIVATE camera_editor_model camera::core imgui::imgui stb::stb)
 target_compile_options(camera-editor PRIVATE -Wall -Wextra)

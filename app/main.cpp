@@ -1,9 +1,58 @@
 // camera-editor: the keyframed camera-path editor and its headless commands.
+#include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
 #include "cli.h"
+#include "document_edits.h"
+#include "editor_frame.h"
+#include "editor_options.h"
+#include "editor_state.h"
+#include "editor_window.h"
+#include "file_actions.h"
+#include "frame_stats.h"
+#include "screenshot.h"
+#include "view_framing.h"
+#include "viewport_renderer.h"
+
+namespace {
+
+// Size of the window of screenshot and benchmark runs.
+constexpr int kAutomatedWidth = 1280;
+constexpr int kAutomatedHeight = 720;
+
+// Open the options' file (or start untitled) and place the free camera.
+bool startDocument(app::EditorState& state, const app::EditorOptions& options) {
+    app::replaceDocument(state, campath::Document{}, "");
+    if (!options.file.empty() && !app::openFileNow(state, options.file)) {
+        if (state.automated) {
+            std::cerr << "camera-editor: " << state.files.errorMessage << "\n";
+            return false;
+        }
+    }
+    if (options.overview || state.document.keyframes.empty()) app::frameWholePath(state);
+    else app::viewFromCurrentKeyframe(state);
+    return true;
+}
+
+// True while something moves or the user is interacting: render continuously, else wait for input.
+bool isBusy(const app::EditorState& state, const app::EditorWindow& window) {
+    const ImGuiIO& io = ImGui::GetIO();
+    bool mouseDown = false;
+    for (bool down : io.MouseDown) mouseDown = mouseDown || down;
+    const bool flying = io.KeysDown[GLFW_KEY_W] || io.KeysDown[GLFW_KEY_A] || io.KeysDown[GLFW_KEY_S] ||
+                        io.KeysDown[GLFW_KEY_D] || io.KeysDown[GLFW_KEY_Q] || io.KeysDown[GLFW_KEY_E];
+    return state.playback.playing || mouseDown || flying || glfwGetTime() - window.lastInputTime() < 0.5;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
@@ -12,6 +61,90 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (app::isCommand(args)) return app::runCommand(args);
-    std::cerr << "camera-editor: the editor window is not built yet; use a command:\n" << app::usage();
-    return 2;
+    std::string error;
+    const auto options = app::parseEditorOptions(args, error);
+    if (!options) {
+        std::cerr << "camera-editor: " << error << "\n" << app::usage();
+        return 2;
+    }
+
+    // --- init
+    app::EditorState state;
+    state.automated = options->automated();
+    state.config = state.automated ? app::EditorConfig{} : app::loadConfig();
+    const int width = state.automated ? kAutomatedWidth : state.config.windowWidth;
+    const int height = state.automated ? kAutomatedHeight : state.config.windowHeight;
+    app::EditorWindow window;
+    if (!window.open(state, width, height, !state.automated, error)) {
+        std::cerr << "camera-editor: " << error << "\n";
+        return 1;
+    }
+    app::ViewportRenderer renderer;
+    if (!renderer.init(state.scene, error)) {
+        std::cerr << "camera-editor: OpenGL setup failed: " << error << "\n";
+        window.close();
+        return 1;
+    }
+    if (!startDocument(state, *options)) {
+        renderer.destroy();
+        window.close();
+        return 1;
+    }
+
+    // --- loop
+    const int framesToRender = options->benchFrames > 0 ? options->benchFrames : options->frames;
+    std::vector<double> frameMs;
+    int frame = 0;
+    int exitCode = 0;
+    auto previous = std::chrono::steady_clock::now();
+    while (!state.quit) {
+        window.pollEvents(!state.automated && !isBusy(state, window));
+        if (window.takeCloseRequest()) app::requestQuit(state);
+        const auto start = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(start - previous).count();
+        previous = start;
+
+        window.beginFrame();
+        app::buildEditorFrame(state, seconds);
+        ImGui::Render();
+        int fbWidth = 0, fbHeight = 0, winWidth = 0, winHeight = 0;
+        window.framebufferSize(fbWidth, fbHeight);
+        window.windowSize(winWidth, winHeight);
+        glViewport(0, 0, fbWidth, fbHeight);
+        glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        renderer.render(state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
+                        winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
+        glViewport(0, 0, fbWidth, fbHeight);
+        window.renderGui();
+        ++frame;
+        if (!options->screenshotPath.empty() && frame >= framesToRender) {
+            if (!app::writeScreenshot(options->screenshotPath, fbWidth, fbHeight, error)) {
+                std::cerr << "camera-editor: " << error << "\n";
+                exitCode = 1;
+            }
+            state.quit = true;
+        }
+        window.swapBuffers();
+        window.setTitle(app::windowTitle(state));
+        if (options->benchFrames > 0) {
+            glFinish();
+            frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            if (frame >= framesToRender) state.quit = true;
+        }
+    }
+
+    // --- shutdown
+    if (options->benchFrames > 0) {
+        const app::FrameStats stats = app::summarizeFrameTimes(frameMs);
+        std::printf("frames %d  keyframes %zu  median %.3f ms  p95 %.3f ms  min %.3f ms  max %.3f ms\n", stats.frames,
+                    state.document.keyframes.size(), stats.medianMs, stats.p95Ms, stats.minMs, stats.maxMs);
+    }
+    if (!state.automated) {
+        window.windowSize(state.config.windowWidth, state.config.windowHeight);
+        app::saveConfig(state.config);
+    }
+    renderer.destroy();
+    window.close();
+    return exitCode;
 }

@@ -1,0 +1,29 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace app {
+
+// How the editor was started: camera-editor [--screenshot OUT.png] [--frames N]
+// [--bench-frames N] [--overview] [FILE].
+struct EditorOptions {
+    // Scene to open; empty starts with a new, untitled document.
+    std::string file;
+    // Non-empty: render `frames` frames, write the window to this PNG and exit.
+    std::string screenshotPath;
+    // Frames rendered before the screenshot (>= 1).
+    int frames = 3;
+    // > 0: render this many frames, print the median and 95th-percentile frame time, exit.
+    int benchFrames = 0;
+    // Start with the free camera framing the whole path instead of at the current keyframe.
+    bool overview = false;
+    // Screenshot and benchmark runs: fixed 1280x720 window, no vsync, config neither read nor written.
+    bool automated() const { return !screenshotPath.empty() || benchFrames > 0; }
+};
+
+// Parses the editor's arguments (argv without the program name). On bad usage returns nullopt
+// and writes a one-line reason to `error`.
+std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& args, std::string& error);
+
+}  // namespace app

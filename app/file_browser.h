@@ -1,0 +1,31 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace app {
+
+// The in-app file browser (no native dialog is packaged): a modal with a path field, the folders
+// and .json files of one folder, and OK / Cancel.
+struct FileBrowser {
+    enum class Purpose { Open, SaveAs };
+    struct Entry {
+        std::string name;
+        bool folder = false;
+    };
+    Purpose purpose = Purpose::Open;
+    bool requestOpen = false;   // open the modal this frame
+    std::string folder;         // absolute folder being listed
+    std::string pathField;      // what OK will use; typed or picked
+    std::vector<Entry> entries; // folders first, then .json files, each sorted by name
+    std::string listError;      // why the folder could not be listed
+    bool showAllFiles = false;  // list every file, not only .json
+};
+
+// Start the browser for `purpose` in the folder of `startPath` (or the working folder) with the
+// path field set to `startPath` (or the folder).
+void openFileBrowser(FileBrowser& browser, FileBrowser::Purpose purpose, const std::string& startPath);
+// Draw the modal when it is open; returns the chosen absolute path the frame OK is pressed.
+std::optional<std::string> drawFileBrowser(FileBrowser& browser);
+
+}  // namespace app

@@ -1,0 +1,24 @@
+#pragma once
+#include <optional>
+
+#include <glm/vec3.hpp>
+
+#include "campath/keyframe.h"
+
+namespace app {
+
+// Velocity and tangent length of a captured keyframe when there is no current keyframe to copy.
+inline constexpr double kFirstKeyVelocity = 2.0;
+inline constexpr double kFirstKeyTangentLength = 5.0;
+// Look distance used when nothing is hit and there is no current keyframe (scene units).
+inline constexpr double kDefaultLookDistance = 10.0;
+
+// The keyframe Ctrl+N inserts (and Ctrl+U's position/lookAt): position = eye; lookAt = eye +
+// forward * focus distance, where the focus distance is `hitDistance` (distance to the scene point
+// at the screen centre) when given and > 0, else the current key's look distance (when > 0), else
+// kDefaultLookDistance. Velocity, tangent length, fov and roll are copied from `current`; without
+// one velocity 2 and tangent length 5. `forward` must be unit.
+campath::Keyframe captureKeyframe(const glm::dvec3& eye, const glm::dvec3& forward,
+                                  std::optional<double> hitDistance, const campath::Keyframe* current);
+
+}  // namespace app

@@ -1,0 +1,67 @@
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/mat4x4.hpp>
+
+#include "campath/camera_path.h"
+#include "campath/document.h"
+#include "path_change.h"
+#include "view_toggles.h"
+
+namespace app {
+
+// Colours of the path overlay (linear RGB in [0, 1]); kPathColour is exact in screenshots (no
+// lighting, no blending) so tests can look for it.
+inline constexpr float kPathColour[3] = {1.0f, 0.55f, 0.0f};
+inline constexpr float kKeyColour[3] = {0.55f, 0.85f, 1.0f};
+inline constexpr float kCurrentKeyColour[3] = {1.0f, 0.92f, 0.1f};
+inline constexpr float kLookAtColour[3] = {0.80f, 0.80f, 0.88f};
+inline constexpr float kTangentColour[3] = {0.2f, 1.0f, 0.45f};
+inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};
+
+// Curve samples per segment of the drawn path polyline.
+inline constexpr int kPathSamplesPerSegment = 24;
+
+// Draws the camera path overlay: the path as a polyline of CameraPath::curvePoint samples, a
+// frustum glyph per key, look-at lines, the current key's highlight and tangent handles, and the
+// path camera. Geometry lives in GPU buffers rebuilt only where the path changed, so a frame costs
+// a few draw calls whatever the number of keys.
+class PathRenderer {
+public:
+    bool init(std::string& error);
+    void destroy();
+    // Upload what `change` marks (everything, or the segments and glyphs around a key range),
+    // then clear it.
+    void update(const campath::CameraPath& path, const campath::Document& document, PathChange& change);
+    // Draw with depth testing into the bound viewport, seen from `eye`. `pathCamera`: the pose to
+    // draw as the moving camera (nullopt: none). Glyphs the eye sits in are left out.
+    void draw(const glm::mat4& viewProjection, const glm::dvec3& eye, const ViewToggles& toggles,
+              const campath::CameraPath& path,
+              const campath::Document& document, const std::optional<campath::CameraPose>& pathCamera);
+
+    // Size of a keyframe glyph (depth of its frustum, scene units).
+    static constexpr double kGlyphDepth = 0.8;
+
+private:
+    void uploadSegments(const campath::CameraPath& path, std::size_t first, std::size_t last);
+    void uploadKeys(const campath::CameraPath& path, const campath::Document& document, std::size_t first,
+                    std::size_t last);
+    void drawLines(GLuint vao, GLenum mode, GLint first, GLsizei count, const float colour[3], float width) const;
+
+    GLuint program_ = 0;
+    GLint viewProjectionLoc_ = -1, colourLoc_ = -1;
+    GLuint pathVao_ = 0, pathVbo_ = 0;
+    GLuint glyphVao_ = 0, glyphVbo_ = 0;
+    GLuint lookVao_ = 0, lookVbo_ = 0;
+    GLuint dynamicVao_ = 0, dynamicVbo_ = 0;
+    std::size_t segmentCount_ = 0;
+    std::size_t keyCount_ = 0;
+    std::vector<float> scratch_;  // reused upload buffer
+    float maxLineWidth_ = 1.0f;
+};
+
+}  // namespace app

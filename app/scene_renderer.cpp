@@ -1,0 +1,176 @@
+#include "scene_renderer.h"
+
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl_program.h"
+
+namespace app {
+namespace {
+
+const char* kBoxVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec3 aColour;
+uniform mat4 uViewProjection;
+out vec3 vWorld;
+out vec3 vNormal;
+out vec3 vColour;
+void main() {
+    vWorld = aPosition;
+    vNormal = aNormal;
+    vColour = aColour;
+    gl_Position = uViewProjection * vec4(aPosition, 1.0);
+}
+)";
+
+const char* kBoxFragment = R"(#version 330 core
+in vec3 vWorld;
+in vec3 vNormal;
+in vec3 vColour;
+uniform vec3 uEye;
+uniform vec3 uSky;
+out vec4 fragColour;
+void main() {
+    vec3 n = normalize(vNormal);
+    vec3 sun = normalize(vec3(0.45, 0.85, 0.30));
+    float diffuse = max(dot(n, sun), 0.0);
+    float sky = 0.5 + 0.5 * n.y;
+    float contact = mix(0.55, 1.0, smoothstep(0.0, 1.6, vWorld.y));
+    vec3 lit = vColour * (0.30 * sky + 0.15 + 0.70 * diffuse) * contact;
+    float fog = clamp((length(vWorld - uEye) - 25.0) / 140.0, 0.0, 0.85);
+    fragColour = vec4(mix(lit, uSky, fog), 1.0);
+}
+)";
+
+const char* kGroundVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+uniform mat4 uViewProjection;
+out vec3 vWorld;
+void main() {
+    vWorld = aPosition;
+    gl_Position = uViewProjection * vec4(aPosition, 1.0);
+}
+)";
+
+const char* kGroundFragment = R"(#version 330 core
+in vec3 vWorld;
+uniform vec3 uEye;
+uniform vec3 uSky;
+out vec4 fragColour;
+float gridLine(vec2 p, float spacing, float width) {
+    vec2 g = abs(fract(p / spacing - 0.5) - 0.5) * spacing / (fwidth(p) * width);
+    return 1.0 - min(min(g.x, g.y), 1.0);
+}
+void main() {
+    vec2 p = vWorld.xz;
+    vec3 base = vec3(0.46, 0.50, 0.44);
+    float minor = gridLine(p, 1.0, 1.0);
+    float major = gridLine(p, 5.0, 1.6);
+    vec3 c = mix(base, vec3(0.36, 0.39, 0.35), minor * 0.6);
+    c = mix(c, vec3(0.22, 0.24, 0.22), major * 0.8);
+    // Axes through the origin: x red, z blue.
+    float ax = 1.0 - min(abs(p.y) / (fwidth(p.y) * 1.5), 1.0);
+    float az = 1.0 - min(abs(p.x) / (fwidth(p.x) * 1.5), 1.0);
+    c = mix(c, vec3(0.75, 0.25, 0.22), ax);
+    c = mix(c, vec3(0.22, 0.35, 0.78), az);
+    float fog = clamp((length(vWorld - uEye) - 25.0) / 140.0, 0.0, 0.85);
+    fragColour = vec4(mix(c, uSky, fog), 1.0);
+}
+)";
+
+void addFace(std::vector<float>& v, const glm::vec3 corners[4], const glm::vec3& n, const glm::vec3& c) {
+    const int order[6] = {0, 1, 2, 0, 2, 3};
+    for (int i : order) {
+        const glm::vec3& p = corners[i];
+        v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z, c.r, c.g, c.b});
+    }
+}
+
+void addBox(std::vector<float>& v, const SceneBox& b) {
+    const glm::vec3 lo(b.min), hi(b.max);
+    const glm::vec3 c = b.colour;
+    const glm::vec3 px[4] = {{hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z}};
+    const glm::vec3 nx[4] = {{lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}};
+    const glm::vec3 py[4] = {{lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}};
+    const glm::vec3 ny[4] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}};
+    const glm::vec3 pz[4] = {{lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+    const glm::vec3 nz[4] = {{lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, lo.y, lo.z}};
+    addFace(v, px, {1, 0, 0}, c);
+    addFace(v, nx, {-1, 0, 0}, c);
+    addFace(v, py, {0, 1, 0}, c);
+    addFace(v, ny, {0, -1, 0}, c);
+    addFace(v, pz, {0, 0, 1}, c);
+    addFace(v, nz, {0, 0, -1}, c);
+}
+
+}  // namespace
+
+bool SceneRenderer::init(const TestScene& scene, std::string& error) {
+    boxProgram_ = buildProgram(kBoxVertex, kBoxFragment, error);
+    if (!boxProgram_) return false;
+    groundProgram_ = buildProgram(kGroundVertex, kGroundFragment, error);
+    if (!groundProgram_) return false;
+
+    std::vector<float> boxes;
+    for (const SceneBox& b : scene.boxes) addBox(boxes, b);
+    boxVertices_ = static_cast<GLsizei>(boxes.size() / 9);
+    glGenVertexArrays(1, &boxVao_);
+    glGenBuffers(1, &boxVbo_);
+    glBindVertexArray(boxVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, boxVbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(boxes.size() * sizeof(float)), boxes.data(), GL_STATIC_DRAW);
+    const GLsizei stride = 9 * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+
+    groundHalfSize_ = static_cast<float>(scene.groundHalfSize);
+    const float h = groundHalfSize_;
+    const float ground[] = {-h, 0, -h, -h, 0, h, h, 0, h, -h, 0, -h, h, 0, h, h, 0, -h};
+    glGenVertexArrays(1, &groundVao_);
+    glGenBuffers(1, &groundVbo_);
+    glBindVertexArray(groundVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, groundVbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(ground), ground, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    glBindVertexArray(0);
+    return true;
+}
+
+void SceneRenderer::destroy() {
+    glDeleteBuffers(1, &boxVbo_);
+    glDeleteBuffers(1, &groundVbo_);
+    glDeleteVertexArrays(1, &boxVao_);
+    glDeleteVertexArrays(1, &groundVao_);
+    glDeleteProgram(boxProgram_);
+    glDeleteProgram(groundProgram_);
+    boxProgram_ = groundProgram_ = boxVao_ = boxVbo_ = groundVao_ = groundVbo_ = 0;
+}
+
+void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye) const {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(groundProgram_);
+    glUniformMatrix4fv(glGetUniformLocation(groundProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform3fv(glGetUniformLocation(groundProgram_, "uEye"), 1, glm::value_ptr(eye));
+    glUniform3fv(glGetUniformLocation(groundProgram_, "uSky"), 1, kSky);
+    glBindVertexArray(groundVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+
+    glUseProgram(boxProgram_);
+    glUniformMatrix4fv(glGetUniformLocation(boxProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform3fv(glGetUniformLocation(boxProgram_, "uEye"), 1, glm::value_ptr(eye));
+    glUniform3fv(glGetUniformLocation(boxProgram_, "uSky"), 1, kSky);
+    glBindVertexArray(boxVao_);
+    glDrawArrays(GL_TRIANGLES, 0, boxVertices_);
+    glBindVertexArray(0);
+}
+
+}  // namespace app

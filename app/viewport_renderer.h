@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+
+#include "editor_state.h"
+#include "path_renderer.h"
+#include "scene_renderer.h"
+
+namespace app {
+
+// The GL side of the viewport: the scene and the path overlay, drawn into the viewport rectangle
+// of the default framebuffer before the GUI is drawn over it.
+class ViewportRenderer {
+public:
+    bool init(const TestScene& scene, std::string& error);
+    void destroy();
+    // Upload changed path geometry and draw state.viewport's view. `framebufferScale` converts
+    // window pixels to framebuffer pixels; `framebufferHeight` is in framebuffer pixels.
+    void render(EditorState& state, float framebufferScaleX, float framebufferScaleY, int framebufferHeight);
+
+private:
+    SceneRenderer scene_;
+    PathRenderer path_;
+};
+
+}  // namespace app
