@@ -40,3 +40,7 @@ add_executable(camera-editor
 )
 target_link_libraries(camera-editor PRIVATE camera_editor_model camera::core imgui::imgui stb::stb)
 target_compile_options(camera-editor PRIVATE -Wall -Wextra)
+
+# `camera-editor export`: glTF (tinygltf), nerfstudio camera_path.json and CSV.
+target_sources(camera-editor PRIVATE export_command.cpp gltf_export.cpp)
+target_link_libraries(camera-editor PRIVATE TinyGLTF::TinyGLTF)

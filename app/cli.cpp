@@ -11,6 +11,7 @@
 
 #include "campath/camera_path.h"
 #include "campath/scene_file.h"
+#include "export_command.h"
 
 namespace app {
 namespace {
@@ -130,13 +131,15 @@ int runSample(const std::vector<std::string>& args) {
 }  // namespace
 
 bool isCommand(const std::vector<std::string>& args) {
-    return !args.empty() && (args[0] == "info" || args[0] == "sample");
+    return !args.empty() && (args[0] == "info" || args[0] == "sample" || args[0] == "export");
 }
 
 std::string usage() {
     return "usage: camera-editor [FILE]                 open the editor (on FILE)\n"
            "       camera-editor info FILE              segment lengths and durations as JSON\n"
            "       camera-editor sample FILE --fps N    camera position and look-at as CSV\n"
+           "       camera-editor export FILE --format gltf|nerfstudio|csv --fps N [--size WxH] -o OUT\n"
+           "                                            bake the path to glTF, nerfstudio JSON or CSV\n"
            "       camera-editor --screenshot OUT.png [--frames N] [--overview] FILE\n"
            "                                            render N frames (default 3), save the window as PNG\n"
            "       camera-editor --bench-frames N FILE  render N frames, print median and p95 frame time\n"
@@ -147,6 +150,7 @@ int runCommand(const std::vector<std::string>& args) {
     if (args.empty()) return usageError("no command", usage().c_str());
     if (args[0] == "info") return runInfo(args);
     if (args[0] == "sample") return runSample(args);
+    if (args[0] == "export") return runExportCommand(args);
     return usageError("unknown command '" + args[0] + "'", usage().c_str());
 }
 

@@ -3,10 +3,13 @@ add_library(camera_core STATIC
   src/arc_length_table.cpp
   src/camera_frame.cpp
   src/camera_path.cpp
+  src/csv_export.cpp
   src/diagnostic.cpp
   src/document_validation.cpp
+  src/frame_sampling.cpp
   src/hermite_segment.cpp
   src/keyframe_list.cpp
+  src/nerfstudio_export.cpp
   src/path_settings.cpp
   src/scene_file.cpp
   src/segment_time_index.cpp
