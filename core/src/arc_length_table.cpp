@@ -31,6 +31,8 @@ constexpr double kRelativeTolerance = 1e-13;
 // Initial equal pieces per segment (more pieces: better inverse guesses, slower bake).
 constexpr int kInitialPieces = 8;
 constexpr int kMaxDepth = 40;
+// Hard cap on pieces per segment: bounds memory and bake time for pathological input.
+constexpr std::size_t kMaxPieces = 2048;
 
 struct QuadratureResult {
     double kronrod;
@@ -100,8 +102,10 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod meth
     }
 
     // Accurate: adaptive Gauss-Kronrod, depth-first so the pieces come out in order of u.
+    // Absolute tolerance for the whole segment: relative to its size, but never below the
+    // rounding noise of |C'| (far from the origin a tiny segment's C' is mostly noise).
     const double scale = curve.controlPolygonLength();
-    const double tolerance = kRelativeTolerance * scale;  // absolute, for the whole segment
+    const double tolerance = std::max(kRelativeTolerance * scale, 1e-14 * curve.derivativeBound());
     entries_.reserve(kInitialPieces + 2);
     entries_.push_back({0.0, 0.0, curve.speed(0.0)});
     double s = 0.0;
@@ -119,7 +123,7 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod meth
             const Piece piece = stack[--top];
             const QuadratureResult q = gaussKronrod15(curve, piece.lo, piece.hi);
             const double allowed = tolerance * (piece.hi - piece.lo);
-            if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth) {
+            if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || entries_.size() >= kMaxPieces) {
                 s += q.kronrod;
                 entries_.push_back({piece.hi, s, curve.speed(piece.hi)});
                 continue;

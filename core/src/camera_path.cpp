@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "campath/tangents.h"
@@ -17,27 +18,31 @@ namespace {
 // Above this turn a Slerp segment's view direction is reported as ambiguous.
 constexpr double kAmbiguousTurnDegrees = 179.0;
 
-double finiteNonNegative(double v) { return std::isfinite(v) && v > 0.0 ? v : 0.0; }
+// Segments slower than this count as never arriving (keeps every sum of durations finite).
+constexpr double kMaxSegmentDuration = 1e12;  // seconds, ~31,700 years
+
+double clampedNonNegative(double v, double max) { return std::isfinite(v) && v > 0.0 ? std::min(v, max) : 0.0; }
+
+glm::dvec3 clampedCoordinates(const glm::dvec3& v) {
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) return glm::dvec3(0.0);
+    return glm::clamp(v, glm::dvec3(-kMaxCoordinate), glm::dvec3(kMaxCoordinate));
+}
 
 double sanitizedFov(double fov) {
     if (!std::isfinite(fov)) return 60.0;
     return std::clamp(fov, 1e-3, 180.0 - 1e-3);
 }
 
-glm::dvec3 finiteOrZero(const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) ? v : glm::dvec3(0.0);
-}
-
 std::vector<Keyframe> sanitizedKeys(const std::vector<Keyframe>& in, std::size_t begin, std::size_t end) {
     std::vector<Keyframe> out(in.begin() + static_cast<std::ptrdiff_t>(begin),
                               in.begin() + static_cast<std::ptrdiff_t>(end));
     for (Keyframe& k : out) {
-        k.position = finiteOrZero(k.position);
-        k.lookAt = finiteOrZero(k.lookAt);
-        k.velocity = finiteNonNegative(k.velocity);
-        k.tangentLength = finiteNonNegative(k.tangentLength);
+        k.position = clampedCoordinates(k.position);
+        k.lookAt = clampedCoordinates(k.lookAt);
+        k.velocity = clampedNonNegative(k.velocity, kMaxVelocity);
+        k.tangentLength = clampedNonNegative(k.tangentLength, kMaxTangentLength);
         k.fov = sanitizedFov(k.fov);
-        k.roll = std::isfinite(k.roll) ? k.roll : 0.0;
+        k.roll = std::isfinite(k.roll) ? std::clamp(k.roll, -kMaxRollDegrees, kMaxRollDegrees) : 0.0;
     }
     return out;
 }
@@ -69,8 +74,9 @@ void CameraPath::bakeSegment(std::size_t i) {
     const glm::dvec3& after = i + 2 < keys_.size() ? keys_[i + 2].direction : k1.direction;
     s.view = ViewCurve(settings_.viewInterpolation, before, k0.direction, k1.direction, after);
     const double mean = s.ramp.meanSpeed();
-    s.neverArrives = mean <= 0.0;
-    s.duration = (s.arc.length() > 0.0 && mean > 0.0) ? s.arc.length() / mean : 0.0;
+    const double duration = (s.arc.length() > 0.0 && mean > 0.0) ? s.arc.length() / mean : 0.0;
+    s.neverArrives = mean <= 0.0 || !(duration <= kMaxSegmentDuration);
+    s.duration = s.neverArrives ? 0.0 : duration;
 }
 
 glm::dvec3 CameraPath::transportedReference(std::size_t i) const {
@@ -224,8 +230,11 @@ Diagnostics CameraPath::diagnostics() const {
         const SegmentInfo info = segment(i);
         if (info.neverArrives)
             out.push_back({Diagnostic::Severity::Error, segmentPlace(i),
-                           "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                               " both have velocity 0: the camera would never arrive"});
+                           segments_[i].ramp.meanSpeed() <= 0.0
+                               ? "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                                     " both have velocity 0: the camera would never arrive"
+                               : "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                                     " are so slow that the segment would last over 1e12 s"});
         if (info.ambiguousTurn) {
             char angle[32];
             std::snprintf(angle, sizeof angle, "%.1f", info.viewTurnDegrees);

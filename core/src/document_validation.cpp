@@ -16,6 +16,10 @@ void error(Diagnostics& out, std::string place, std::string message) {
 
 bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+bool inRange3(const glm::dvec3& v) {
+    return std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate && std::abs(v.z) <= kMaxCoordinate;
+}
+
 }  // namespace
 
 Diagnostics validateDocument(const Document& document) {
@@ -29,14 +33,19 @@ Diagnostics validateDocument(const Document& document) {
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Keyframe& k = keys[i];
         if (!finite3(k.position)) error(out, keyPlace(i, "position"), "must be finite");
+        else if (!inRange3(k.position)) error(out, keyPlace(i, "position"), "coordinates must be within +-1e9");
         if (!finite3(k.lookAt)) error(out, keyPlace(i, "lookAt"), "must be finite");
+        else if (!inRange3(k.lookAt)) error(out, keyPlace(i, "lookAt"), "coordinates must be within +-1e9");
         if (!std::isfinite(k.velocity)) error(out, keyPlace(i, "velocity"), "must be finite");
         else if (k.velocity < 0.0) error(out, keyPlace(i, "velocity"), "must be >= 0");
+        else if (k.velocity > kMaxVelocity) error(out, keyPlace(i, "velocity"), "must be <= 1e9");
         if (!std::isfinite(k.tangentLength)) error(out, keyPlace(i, "tangentLength"), "must be finite");
         else if (k.tangentLength < 0.0) error(out, keyPlace(i, "tangentLength"), "must be >= 0");
+        else if (k.tangentLength > kMaxTangentLength) error(out, keyPlace(i, "tangentLength"), "must be <= 1e9");
         if (!std::isfinite(k.fov) || k.fov <= 0.0 || k.fov >= 180.0)
             error(out, keyPlace(i, "fov"), "must be in (0, 180) degrees");
         if (!std::isfinite(k.roll)) error(out, keyPlace(i, "roll"), "must be finite");
+        else if (std::abs(k.roll) > kMaxRollDegrees) error(out, keyPlace(i, "roll"), "must be within +-1e6 degrees");
     }
     return out;
 }

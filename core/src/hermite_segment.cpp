@@ -33,6 +33,12 @@ double HermiteSegment::controlPolygonLength() const {
     return glm::length(q1 - p0_) + glm::length(q2 - q1) + glm::length(p1_ - q2);
 }
 
+double HermiteSegment::derivativeBound() const {
+    // Rounding in the power-form coefficients is relative to the points they came from.
+    const double pointScale = glm::length(p0_) + glm::length(p1_);
+    return glm::length(a3_) + glm::length(b2_) + glm::length(c_) + pointScale;
+}
+
 bool HermiteSegment::isPoint() const {
     return p0_ == p1_ && t0_ == glm::dvec3(0.0) && t1_ == glm::dvec3(0.0);
 }

@@ -264,3 +264,43 @@ TEST_CASE("camera path: table mode stays on the curve but its speed is stepwise 
     }
     CHECK(jumps > 100);
 }
+
+TEST_CASE("camera path property: random degenerate keyframes (duplicates, zeros, huge and tiny) stay finite") {
+    std::mt19937_64 rng(123);
+    // Values drawn from a set that provokes degenerate geometry.
+    const double magnitudes[] = {0.0, 0.0, 1e-300, 1e-12, 1e-6, 1.0, 3.0, 1e6, 1e9};
+    const auto pick = [&](auto& arr) { return arr[rng() % std::size(arr)]; };
+    const auto coord = [&] {
+        const double m = pick(magnitudes);
+        return (rng() % 2 ? -1.0 : 1.0) * m;
+    };
+    const double speeds[] = {0.0, 1e-300, 1e-9, 1.0, 5.0, 1e9};
+    for (int trial = 0; trial < 400; ++trial) {
+        const std::size_t n = 1 + rng() % 6;
+        std::vector<campath::Keyframe> keys;
+        for (std::size_t i = 0; i < n; ++i) {
+            campath::Keyframe k;
+            if (!keys.empty() && rng() % 3 == 0) {
+                k = keys.back();  // duplicate
+            } else {
+                k.position = {coord(), coord(), coord()};
+                k.lookAt = rng() % 4 == 0 ? k.position : glm::dvec3(coord(), coord(), coord());
+                k.velocity = pick(speeds);
+                k.tangentLength = std::abs(coord());
+                k.fov = rng() % 2 ? 60.0 : 179.9;
+                k.roll = coord() > 0 ? 1e6 : 0.0;
+            }
+            keys.push_back(k);
+        }
+        campath::PathSettings s;
+        s.viewInterpolation = trial % 2 ? campath::ViewInterpolation::Smooth : campath::ViewInterpolation::Slerp;
+        s.tangentMode = trial % 3 ? campath::TangentMode::View : campath::TangentMode::CatmullRom;
+        s.arcLength = trial % 5 ? campath::ArcLengthMethod::Accurate : campath::ArcLengthMethod::Table;
+        const campath::Document doc = testing::documentOf(keys, s);
+        const CameraPath path(doc);
+        CAPTURE(trial);
+        REQUIRE(std::isfinite(path.duration()));
+        for (int k = 0; k <= 20; ++k) checkFinite(path.evaluate(path.duration() * k / 20.0));
+        for (std::size_t i = 0; i < path.segmentCount(); ++i) REQUIRE(std::isfinite(path.segment(i).length));
+    }
+}

@@ -37,7 +37,7 @@ struct SegmentInfo {
     double duration = 0.0;   // T_i = L_i / m_i (seconds); 0 when L_i == 0 or both speeds are 0
     double startTime = 0.0;  // start_i (seconds)
     double viewTurnDegrees = 0.0;  // angle between D_i and D_{i+1}
-    bool neverArrives = false;     // both velocities 0 with L_i > 0 or not: an error
+    bool neverArrives = false;     // both velocities 0 (or a duration over 1e12 s): an error
     bool ambiguousTurn = false;    // Slerp turn of ~180 degrees: a warning
 };
 
@@ -45,8 +45,8 @@ struct SegmentInfo {
 // from a Document, evaluated in O(log n) by the const, allocation-free evaluate(). n keyframes
 // give n - 1 segments; n == 0 is an empty path (evaluate returns a default pose at the origin
 // looking down -Z), n == 1 a still camera of duration 0. Time t is clamped to [0, duration()].
-// Input is sanitised, never trusted: negative or non-finite velocity and tangent length count as
-// 0, fov is clamped into (0, 180); validate the document (scene_file.h) to report such values.
+// Input is sanitised, never trusted: non-finite values count as 0, values are clamped into the
+// ranges of keyframe.h, fov into (0, 180); validateDocument() reports such values.
 class CameraPath {
 public:
     CameraPath() = default;

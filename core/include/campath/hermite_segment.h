@@ -27,6 +27,9 @@ public:
     // Length of the Bezier control polygon P0, P0 + T0/3, P1 - T1/3, P1: an upper bound of the
     // arc length, used as the segment's length scale.
     double controlPolygonLength() const;
+    // An upper bound of |dC/du| on [0, 1] (sum of the derivative's coefficient norms), also a
+    // scale for the rounding error of derivative() far from the origin.
+    double derivativeBound() const;
     // True when the curve is a single point (P0 == P1 and both tangents zero): length 0.
     bool isPoint() const;
 
