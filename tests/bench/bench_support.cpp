@@ -5,7 +5,6 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <stdexcept>
 
@@ -449,9 +448,6 @@ Accuracy measureAccuracy(const campath::Document& document, const ReferencePath&
         const double d2 = glm::length(ring[(c + 2) % 5].position - ring[(c - 2) % 5].position) / (4.0 * h);
         const double estimate = (4.0 * d1 - d2) / 3.0;
         const double e = std::abs(estimate - v) / scale;
-        if (e > acc.maxSpeedError && std::getenv("BENCH_DEBUG"))
-            std::fprintf(stderr, "fd speed err %.3e at t=%.6f seg %zu u=%.9f v=%.9g est=%.9g d1=%.9g d2=%.9g turn=%.3g\n", e, t,
-                         seg, mid.u, v, estimate, d1, d2, turn);
         acc.maxSpeedError = std::max(acc.maxSpeedError, e);
         speedSum += e;
         ++acc.speedSamples;

@@ -64,19 +64,19 @@ int main(int argc, char** argv) {
         if (c.method == campath::ArcLengthMethod::Accurate) {
             char line[200];
             if (!(a.maxPositionError <= 1e-9)) {
-                std::snprintf(line, sizeof line, "accurate: max position error %.3e * L_i > 1e-9 * L_i", a.maxPositionError);
+                std::snprintf(line, sizeof line, "%s: max position error %.3e * L_i > 1e-9 * L_i", a.method.c_str(), a.maxPositionError);
                 failures.push_back(line);
             }
             if (!(a.maxSpeedError <= 1e-6)) {
-                std::snprintf(line, sizeof line, "accurate: max relative speed error (FD) %.3e > 1e-6", a.maxSpeedError);
+                std::snprintf(line, sizeof line, "%s: max relative speed error (FD) %.3e > 1e-6", a.method.c_str(), a.maxSpeedError);
                 failures.push_back(line);
             }
             if (!(a.maxArcSpeedError <= 1e-6)) {
-                std::snprintf(line, sizeof line, "accurate: max relative speed error (ds/dt) %.3e > 1e-6", a.maxArcSpeedError);
+                std::snprintf(line, sizeof line, "%s: max relative speed error (ds/dt) %.3e > 1e-6", a.method.c_str(), a.maxArcSpeedError);
                 failures.push_back(line);
             }
             if (!(a.maxLengthError <= 1e-9)) {
-                std::snprintf(line, sizeof line, "accurate: max length error %.3e * L_i > 1e-9 * L_i", a.maxLengthError);
+                std::snprintf(line, sizeof line, "%s: max length error %.3e * L_i > 1e-9 * L_i", a.method.c_str(), a.maxLengthError);
                 failures.push_back(line);
             }
             if (a.speedSamples < 1000 || a.positionSamples < 1000) failures.push_back("accurate: too few samples");

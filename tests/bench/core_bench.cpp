@@ -5,16 +5,24 @@
 //                            <= 100 ns per sample in accurate mode. The accuracy of the same
 //                            configuration on the same path is attached as counters and label
 //                            (see bench_support.h for how it is measured).
-//   BM_PositionAt/<method>   the same for positionAt(t).
+//   BM_EvaluatePlayback/<method>
+//                            evaluate(t) with t in playback order (60 fps), for comparison: the
+//                            path's data stays in cache.
+//   BM_PositionAt/<method>   the same as BM_Evaluate for positionAt(t).
 //   BM_Rebuild/<method>/n    CameraPath::rebuild of n keys. Target <= 1 ms for n = 1,000.
 //   BM_EditKeyframe/<method>/n
-//                            change key k of an n-key Document (k random over the path) and
-//                            CameraPath::updateKeyframe(doc, k). Target <= 20 us at n = 10,000,
-//                            flat in n (1,000 .. 100,000).
+//                            change key k of an n-key Document (k random over the path; position,
+//                            look-at, velocity and tangent length, toggled so every edit is a real
+//                            change) and CameraPath::updateKeyframe(doc, k). Target <= 20 us at
+//                            n = 10,000, flat in n (1,000 .. 100,000). Counters p50_us, p99_us,
+//                            p999_us, max_us: wall-clock latency of single edits (max includes
+//                            preemption on a shared machine).
 //
 // Run (Release):  core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -79,6 +87,21 @@ void BM_Evaluate(benchmark::State& state, ArcLengthMethod method, int samples) {
     }
     state.SetItemsProcessed(state.iterations());
     setAccuracyCounters(state, fx.accuracy);
+}
+
+// For comparison: t in playback order (60 fps, wrapping), which keeps the path's data in cache.
+void BM_EvaluatePlayback(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const EvaluateFixture& fx = evaluateFixture(method, samples);
+    const CameraPath& path = fx.path;
+    const double duration = path.duration();
+    double t = 0.0;
+    for (auto _ : state) {
+        campath::CameraPose pose = path.evaluate(t);
+        benchmark::DoNotOptimize(pose);
+        t += 1.0 / 60.0;
+        if (t >= duration) t -= duration;
+    }
+    state.SetItemsProcessed(state.iterations());
 }
 
 void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples) {
@@ -150,15 +173,33 @@ EditFixture& editFixture(ArcLengthMethod method, int samples, std::size_t n) {
 void BM_EditKeyframe(benchmark::State& state, ArcLengthMethod method, int samples) {
     const std::size_t n = static_cast<std::size_t>(state.range(0));
     EditFixture& fx = editFixture(method, samples, n);
+    // Each call is timed too, for the latency distribution (the mean hides rare slow edits).
+    std::vector<double> latency;
+    latency.reserve(1 << 20);
     std::size_t e = 0;
+    auto last = std::chrono::steady_clock::now();
     for (auto _ : state) {
         const std::size_t k = fx.index[e];
-        fx.doc.keyframes.set(k, fx.edited[e]);
+        // Every edit is a real change: toggle key k between its original and the edited value
+        // (re-applying the value a key already has would leave the frame references unchanged).
+        const campath::Keyframe& next = fx.doc.keyframes[k] == fx.original[k] ? fx.edited[e] : fx.original[k];
+        fx.doc.keyframes.set(k, next);
         fx.path.updateKeyframe(fx.doc, k);
         benchmark::ClobberMemory();
         e = (e + 1) & (kEditCount - 1);
+        const auto now = std::chrono::steady_clock::now();
+        if (latency.size() < latency.capacity()) latency.push_back(std::chrono::duration<double, std::micro>(now - last).count());
+        last = now;
     }
     state.counters["keys"] = static_cast<double>(n);
+    if (!latency.empty()) {
+        std::sort(latency.begin(), latency.end());
+        auto quantile = [&](double q) { return latency[static_cast<std::size_t>(q * static_cast<double>(latency.size() - 1))]; };
+        state.counters["p50_us"] = quantile(0.5);
+        state.counters["p99_us"] = quantile(0.99);
+        state.counters["p999_us"] = quantile(0.999);
+        state.counters["max_us"] = latency.back();
+    }
     state.SetItemsProcessed(state.iterations());
 }
 
@@ -167,6 +208,8 @@ void BM_EditKeyframe(benchmark::State& state, ArcLengthMethod method, int sample
 BENCHMARK_CAPTURE(BM_Evaluate, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_Evaluate, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_Evaluate, table100, ArcLengthMethod::Table, 100);
+BENCHMARK_CAPTURE(BM_EvaluatePlayback, accurate, ArcLengthMethod::Accurate, 10);
+BENCHMARK_CAPTURE(BM_EvaluatePlayback, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, table100, ArcLengthMethod::Table, 100);
