@@ -1,0 +1,33 @@
+# GUI tests: the editor's GUI-free model (unit tests), a screenshot of the real window, and the
+# editor driven by real key presses under Xvfb. The window tests start their own Xvfb (xvfb-run),
+# so they pass with or without a DISPLAY.
+add_executable(gui_model_tests gui_model_tests.cpp)
+target_link_libraries(gui_model_tests PRIVATE camera_editor_model doctest::doctest)
+target_compile_options(gui_model_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(gui_model_tests TEST_PREFIX "gui model: ")
+
+add_executable(png_check png_check.cpp)
+target_link_libraries(png_check PRIVATE stb::stb)
+add_executable(make_scene make_scene.cpp)
+target_link_libraries(make_scene PRIVATE camera::core)
+
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(PYTHON3 python3)
+set(GUI_SCENE ${PROJECT_SOURCE_DIR}/assets/demo.json)
+
+if(XVFB_RUN)
+  add_test(NAME "gui: screenshot shows the scene and the path"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:png_check>
+            ${GUI_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/screenshot.png)
+  set_tests_properties("gui: screenshot shows the scene and the path" PROPERTIES TIMEOUT 180 LABELS gui)
+  add_test(NAME "gui: bench 1000 keyframes"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>
+            ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties("gui: bench 1000 keyframes" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+  if(XDOTOOL AND PYTHON3)
+    add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+  endif()
+endif()

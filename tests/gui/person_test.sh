@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# "As a person would": start the real editor on a copy of SCENE under Xvfb, hold W to fly forward,
+# press Ctrl+N (insert a keyframe from the view), Ctrl+S, Ctrl+Q, and check the saved file: one
+# more keyframe, right after the current one (the first: the editor opens with key 1 current and the
+# free camera at it), at a position that moved forward along key 1's view direction.
+#   person_test.sh EDITOR SCENE
+set -euo pipefail
+editor=$1 scene=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp "$scene" "$work/scene.json"
+cp "$scene" "$work/original.json"
+export XDG_CONFIG_HOME="$work/config"
+
+cat > "$work/drive.sh" <<'DRIVE'
+#!/usr/bin/env bash
+set -euo pipefail
+work=$1 editor=$2
+log() { echo "person_test: $*"; }
+"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
+pid=$!
+cleanup() { kill "$pid" 2>/dev/null || true; }
+trap cleanup EXIT
+# Wait for the window (generous: a loaded 2-core machine with software GL).
+timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
+log "window is up"
+sleep 2
+xdotool mousemove 300 250
+sleep 0.5
+before=$(stat -c %Y.%s "$work/scene.json")
+xdotool keydown w
+sleep 1.5
+xdotool keyup w
+sleep 1
+log "flew forward"
+xdotool key ctrl+n
+sleep 1
+log "pressed Ctrl+N"
+xdotool key ctrl+s
+for i in $(seq 1 100); do
+  [ -e "$work/scene.json.bak" ] && [ "$(stat -c %Y.%s "$work/scene.json")" != "$before" ] && break
+  grep -q '"position"' "$work/scene.json" 2>/dev/null || true
+  sleep 0.2
+done
+sleep 0.5
+log "pressed Ctrl+S"
+xdotool key ctrl+q
+for i in $(seq 1 150); do
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.2
+done
+if kill -0 "$pid" 2>/dev/null; then
+  log "the editor did not quit on Ctrl+Q"
+  cat "$work/editor.log"
+  exit 1
+fi
+trap - EXIT
+wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+log "the editor quit"
+DRIVE
+chmod +x "$work/drive.sh"
+timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$work/drive.sh" "$work" "$editor"
+
+python3 - "$work/original.json" "$work/scene.json" <<'CHECK'
+import json, math, sys
+old = json.load(open(sys.argv[1]))["keyframes"]
+new = json.load(open(sys.argv[2]))["keyframes"]
+def sub(a, b): return [x - y for x, y in zip(a, b)]
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+def unit(a):
+    n = math.sqrt(dot(a, a)); return [x / n for x in a]
+assert len(new) == len(old) + 1, f"expected {len(old) + 1} keyframes, found {len(new)}"
+assert new[0] == old[0], "key 1 changed"
+assert new[2:] == old[1:], "the keys after the new one are not the old keys 2..n"
+k, first = new[1], old[0]
+view = unit(sub(first["lookAt"], first["position"]))
+moved = sub(k["position"], first["position"])
+forward = dot(moved, view)
+sideways = math.sqrt(max(0.0, dot(moved, moved) - forward * forward))
+look = unit(sub(k["lookAt"], k["position"]))
+print(f"person_test: new key 2 at {k['position']}, moved {forward:.2f} forward, {sideways:.3f} sideways; "
+      f"view alignment {dot(look, view):.5f}")
+assert forward > 1.0, f"the new key did not move forward (moved {forward:.3f} along the view)"
+assert sideways < 0.05 * forward + 0.01, f"the new key moved sideways ({sideways:.3f})"
+assert dot(look, view) > 0.999, "the new key does not look where the camera looked"
+assert k["velocity"] == first["velocity"] and k["tangentLength"] == first["tangentLength"], \
+    "velocity and tangent length were not copied from the current key"
+print("person_test: ok")
+CHECK
