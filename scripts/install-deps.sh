@@ -7,6 +7,7 @@ PKGS=(
   libglfw3-dev libimgui-dev libepoxy-dev libglm-dev nlohmann-json3-dev doctest-dev libstb-dev
   libbenchmark-dev libtinygltf-dev
   xvfb xauth xdotool libgl1-mesa-dri x11-utils
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

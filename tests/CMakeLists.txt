@@ -1,3 +1,9 @@
+option(CAMERA_EDITOR_FUZZ "Build only the libFuzzer targets (needs clang and fuzzer sanitizer flags)" OFF)
+if(CAMERA_EDITOR_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 find_package(doctest REQUIRED)
 include(doctest)
 
