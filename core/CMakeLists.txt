@@ -5,6 +5,7 @@ add_library(camera_core STATIC
   src/camera_path.cpp
   src/csv_export.cpp
   src/diagnostic.cpp
+  src/frame_track.cpp
   src/document_validation.cpp
   src/frame_sampling.cpp
   src/hermite_segment.cpp

@@ -75,17 +75,92 @@ double monotoneCubic(double x, double m0, double m1) {
     return (-2.0 * x3 + 3.0 * x2) + (x3 - 2.0 * x2 + x) * m0 + (x3 - x2) * m1;
 }
 
+// Adaptive-chord limits.
+constexpr int kMinChordDepth = 2;   // at least 4 pieces
+constexpr int kMaxChordDepth = 24;
+
+// Distance from p to the segment [a, b].
+double distanceToChord(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+    const glm::dvec3 ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + t * ab));
+}
+
+// integral_lo^hi |C(u) - l(u)|^2 du, l the chord linear in u. The integrand is a polynomial of
+// degree 6, so 4-point Gauss-Legendre is exact.
+double chordVariance(const HermiteSegment& c, double lo, double hi, const glm::dvec3& a, const glm::dvec3& b) {
+    constexpr double x[2] = {0.339981043584856264802665759103, 0.861136311594052575223946488893};
+    constexpr double w[2] = {0.652145154862546142626936050778, 0.347854845137453857373063949222};
+    const double half = 0.5 * (hi - lo), mid = 0.5 * (hi + lo);
+    double sum = 0.0;
+    for (int j = 0; j < 2; ++j) {
+        for (double sign : {-1.0, 1.0}) {
+            const double u = mid + sign * half * x[j];
+            const double f = (u - lo) / (hi - lo);
+            const glm::dvec3 d = c.position(u) - (a + f * (b - a));
+            sum += w[j] * glm::dot(d, d);
+        }
+    }
+    return sum * half;
+}
+
 }  // namespace
 
 ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
-    : method_(method) {
+    : ArcLengthTable(curve, [&] {
+          PathSettings s;
+          s.arcLength = method;
+          s.arcLengthSamples = tableSamples;
+          return s;
+      }()) {}
+
+void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings) {
+    const bool byMidpoint = method_ == ArcLengthMethod::Midpoint;
+    const double tolerance = byMidpoint ? settings.midpointTolerance : settings.varianceTolerance;
+    struct Piece {
+        double lo, hi;
+        glm::dvec3 a, b;
+        int depth;
+    };
+    std::array<Piece, kMaxChordDepth + 2> stack{};
+    int top = 0;
+    stack[top++] = {0.0, 1.0, curve.position(0.0), curve.position(1.0), 0};
+    entries_.push_back({0.0, 0.0, 0.0});
+    double s = 0.0;
+    while (top > 0) {
+        const Piece p = stack[--top];
+        const double mid = 0.5 * (p.lo + p.hi);
+        const glm::dvec3 m = curve.position(mid);
+        bool split = p.depth < kMinChordDepth;
+        if (!split && p.depth < kMaxChordDepth && entries_.size() < kMaxPieces) {
+            const double error = byMidpoint ? distanceToChord(m, p.a, p.b) : chordVariance(curve, p.lo, p.hi, p.a, p.b);
+            split = error > tolerance;
+        }
+        if (split) {
+            stack[top++] = {mid, p.hi, m, p.b, p.depth + 1};
+            stack[top++] = {p.lo, mid, p.a, m, p.depth + 1};
+            continue;
+        }
+        s += glm::length(p.b - p.a);
+        entries_.push_back({p.hi, s, 0.0});
+    }
+    length_ = s;
+}
+
+ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings)
+    : method_(settings.arcLength) {
     if (curve.isPoint()) {
         entries_ = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
         length_ = 0.0;
         return;
     }
-    if (method == ArcLengthMethod::Table) {
-        const int n = std::max(1, tableSamples);
+    if (method_ == ArcLengthMethod::Midpoint || method_ == ArcLengthMethod::Variance) {
+        buildAdaptiveChords(curve, settings);
+        return;
+    }
+    if (method_ == ArcLengthMethod::Table || method_ == ArcLengthMethod::TableLerp) {
+        const int n = std::clamp(settings.arcLengthSamples, 1, kMaxArcLengthSamples);
         entries_.reserve(static_cast<std::size_t>(n) + 1);
         glm::dvec3 prev = curve.position(0.0);
         double s = 0.0;
@@ -139,7 +214,7 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod meth
 double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {
     u = std::clamp(u, 0.0, 1.0);
     if (length_ == 0.0) return 0.0;
-    if (method_ == ArcLengthMethod::Table) {
+    if (method_ != ArcLengthMethod::Accurate) {
         // Chord sum to the entry before u plus the chord to C(u).
         const auto it = std::upper_bound(entries_.begin(), entries_.end(), u,
                                          [](double x, const Entry& e) { return x < e.u; });
@@ -165,6 +240,8 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
 
     if (method_ == ArcLengthMethod::Table)  // nearest entry, as in the thesis
         return (distance - e0.s) <= (e1.s - distance) ? e0.u : e1.u;
+    if (method_ != ArcLengthMethod::Accurate)  // linear along the chord
+        return e0.u + (e1.u - e0.u) * ((distance - e0.s) / (e1.s - e0.s));
 
     const double h = e1.u - e0.u;
     const double ds = e1.s - e0.s;

@@ -68,7 +68,7 @@ void CameraPath::bakeSegment(std::size_t i) {
     const BakedKey& k1 = keys_[i + 1];
     BakedSegment& s = segments_[i];
     s.curve = HermiteSegment(k0.position, k1.position, k0.tangent, k1.tangent);
-    s.arc = ArcLengthTable(s.curve, settings_.arcLength, settings_.arcLengthSamples);
+    s.arc = ArcLengthTable(s.curve, settings_);
     s.ramp = SpeedRamp(k0.velocity, k1.velocity, settings_.easeFraction, settings_.speedProfile);
     const glm::dvec3& before = i == 0 ? k0.direction : keys_[i - 1].direction;
     const glm::dvec3& after = i + 2 < keys_.size() ? keys_[i + 2].direction : k1.direction;
@@ -79,28 +79,35 @@ void CameraPath::bakeSegment(std::size_t i) {
     s.duration = s.neverArrives ? 0.0 : duration;
 }
 
-glm::dvec3 CameraPath::transportedReference(std::size_t i) const {
-    if (i == 0) return glm::dvec3(-keys_[0].direction.z, 0.0, keys_[0].direction.x);  // level right
-    const BakedSegment& s = segments_[i - 1];
-    return s.view.transport(keys_[i - 1].rightReference, 1.0, keys_[i].direction);
+void CameraPath::bakeFrames(std::size_t i) {
+    const glm::dvec3& d = keys_[i].direction;
+    const glm::dvec3 entry = (i > 0 && inVerticalZone(d)) ? segments_[i - 1].frames.exitRight() : levelRight(d);
+    segments_[i].frames = FrameTrack(segments_[i].view, entry);
 }
 
 void CameraPath::rebuild(const Document& document) {
     settings_ = document.settings;
     settings_.easeFraction = std::isfinite(settings_.easeFraction) ? std::clamp(settings_.easeFraction, 0.0, 0.5) : 0.25;
     settings_.arcLengthSamples = std::clamp(settings_.arcLengthSamples, 1, kMaxArcLengthSamples);
+    const PathSettings defaults;
+    if (!(settings_.midpointTolerance > 0.0 && settings_.midpointTolerance <= kMaxMidpointTolerance))
+        settings_.midpointTolerance = defaults.midpointTolerance;
+    if (!(settings_.varianceTolerance > 0.0 && settings_.varianceTolerance <= kMaxVarianceTolerance))
+        settings_.varianceTolerance = defaults.varianceTolerance;
     const std::vector<Keyframe> keys = sanitizedKeys(document.keyframes.keys(), 0, document.keyframes.size());
     const std::size_t n = keys.size();
     keys_.assign(n, BakedKey{});
     segments_.assign(n > 1 ? n - 1 : 0, BakedSegment{});
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i);
     std::vector<double> durations(segments_.size());
+    std::vector<std::uint8_t> flips(segments_.size());
     for (std::size_t i = 0; i < segments_.size(); ++i) {
         bakeSegment(i);
+        bakeFrames(i);
         durations[i] = segments_[i].duration;
+        flips[i] = segments_[i].frames.flips();
     }
-    for (std::size_t i = 0; i < n; ++i) keys_[i].rightReference = levelRight(keys_[i].direction, transportedReference(i));
-    times_.assign(durations);
+    times_.assign(durations, flips);
 }
 
 void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
@@ -122,15 +129,17 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     const std::size_t segEnd = std::min(keyEnd + 1, segCount);
     for (std::size_t j = segBegin; j < segEnd; ++j) {
         bakeSegment(j);
-        times_.set(j, segments_[j].duration);
+        bakeFrames(j);
+        times_.set(j, segments_[j].duration, segments_[j].frames.flips());
     }
-    // Frame references: recompute from the first changed key on, until one comes out unchanged
-    // past the changed region (everything after it is then unchanged too).
-    for (std::size_t i = keyBegin; i < n; ++i) {
-        const glm::dvec3 r = levelRight(keys_[i].direction, transportedReference(i));
-        const bool same = r == keys_[i].rightReference;
-        keys_[i].rightReference = r;
-        if (same && i > segEnd) break;
+    // A segment that starts looking straight up continues the previous one's frame: carry the
+    // change on while keys stay vertical (usually not at all).
+    for (std::size_t j = segEnd; j < segCount && inVerticalZone(keys_[j].direction); ++j) {
+        const glm::dvec3 before = segments_[j].frames.exitRight();
+        const bool flipBefore = segments_[j].frames.flips();
+        bakeFrames(j);
+        times_.set(j, segments_[j].duration, segments_[j].frames.flips());
+        if (segments_[j].frames.exitRight() == before && segments_[j].frames.flips() == flipBefore) break;
     }
 }
 
@@ -153,25 +162,24 @@ double CameraPath::keyframeTime(std::size_t i) const {
     return times_.startTime(std::min(i, segments_.size()));
 }
 
-std::size_t CameraPath::locate(double t, double& u, double& tau) const {
+CameraPath::Place CameraPath::locate(double t) const {
     assert(!segments_.empty());
-    double start = 0.0;
-    std::size_t i = times_.find(std::isnan(t) ? 0.0 : std::max(t, 0.0), start);
-    if (i >= segments_.size()) {  // at or past the end
-        u = 1.0;
-        tau = 1.0;
-        return segments_.size() - 1;
+    const SegmentTimeIndex::Location where = times_.find(std::isnan(t) ? 0.0 : std::max(t, 0.0));
+    Place place;
+    if (where.segment >= segments_.size()) {  // at or past the end
+        place.segment = segments_.size() - 1;
+        place.u = 1.0;
+        place.tau = 1.0;
+        place.sign = times_.flipsBefore(place.segment) ? -1.0 : 1.0;
+        return place;
     }
-    const BakedSegment& s = segments_[i];
-    if (!(s.duration > 0.0)) {
-        u = 0.0;
-        tau = 0.0;
-        return i;
-    }
-    tau = std::clamp((t - start) / s.duration, 0.0, 1.0);
-    const double distance = s.duration * s.ramp.distanceAt(tau);
-    u = s.arc.parameterAt(s.curve, distance);
-    return i;
+    place.segment = where.segment;
+    place.sign = where.flipsBefore ? -1.0 : 1.0;
+    const BakedSegment& s = segments_[where.segment];
+    if (!(s.duration > 0.0)) return place;
+    place.tau = std::clamp((t - where.start) / s.duration, 0.0, 1.0);
+    place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));
+    return place;
 }
 
 CameraPose CameraPath::stillPose(std::size_t key) const {
@@ -179,7 +187,7 @@ CameraPose CameraPath::stillPose(std::size_t key) const {
     CameraPose pose;
     pose.position = k.position;
     pose.lookAt = k.position + k.lookDistance * k.direction;
-    pose.frame = makeFrame(k.direction, k.rightReference, k.roll);
+    pose.frame = makeFrame(k.direction, levelRight(k.direction), k.roll);
     pose.fov = k.fov;
     pose.roll = k.roll;
     pose.speed = 0.0;
@@ -191,37 +199,35 @@ CameraPose CameraPath::stillPose(std::size_t key) const {
 CameraPose CameraPath::evaluate(double t) const {
     if (keys_.empty()) return CameraPose{};
     if (segments_.empty()) return stillPose(0);
-    double u = 0.0, tau = 0.0;
-    const std::size_t i = locate(t, u, tau);
-    const BakedSegment& s = segments_[i];
-    const BakedKey& k0 = keys_[i];
-    const BakedKey& k1 = keys_[i + 1];
+    const Place at = locate(t);
+    const double u = at.u;
+    const BakedSegment& s = segments_[at.segment];
+    const BakedKey& k0 = keys_[at.segment];
+    const BakedKey& k1 = keys_[at.segment + 1];
     CameraPose pose;
-    pose.segment = i;
+    pose.segment = at.segment;
     pose.u = u;
     pose.position = s.curve.position(u);
     const glm::dvec3 forward = s.view.at(u);
     pose.lookAt = pose.position + ((1.0 - u) * k0.lookDistance + u * k1.lookDistance) * forward;
     pose.fov = (1.0 - u) * k0.fov + u * k1.fov;
     pose.roll = (1.0 - u) * k0.roll + u * k1.roll;
-    pose.speed = s.ramp.speedAt(tau);
-    pose.frame = makeFrame(forward, s.view.transport(k0.rightReference, u, forward), pose.roll);
+    pose.speed = s.ramp.speedAt(at.tau);
+    pose.frame = makeFrame(forward, at.sign * s.frames.rightAt(u, forward), pose.roll);
     return pose;
 }
 
 glm::dvec3 CameraPath::positionAt(double t) const {
     if (keys_.empty()) return glm::dvec3(0.0);
     if (segments_.empty()) return keys_[0].position;
-    double u = 0.0, tau = 0.0;
-    const std::size_t i = locate(t, u, tau);
-    return segments_[i].curve.position(u);
+    const Place at = locate(t);
+    return segments_[at.segment].curve.position(at.u);
 }
 
 double CameraPath::speedAt(double t) const {
     if (segments_.empty()) return 0.0;
-    double u = 0.0, tau = 0.0;
-    const std::size_t i = locate(t, u, tau);
-    return segments_[i].ramp.speedAt(tau);
+    const Place at = locate(t);
+    return segments_[at.segment].ramp.speedAt(at.tau);
 }
 
 Diagnostics CameraPath::diagnostics() const {

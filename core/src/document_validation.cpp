@@ -29,6 +29,10 @@ Diagnostics validateDocument(const Document& document) {
         error(out, "settings.easeFraction", "must be in [0, 0.5]");
     if (s.arcLengthSamples < 1 || s.arcLengthSamples > kMaxArcLengthSamples)
         error(out, "settings.arcLengthSamples", "must be an integer in [1, " + std::to_string(kMaxArcLengthSamples) + "]");
+    if (!std::isfinite(s.midpointTolerance) || !(s.midpointTolerance > 0.0) || s.midpointTolerance > kMaxMidpointTolerance)
+        error(out, "settings.midpointTolerance", "must be in (0, 1e9]");
+    if (!std::isfinite(s.varianceTolerance) || !(s.varianceTolerance > 0.0) || s.varianceTolerance > kMaxVarianceTolerance)
+        error(out, "settings.varianceTolerance", "must be in (0, 1e18]");
     const auto& keys = document.keyframes.keys();
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Keyframe& k = keys[i];

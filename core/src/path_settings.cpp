@@ -15,8 +15,11 @@ constexpr NameTable<SpeedProfile, 2> kSpeedProfiles{{{SpeedProfile::Linear, "lin
                                                      {SpeedProfile::Sine, "sine"}}};
 constexpr NameTable<ViewInterpolation, 2> kViewModes{{{ViewInterpolation::Slerp, "slerp"},
                                                       {ViewInterpolation::Smooth, "smooth"}}};
-constexpr NameTable<ArcLengthMethod, 2> kArcMethods{{{ArcLengthMethod::Accurate, "accurate"},
-                                                     {ArcLengthMethod::Table, "table"}}};
+constexpr NameTable<ArcLengthMethod, 5> kArcMethods{{{ArcLengthMethod::Accurate, "accurate"},
+                                                     {ArcLengthMethod::Table, "table"},
+                                                     {ArcLengthMethod::TableLerp, "tableLerp"},
+                                                     {ArcLengthMethod::Midpoint, "midpoint"},
+                                                     {ArcLengthMethod::Variance, "variance"}}};
 
 template <class E, std::size_t N>
 std::string_view nameOf(const NameTable<E, N>& table, E value) {

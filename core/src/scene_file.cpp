@@ -141,7 +141,8 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
         r.error("settings", std::string("must be an object, not ") + Reader::typeName(j));
         return;
     }
-    r.unknownKeys(j, "settings", {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength", "arcLengthSamples"});
+    r.unknownKeys(j, "settings", {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength",
+                                  "arcLengthSamples", "midpointTolerance", "varianceTolerance"});
     if (const auto it = j.find("easeFraction"); it != j.end()) {
         double v = 0.0;
         if (r.number(*it, "settings.easeFraction", v)) {
@@ -163,6 +164,17 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
                 s.arcLengthSamples = static_cast<int>(v);
         }
     }
+    const auto positive = [&](const char* key, double max, const char* range, double& out) {
+        const auto it = j.find(key);
+        if (it == j.end()) return;
+        double v = 0.0;
+        const std::string place = std::string("settings.") + key;
+        if (!r.number(*it, place, v)) return;
+        if (!(v > 0.0) || v > max) r.error(place, std::string("must be in ") + range);
+        else out = v;
+    };
+    positive("midpointTolerance", kMaxMidpointTolerance, "(0, 1e9]", s.midpointTolerance);
+    positive("varianceTolerance", kMaxVarianceTolerance, "(0, 1e18]", s.varianceTolerance);
 }
 
 void readKeyframe(Reader& r, const json& j, const std::string& place, Keyframe& k) {
@@ -298,7 +310,9 @@ json sceneToJson(const Document& document) {
                      {"tangentMode", std::string(settingName(s.tangentMode))},
                      {"viewInterpolation", std::string(settingName(s.viewInterpolation))},
                      {"arcLength", std::string(settingName(s.arcLength))},
-                     {"arcLengthSamples", s.arcLengthSamples}};
+                     {"arcLengthSamples", s.arcLengthSamples},
+                     {"midpointTolerance", s.midpointTolerance},
+                     {"varianceTolerance", s.varianceTolerance}};
     json keys = json::array();
     for (const Keyframe& k : document.keyframes.keys()) {
         keys.push_back({{"position", {k.position.x, k.position.y, k.position.z}},

@@ -1,6 +1,8 @@
 #include "campath/view_direction.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -62,6 +64,17 @@ glm::dvec3 GreatCircleArc::rotate(const glm::dvec3& v, double u) const {
     return rotateAbout(v, axis_, std::cos(phi), std::sin(phi));
 }
 
+double GreatCircleArc::maxAbsY() const {
+    double best = std::max(std::abs(from_.y), std::abs(to_.y));
+    if (angle_ == 0.0) return best;
+    // y(phi) = cos(phi) from.y + sin(phi) perp.y = A cos(phi - phi0): extremes at phi0 + k pi.
+    const double amplitude = std::hypot(from_.y, perp_.y);
+    const double phi0 = std::atan2(perp_.y, from_.y);
+    for (double phi : {phi0 - std::numbers::pi, phi0, phi0 + std::numbers::pi, phi0 + 2 * std::numbers::pi})
+        if (phi >= 0.0 && phi <= angle_) best = std::max(best, amplitude);
+    return best;
+}
+
 glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double u) {
     return GreatCircleArc(a, b).at(u);
 }
@@ -93,6 +106,22 @@ glm::dvec3 ViewCurve::at(double u) const {
     const glm::dvec3 a = legs_[0].at(u), b = legs_[1].at(u), c = legs_[2].at(u);
     const glm::dvec3 ab = slerp(a, b, u), bc = slerp(b, c, u);
     return slerp(ab, bc, u);
+}
+
+bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
+    const double maxY = std::sqrt(std::max(0.0, 1.0 - sineLimit * sineLimit));
+    if (mode_ == ViewInterpolation::Slerp) return startToEnd_.maxAbsY() < maxY;
+    // |D'(u)| <= 3 * (largest control leg angle): between two samples 1/16 apart the direction
+    // moves at most that / 16, so a sample farther than half of it from the zone is safe.
+    const double legMax = std::max({legs_[0].angle(), legs_[1].angle(), legs_[2].angle()});
+    const double margin = 3.0 * legMax / 32.0;
+    const double limitAngle = std::asin(std::min(1.0, sineLimit));
+    for (int k = 0; k <= 16; ++k) {
+        const glm::dvec3 d = at(k / 16.0);
+        const double fromVertical = std::acos(std::min(1.0, std::abs(d.y)));
+        if (fromVertical <= limitAngle + margin) return false;
+    }
+    return true;
 }
 
 glm::dvec3 ViewCurve::transport(const glm::dvec3& v, double u, const glm::dvec3& directionAtU) const {

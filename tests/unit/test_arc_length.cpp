@@ -100,3 +100,59 @@ TEST_CASE("arc length: table mode is the thesis' uniform chord table with neares
         }
     }
 }
+
+TEST_CASE("arc length: tableLerp interpolates linearly between the table's entries") {
+    const HermiteSegment c({0, 0, 0}, {10, 0, 0}, {0, 0, 20}, {0, 0, -20});
+    const ArcLengthTable lerp(c, ArcLengthMethod::TableLerp, 10);
+    const ArcLengthTable table(c, ArcLengthMethod::Table, 10);
+    CHECK(lerp.length() == table.length());
+    // At entries both agree; between them u is linear in distance.
+    const double s3 = lerp.distanceAt(c, 0.3), s4 = lerp.distanceAt(c, 0.4);
+    CHECK(lerp.parameterAt(c, s3) == doctest::Approx(0.3).epsilon(1e-12));
+    CHECK(lerp.parameterAt(c, 0.25 * s3 + 0.75 * s4) == doctest::Approx(0.375).epsilon(1e-12));
+}
+
+TEST_CASE("arc length: adaptive chord methods meet their own criteria and converge") {
+    const HermiteSegment c({0, 0, 0}, {10, 0, 0}, {0, 0, 30}, {0, 30, 0});
+    const testing::ReferenceArcLength ref({0, 0, 0}, {10, 0, 0}, {0, 0, 30}, {0, 30, 0});
+    const double L = static_cast<double>(ref.length());
+    struct Case {
+        ArcLengthMethod method;
+        double coarse, fine;
+    };
+    for (const Case& k : {Case{ArcLengthMethod::Midpoint, 1e-1, 1e-4}, Case{ArcLengthMethod::Variance, 1e-2, 1e-9}}) {
+        double errors[2];
+        std::size_t entries[2];
+        for (int level = 0; level < 2; ++level) {
+            campath::PathSettings s;
+            s.arcLength = k.method;
+            s.midpointTolerance = s.varianceTolerance = level == 0 ? k.coarse : k.fine;
+            const ArcLengthTable arc(c, s);
+            entries[level] = arc.entryCount();
+            CHECK(arc.entryCount() >= 5);  // at least 4 pieces
+            CHECK(arc.length() <= L * (1 + 1e-12));  // chords never exceed the arc
+            double worst = 0.0;
+            for (int q = 1; q < 100; ++q) {
+                const double d = arc.length() * q / 100.0;
+                const glm::dvec3 mine = c.position(arc.parameterAt(c, d));
+                const glm::dvec3 exact = ref.position(ref.parameterAt(d * L / arc.length()));
+                worst = std::max(worst, glm::length(mine - exact));
+            }
+            errors[level] = worst;
+        }
+        CHECK(entries[1] > entries[0]);
+        CHECK(errors[1] < 0.1 * errors[0]);
+    }
+}
+
+TEST_CASE("arc length: every method is exact on a uniformly parametrized straight segment") {
+    const HermiteSegment c({1, 1, 1}, {4, 5, 1}, {3, 4, 0}, {3, 4, 0});
+    for (ArcLengthMethod m : {ArcLengthMethod::Accurate, ArcLengthMethod::TableLerp, ArcLengthMethod::Midpoint,
+                              ArcLengthMethod::Variance}) {
+        campath::PathSettings s;
+        s.arcLength = m;
+        const ArcLengthTable arc(c, s);
+        CHECK(arc.length() == doctest::Approx(5.0).epsilon(1e-14));
+        for (double d : {0.7, 2.5, 4.1}) CHECK(arc.parameterAt(c, d) == doctest::Approx(d / 5).epsilon(1e-12));
+    }
+}

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <doctest/doctest.h>
 #include <glm/geometric.hpp>
@@ -88,4 +89,37 @@ TEST_CASE("camera path: a horizontal pan keeps the horizon level") {
         CHECK(std::abs(f.right.y) < 1e-12);
         CHECK(f.up.y > 0.0);
     }
+}
+
+TEST_CASE("camera path property: level outside the vertical zone, upside down only after passing through it, never a jump") {
+    std::mt19937_64 rng(458);
+    std::uniform_real_distribution<double> yaw(-3.14159, 3.14159), pitch(-1.35, 1.35), pos(-20, 20);
+    int wentOver = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        std::vector<campath::Keyframe> keys;
+        for (int i = 0; i < 8; ++i) {
+            const double y = yaw(rng), p = pitch(rng);
+            const glm::dvec3 at(pos(rng), 5 + 0.2 * pos(rng), pos(rng));
+            keys.push_back(testing::key(at, at + 5.0 * glm::dvec3(std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)), 2, 3));
+        }
+        campath::PathSettings s;
+        s.viewInterpolation = trial % 2 ? campath::ViewInterpolation::Smooth : campath::ViewInterpolation::Slerp;
+        const campath::CameraPath path(testing::documentOf(keys, s));
+        bool visitedZone = false;
+        CameraFrame prev = path.evaluate(0.0).frame;
+        const int steps = 20000;
+        for (int k = 0; k <= steps; ++k) {
+            const CameraFrame f = path.evaluate(path.duration() * k / steps).frame;
+            const bool inZone = campath::inVerticalZone(f.forward);
+            visitedZone = visitedZone || inZone;
+            if (!inZone) {
+                CHECK(std::abs(f.right.y) < 1e-9);            // level horizon
+                if (!visitedZone) CHECK(f.up.y > 0.0);        // upright until it went over
+            }
+            CHECK(glm::dot(prev.up, f.up) > std::cos(0.25));  // no jump between samples
+            prev = f;
+        }
+        wentOver += path.evaluate(path.duration()).frame.up.y < 0.0;
+    }
+    MESSAGE(wentOver << " of 60 random paths ended upside down after passing through the vertical zone");
 }

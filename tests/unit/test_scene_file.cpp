@@ -114,9 +114,11 @@ TEST_CASE("scene file: every class of bad input is refused with a message that n
         {R"({"version": 1, "settings": {"easeFraction": 0.7}, "keyframes": []})", "settings.easeFraction: must be in [0, 0.5]"},
         {R"({"version": 1, "settings": {"speedProfile": "cubic"}, "keyframes": []})", "settings.speedProfile: unknown value \"cubic\" (expected one of \"linear\", \"sine\")"},
         {R"({"version": 1, "settings": {"tangentMode": 3}, "keyframes": []})", "settings.tangentMode: must be a string (one of \"view\", \"catmullRom\"), not a number"},
-        {R"({"version": 1, "settings": {"arcLength": "exact"}, "keyframes": []})", "settings.arcLength: unknown value \"exact\" (expected one of \"accurate\", \"table\")"},
+        {R"({"version": 1, "settings": {"arcLength": "exact"}, "keyframes": []})", "settings.arcLength: unknown value \"exact\" (expected one of \"accurate\", \"table\", \"tableLerp\", \"midpoint\", \"variance\")"},
         {R"({"version": 1, "settings": {"arcLengthSamples": 2.5}, "keyframes": []})", "settings.arcLengthSamples: must be an integer in [1, 100000]"},
         {R"({"version": 1, "settings": [], "keyframes": []})", "settings: must be an object, not an array"},
+        {R"({"version": 1, "settings": {"midpointTolerance": 0}, "keyframes": []})", "settings.midpointTolerance: must be in (0, 1e9]"},
+        {R"({"version": 1, "settings": {"varianceTolerance": -1}, "keyframes": []})", "settings.varianceTolerance: must be in (0, 1e18]"},
         {std::string(40, '[') + std::string(40, ']'), "bad.json: JSON is nested deeper than 32 levels; refused"},
     };
     for (const Case& c : cases) {

@@ -6,46 +6,58 @@
 
 using campath::SegmentTimeIndex;
 
-TEST_CASE("segment time index: start times, find and updates agree with a plain prefix sum") {
+TEST_CASE("segment time index: start times, flips, find and updates agree with plain prefix sums") {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> dur(0.0, 3.0);
     for (std::size_t n : {1u, 2u, 3u, 5u, 8u, 13u, 100u}) {
         std::vector<double> d(n);
-        for (double& x : d) x = dur(rng);
+        std::vector<std::uint8_t> f(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            d[i] = dur(rng);
+            f[i] = rng() % 4 == 0;
+        }
         d[n / 2] = 0.0;  // a zero-duration segment is skipped by find
         SegmentTimeIndex index;
-        index.assign(d);
+        index.assign(d, f);
         for (int edit = 0; edit < 20; ++edit) {
             const std::size_t i = rng() % n;
             d[i] = edit % 5 == 0 ? 0.0 : dur(rng);
-            index.set(i, d[i]);
+            f[i] = rng() % 3 == 0;
+            index.set(i, d[i], f[i]);
         }
         double prefix = 0.0;
+        bool parity = false;
         for (std::size_t i = 0; i < n; ++i) {
+            CAPTURE(i);
             CHECK(index.startTime(i) == doctest::Approx(prefix).epsilon(1e-13));
+            CHECK(index.flipsBefore(i) == parity);
             CHECK(index.duration(i) == d[i]);
+            CHECK(index.flip(i) == (f[i] != 0));
             if (d[i] > 0.0) {
-                double start = -1.0;
-                const double t = prefix + 0.5 * d[i];
-                CHECK(index.find(t, start) == i);
-                CHECK(start == doctest::Approx(prefix).epsilon(1e-13));
+                const auto mid = index.find(prefix + 0.5 * d[i]);
+                CHECK(mid.segment == i);
+                CHECK(mid.start == doctest::Approx(prefix).epsilon(1e-13));
+                CHECK(mid.flipsBefore == parity);
                 // At a segment's own start time find returns that segment exactly.
-                CHECK(index.find(index.startTime(i), start) == i);
+                CHECK(index.find(index.startTime(i)).segment == i);
             }
             prefix += d[i];
+            parity ^= f[i] != 0;
         }
         CHECK(index.total() == doctest::Approx(prefix).epsilon(1e-13));
-        double start = 0.0;
-        CHECK(index.find(index.total(), start) == n);
-        CHECK(index.find(index.total() + 1.0, start) == n);
+        CHECK(index.flipsBefore(n) == parity);
+        CHECK(index.find(index.total()).segment == n);
+        CHECK(index.find(index.total() + 1.0).segment == n);
+        CHECK(index.find(index.total()).flipsBefore == parity);
     }
 }
 
 TEST_CASE("segment time index: empty") {
     SegmentTimeIndex index;
-    index.assign({});
-    double start = 1.0;
+    index.assign({}, {});
     CHECK(index.total() == 0.0);
-    CHECK(index.find(0.0, start) == 0);
-    CHECK(start == 0.0);
+    const auto where = index.find(0.0);
+    CHECK(where.segment == 0);
+    CHECK(where.start == 0.0);
+    CHECK_FALSE(index.flipsBefore(0));
 }

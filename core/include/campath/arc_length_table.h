@@ -14,10 +14,20 @@ namespace campath {
 //            Robust where |C'| -> 0 (cusps, zero tangents): Newton falls back to bisection.
 //  Table:    the thesis' method: N equal u-steps, chord lengths summed, the nearest entry returned
 //            (no interpolation). Its length is the chord sum.
+//  TableLerp: the same table, linear interpolation between entries (Cinemachine's distance table).
+//  Midpoint: adaptive chords (thesis appendix 7.2): a piece is split while the curve point at its
+//            middle parameter lies farther than midpointTolerance from its chord; at least 4
+//            pieces, so that a chord crossing an S-shaped piece at its middle is not accepted.
+//  Variance: adaptive chords, split while integral |C(u) - l(u)|^2 du over the piece exceeds
+//            varianceTolerance (l: the chord, linear in u; computed exactly by 4-point Gauss).
+// Midpoint and Variance invert by linear interpolation along the chords, like TableLerp; their
+// length is the chord sum. Adaptive methods stop at depth 24 or 2048 pieces.
 class ArcLengthTable {
 public:
     ArcLengthTable() = default;
-    // Measures `curve` with `method`; `tableSamples` (>= 1) is used by Table only.
+    // Measures `curve` with settings.arcLength and its parameters.
+    ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings);
+    // Shorthand: default parameters but for the method and the table's step count (>= 1).
     ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples);
 
     // Total length L of the segment (scene units, >= 0).
@@ -33,6 +43,9 @@ public:
     std::size_t entryCount() const { return entries_.size(); }
 
 private:
+    // Midpoint / Variance: depth-first adaptive subdivision into chords.
+    void buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings);
+
     struct Entry {
         double u;      // breakpoint parameter
         double s;      // arc length from 0 to u

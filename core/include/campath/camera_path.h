@@ -7,6 +7,7 @@
 #include "campath/arc_length_table.h"
 #include "campath/camera_frame.h"
 #include "campath/diagnostic.h"
+#include "campath/frame_track.h"
 #include "campath/document.h"
 #include "campath/hermite_segment.h"
 #include "campath/segment_time_index.h"
@@ -90,7 +91,6 @@ private:
         glm::dvec3 position{0.0};
         glm::dvec3 direction{0.0, 0.0, -1.0};  // D_i
         glm::dvec3 tangent{0.0};               // T_i
-        glm::dvec3 rightReference{1.0, 0.0, 0.0};  // level right at the key, carried along
         double lookDistance = 0.0;
         double velocity = 0.0;
         double fov = 60.0;
@@ -101,16 +101,25 @@ private:
         ArcLengthTable arc;
         SpeedRamp ramp;
         ViewCurve view;
+        FrameTrack frames;  // right vector along the segment, relative to its entry sign
         double duration = 0.0;
         bool neverArrives = false;
     };
 
     // Bake key i from keys[local] and its neighbours in `keys` (a window of the list).
     void bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i);
+    // Curve, arc length, ramp and view of segment i (not its frames).
     void bakeSegment(std::size_t i);
-    glm::dvec3 transportedReference(std::size_t i) const;  // R_{i-1} carried to D_i
-    // Segment and local parameters at time t: returns segment index, writes tau-derived u.
-    std::size_t locate(double t, double& u, double& tau) const;
+    // The frame track of segment i, from the previous segment's exit when key i is vertical.
+    void bakeFrames(std::size_t i);
+    // Where time t falls: segment, curve parameter u, normalised time tau, and the sign of the
+    // level frame at the segment's start (-1 after an odd number of over-the-top passes).
+    struct Place {
+        std::size_t segment = 0;
+        double u = 0.0, tau = 0.0;
+        double sign = 1.0;
+    };
+    Place locate(double t) const;
     CameraPose stillPose(std::size_t key) const;
 
     PathSettings settings_;

@@ -11,8 +11,8 @@ enum class TangentMode { View, CatmullRom };
 enum class SpeedProfile { Linear, Sine };
 // How the view direction is interpolated along a segment.
 enum class ViewInterpolation { Slerp, Smooth };
-// How arc length is measured and inverted.
-enum class ArcLengthMethod { Accurate, Table };
+// How arc length is measured and inverted (see arc_length_table.h).
+enum class ArcLengthMethod { Accurate, Table, TableLerp, Midpoint, Variance };
 
 // Settings of a whole path (the "settings" object of a scene file).
 struct PathSettings {
@@ -22,14 +22,22 @@ struct PathSettings {
     TangentMode tangentMode = TangentMode::View;
     ViewInterpolation viewInterpolation = ViewInterpolation::Slerp;
     ArcLengthMethod arcLength = ArcLengthMethod::Accurate;
-    // Number of equal u-steps per segment for ArcLengthMethod::Table, in [1, kMaxArcLengthSamples].
+    // Number of equal u-steps per segment for Table and TableLerp, in [1, kMaxArcLengthSamples].
     int arcLengthSamples = 10;
+    // Midpoint: split a piece while its midpoint is farther than this from the chord (scene
+    // units), in (0, 1e9].
+    double midpointTolerance = 1e-3;
+    // Variance: split a piece while integral |C(u) - chord(u)|^2 du over it exceeds this
+    // (scene units squared), in (0, 1e18].
+    double varianceTolerance = 1e-8;
 
     friend bool operator==(const PathSettings&, const PathSettings&) = default;
 };
 
-// Largest accepted arcLengthSamples (keeps a table's memory bounded).
+// Largest accepted arcLengthSamples (keeps a table's memory bounded) and tolerances.
 inline constexpr int kMaxArcLengthSamples = 100000;
+inline constexpr double kMaxMidpointTolerance = 1e9;
+inline constexpr double kMaxVarianceTolerance = 1e18;
 
 // File names of the enum values ("view", "catmullRom", ...), as written in scene files.
 std::string_view settingName(TangentMode mode);

@@ -23,6 +23,8 @@ public:
     glm::dvec3 rotate(const glm::dvec3& v, double u) const;
     // Angle between from and to, in radians, in [0, pi].
     double angle() const { return angle_; }
+    // Largest |y| (the sine of the elevation) of at(u) over u in [0, 1], exactly.
+    double maxAbsY() const;
     // True when the turn was numerically antipodal and the world-up rule chose the circle.
     bool ambiguous() const { return ambiguous_; }
 
@@ -59,6 +61,10 @@ public:
     // Angle between the end directions (radians) and whether the Slerp turn was ambiguous.
     double turnAngle() const { return startToEnd_.angle(); }
     bool ambiguous() const { return mode_ == ViewInterpolation::Slerp && startToEnd_.ambiguous(); }
+    // True when the direction provably keeps |cross(D(u), up)| >= sineLimit for all u (never
+    // comes within asin(sineLimit) of straight up or down). Exact for Slerp; for Smooth a
+    // conservative bound from 16 samples and the control polygon's turn rate.
+    bool staysAwayFromVertical(double sineLimit) const;
 
 private:
     ViewInterpolation mode_ = ViewInterpolation::Slerp;
