@@ -1,6 +1,7 @@
 # Export (glTF, nerfstudio, CSV) through the real binary, read back with independent readers
 # (tinygltf's loader, nlohmann json, a CSV parser), and the glTF checked by the Khronos validator.
-add_executable(export_tests export_tests.cpp frame_sampling_tests.cpp)
+add_executable(export_tests export_tests.cpp frame_sampling_tests.cpp ${PROJECT_SOURCE_DIR}/app/gltf_export.cpp)
+target_include_directories(export_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(export_tests PRIVATE camera::core doctest::doctest TinyGLTF::TinyGLTF)
 target_compile_options(export_tests PRIVATE -Wall -Wextra)
 

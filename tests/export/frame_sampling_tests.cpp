@@ -14,6 +14,7 @@
 #include "campath/frame_sampling.h"
 #include "campath/nerfstudio_export.h"
 #include "campath/scene_file.h"
+#include "gltf_export.h"
 
 namespace {
 
@@ -130,4 +131,22 @@ TEST_CASE("CSV in process: header and one row per frame") {
     while (std::getline(in, line)) ++rows;
     CHECK(rows == frames.size());
     CHECK(rows == 7);  // 0, 0.5, ..., 3
+}
+
+TEST_CASE("gltf bytes: a last frame within float precision of the previous one replaces it") {
+    const campath::CameraPath path = pathFrom(kUpAndOver);
+    std::vector<campath::FrameSample> frames;
+    for (const double t : {0.0, 1.0, 1.0 + 1e-9}) frames.push_back({t, path.evaluate(t)});
+    frames.back().pose.position = glm::dvec3(7.0, 8.0, 9.0);  // marks the frame that must survive
+    const std::string text = app::gltfBytes(frames, app::GltfCameraSettings{}, false);
+    const nlohmann::json j = nlohmann::json::parse(text);
+    REQUIRE(j["accessors"].size() >= 3);
+    CHECK(j["accessors"][0]["count"] == 2);
+    CHECK(j["accessors"][0]["max"][0] == 1.0);
+    const std::string glb = app::gltfBytes(frames, app::GltfCameraSettings{}, true);
+    CHECK(glb.compare(0, 4, "glTF") == 0);
+    CHECK(glb.size() % 4 == 0);
+    CHECK(app::isGlbPath("a/b.GLB"));
+    CHECK_FALSE(app::isGlbPath("a/b.gltf"));
+    CHECK_FALSE(app::isGlbPath("-"));
 }
