@@ -66,6 +66,30 @@ double gauss7(const HermiteSegment& c, double lo, double hi) {
     return sum * half;
 }
 
+// Quintic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 and second derivatives c0, c1.
+double quinticHermite(double x, double m0, double m1, double c0, double c1) {
+    const double x2 = x * x, x3 = x2 * x, x4 = x3 * x, x5 = x4 * x;
+    const double h1 = x - 6.0 * x3 + 8.0 * x4 - 3.0 * x5;
+    const double h2 = 0.5 * (x2 - 3.0 * x3 + 3.0 * x4 - x5);
+    const double h3 = 0.5 * (x3 - 2.0 * x4 + x5);
+    const double h4 = -4.0 * x3 + 7.0 * x4 - 3.0 * x5;
+    const double h5 = 10.0 * x3 - 15.0 * x4 + 6.0 * x5;
+    return h5 + m0 * h1 + m1 * h4 + c0 * h2 + c1 * h3;
+}
+
+// 5-point Gauss-Legendre integral of |C'| over [lo, hi], for partial pieces during inversion
+// (at most half an accepted piece, where it is as accurate as the 7-point rule on the whole).
+double gauss5(const HermiteSegment& c, double lo, double hi) {
+    constexpr double x1 = 0.538469310105683091036314420700, x2 = 0.906179845938663992797626878299;
+    constexpr double w0 = 0.568888888888888888888888888889, w1 = 0.478628670499366468041291514836,
+                     w2 = 0.236926885056189087514264040720;
+    const double half = 0.5 * (hi - lo);
+    const double mid = 0.5 * (hi + lo);
+    const double sum = w0 * c.speed(mid) + w1 * (c.speed(mid - half * x1) + c.speed(mid + half * x1)) +
+                       w2 * (c.speed(mid - half * x2) + c.speed(mid + half * x2));
+    return sum * half;
+}
+
 // Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 (clamped to [0, 3]).
 double monotoneCubic(double x, double m0, double m1) {
     m0 = std::clamp(m0, 0.0, 3.0);
@@ -107,6 +131,15 @@ double chordVariance(const HermiteSegment& c, double lo, double hi, const glm::d
 
 }  // namespace
 
+ArcLengthTable::Entry ArcLengthTable::accurateEntry(const HermiteSegment& curve, double u, double s) {
+    const glm::dvec3 d1 = curve.derivative(u);
+    const double speed2 = glm::dot(d1, d1);
+    const double speed = std::sqrt(speed2);
+    // d2u/ds2 = -s''/s'^3 with s'' = (C'.C'')/|C'|; meaningless (and unused) near a cusp.
+    const double bend = speed2 > 0.0 ? -glm::dot(d1, curve.secondDerivative(u)) / (speed2 * speed2) : 0.0;
+    return {u, s, speed, std::isfinite(bend) ? bend : 0.0};
+}
+
 ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
     : ArcLengthTable(curve, [&] {
           PathSettings s;
@@ -126,7 +159,7 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
     std::array<Piece, kMaxChordDepth + 2> stack{};
     int top = 0;
     stack[top++] = {0.0, 1.0, curve.position(0.0), curve.position(1.0), 0};
-    entries_.push_back({0.0, 0.0, 0.0});
+    entries_.push_back({0.0, 0.0, 0.0, 0.0});
     double s = 0.0;
     while (top > 0) {
         const Piece p = stack[--top];
@@ -143,7 +176,7 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
             continue;
         }
         s += glm::length(p.b - p.a);
-        entries_.push_back({p.hi, s, 0.0});
+        entries_.push_back({p.hi, s, 0.0, 0.0});
     }
     length_ = s;
 }
@@ -151,7 +184,7 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
 ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings)
     : method_(settings.arcLength) {
     if (curve.isPoint()) {
-        entries_ = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+        entries_ = {{0.0, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
         length_ = 0.0;
         return;
     }
@@ -164,13 +197,13 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& 
         entries_.reserve(static_cast<std::size_t>(n) + 1);
         glm::dvec3 prev = curve.position(0.0);
         double s = 0.0;
-        entries_.push_back({0.0, 0.0, 0.0});
+        entries_.push_back({0.0, 0.0, 0.0, 0.0});
         for (int k = 1; k <= n; ++k) {
             const double u = k == n ? 1.0 : static_cast<double>(k) / n;
             const glm::dvec3 p = curve.position(u);
             s += glm::length(p - prev);
             prev = p;
-            entries_.push_back({u, s, 0.0});
+            entries_.push_back({u, s, 0.0, 0.0});
         }
         length_ = s;
         return;
@@ -182,7 +215,7 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& 
     const double scale = curve.controlPolygonLength();
     const double tolerance = std::max(kRelativeTolerance * scale, 1e-14 * curve.derivativeBound());
     entries_.reserve(kInitialPieces + 2);
-    entries_.push_back({0.0, 0.0, curve.speed(0.0)});
+    entries_.push_back(accurateEntry(curve, 0.0, 0.0));
     double s = 0.0;
     struct Piece {
         double lo, hi;
@@ -200,7 +233,7 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& 
             const double allowed = tolerance * (piece.hi - piece.lo);
             if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || entries_.size() >= kMaxPieces) {
                 s += q.kronrod;
-                entries_.push_back({piece.hi, s, curve.speed(piece.hi)});
+                entries_.push_back(accurateEntry(curve, piece.hi, s));
                 continue;
             }
             const double mid = 0.5 * (piece.lo + piece.hi);
@@ -246,28 +279,49 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
     const double h = e1.u - e0.u;
     const double ds = e1.s - e0.s;
     const double x = (distance - e0.s) / ds;
-    // Initial guess from the end slopes du/ds = 1 / |C'| (normalised to the piece).
-    const double m0 = e0.speed > 0.0 ? ds / (h * e0.speed) : 3.0;
-    const double m1 = e1.speed > 0.0 ? ds / (h * e1.speed) : 3.0;
-    double u = e0.u + h * monotoneCubic(x, m0, m1);
+    // Initial guess from the end slopes du/ds = 1/|C'| and curvatures d2u/ds2 (normalised to the
+    // piece): a quintic Hermite, error O(h^6); near a cusp (an end speed ~0) a monotone cubic.
+    const double mean = ds / h;
+    double u;
+    if (e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean) {
+        const double g = quinticHermite(x, mean / e0.speed, mean / e1.speed, e0.bend * ds * ds / h, e1.bend * ds * ds / h);
+        u = e0.u + h * std::clamp(g, 0.0, 1.0);
+    } else {
+        const double m0 = e0.speed > 0.0 ? mean / e0.speed : 3.0;
+        const double m1 = e1.speed > 0.0 ? mean / e1.speed : 3.0;
+        u = e0.u + h * monotoneCubic(x, m0, m1);
+    }
 
     // Safeguarded Newton on f(u) = s(u) - distance, bracket [lo, hi] with f(lo) < 0 < f(hi).
+    // Each step's own size predicts the next error (quadratic convergence), so the usual case
+    // needs a single partial integral.
     double lo = e0.u, hi = e1.u;
-    const double tolerance = 1e-12 * length_;
+    const double tolerance = 1e-10 * length_;  // 10x inside the contract's 1e-9 L
     for (int iter = 0; iter < 100; ++iter) {
         // The partial integral from the nearer end of the piece.
-        const double su = (u - e0.u) <= (e1.u - u) ? e0.s + gauss7(curve, e0.u, u)
-                                                   : e1.s - gauss7(curve, u, e1.u);
+        const double su = (u - e0.u) <= (e1.u - u) ? e0.s + gauss5(curve, e0.u, u)
+                                                   : e1.s - gauss5(curve, u, e1.u);
         const double f = su - distance;
-        const double speed = curve.speed(u);
+        const glm::dvec3 d1 = curve.derivative(u);
+        const double speed2 = glm::dot(d1, d1);
+        const double speed = std::sqrt(speed2);
         if (std::abs(f) <= tolerance) {  // one last Newton step squares the remaining error
             if (speed > 0.0) u = std::clamp(u - f / speed, lo, hi);
             break;
         }
         if (f < 0.0) lo = u; else hi = u;
-        double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        u = next;
+        if (speed > 0.0) {
+            const double step = f / speed;
+            const double next = u - step;
+            if (next > lo && next < hi) {
+                // Error after this step ~ |s''| step^2 / 2, with s'' = (C'.C'')/|C'|.
+                const double curvature = std::abs(glm::dot(d1, curve.secondDerivative(u))) / speed;
+                u = next;
+                if (0.5 * curvature * step * step <= tolerance) break;
+                continue;
+            }
+        }
+        u = 0.5 * (lo + hi);
         if (hi - lo <= 1e-15) break;
     }
     return u;

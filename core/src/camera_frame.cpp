@@ -20,6 +20,13 @@ CameraFrame makeFrame(const glm::dvec3& forward, const glm::dvec3& right, double
             break;
         }
     }
+    return frameFromUnitRight(forward, r, rollDegrees);
+}
+
+CameraFrame frameFromUnitRight(const glm::dvec3& forward, const glm::dvec3& right, double rollDegrees) {
+    CameraFrame frame;
+    frame.forward = forward;
+    glm::dvec3 r = right;
     glm::dvec3 up = glm::cross(r, forward);
     if (rollDegrees != 0.0) {
         // Right-hand rotation about forward: up turns towards right.

@@ -213,7 +213,7 @@ CameraPose CameraPath::evaluate(double t) const {
     pose.fov = (1.0 - u) * k0.fov + u * k1.fov;
     pose.roll = (1.0 - u) * k0.roll + u * k1.roll;
     pose.speed = s.ramp.speedAt(at.tau);
-    pose.frame = makeFrame(forward, at.sign * s.frames.rightAt(u, forward), pose.roll);
+    pose.frame = frameFromUnitRight(forward, at.sign * s.frames.rightAt(u, forward), pose.roll);
     return pose;
 }
 

@@ -9,8 +9,9 @@ namespace campath {
 
 // Arc length s(u) of one Hermite segment and its inverse u(s), by one of the methods:
 //  Accurate: adaptive Gauss-Kronrod (7/15) on pieces of u, each piece's error estimate below
-//            1e-13 of the segment's control-polygon length; the inverse is a monotone cubic guess
-//            refined by safeguarded Newton steps on a 7-point Gauss-Legendre partial integral.
+//            1e-13 of the segment's control-polygon length; the inverse is a quintic Hermite
+//            guess (from ds/du and d2s/du2 at the breakpoints) refined by safeguarded Newton
+//            steps on a 5-point Gauss-Legendre integral from the nearer breakpoint.
 //            Robust where |C'| -> 0 (cusps, zero tangents): Newton falls back to bisection.
 //  Table:    the thesis' method: N equal u-steps, chord lengths summed, the nearest entry returned
 //            (no interpolation). Its length is the chord sum.
@@ -49,8 +50,12 @@ private:
     struct Entry {
         double u;      // breakpoint parameter
         double s;      // arc length from 0 to u
-        double speed;  // |C'(u)| (Accurate only)
+        double speed;  // |C'(u)| = ds/du (Accurate only)
+        double bend;   // d2u/ds2 = -(C'.C'') / |C'|^4 (Accurate only; 0 where speed is ~0)
     };
+    // An Accurate breakpoint at u with arc length s.
+    static Entry accurateEntry(const HermiteSegment& curve, double u, double s);
+
     std::vector<Entry> entries_;
     double length_ = 0.0;
     ArcLengthMethod method_ = ArcLengthMethod::Accurate;

@@ -17,4 +17,7 @@ struct CameraFrame {
 // clockwise as seen from behind it, the image counter-clockwise).
 CameraFrame makeFrame(const glm::dvec3& forward, const glm::dvec3& right, double rollDegrees);
 
+// makeFrame for a `right` that is already unit and perpendicular to forward (no projection).
+CameraFrame frameFromUnitRight(const glm::dvec3& forward, const glm::dvec3& right, double rollDegrees);
+
 }  // namespace campath
