@@ -27,7 +27,7 @@ TEST_CASE("arc length: straight segment with zero tangents, s(u) = 3u^2 - 2u^3 (
         const double s = 3 * u * u - 2 * u * u * u;
         CHECK(arc.distanceAt(c, u) == doctest::Approx(s).epsilon(1e-13));
         CHECK(std::abs(arc.parameterAt(c, s) - u) < 1e-9);
-        CHECK(std::abs(c.position(arc.parameterAt(c, s)).x - s) < 1e-12);
+        CHECK(std::abs(c.position(arc.parameterAt(c, s)).x - s) < 1e-10);  // the inverse's tolerance, 1e-10 L
     }
 }
 
@@ -40,7 +40,7 @@ TEST_CASE("arc length: a cusp (C'(1/2) = 0, the path goes out and comes back)") 
         const double d = 0.5 * k / 100.0;
         const double u = arc.parameterAt(c, d);
         const double s = u <= 0.5 ? u - u * u : u * u - u + 0.5;
-        CHECK(std::abs(s - d) < 1e-12);
+        CHECK(std::abs(s - d) < 1e-10 * 0.5);  // 1e-10 L
     }
 }
 
