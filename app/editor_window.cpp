@@ -1,5 +1,6 @@
 #include "editor_window.h"
 
+#include <cstdint>
 #include <filesystem>
 
 #include <epoxy/gl.h>
@@ -10,6 +11,7 @@
 #include <imgui.h>
 
 #include "editor_state.h"
+#include "panel_layout.h"
 
 namespace app {
 namespace {
@@ -21,10 +23,17 @@ void setStyle() {
     ImGui::StyleColorsDark();
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 0.0f;
-    style.FrameRounding = 3.0f;
-    style.GrabRounding = 3.0f;
+    // Square corners and no anti-aliased fills: far fewer triangles for software GL (llvmpipe).
+    style.FrameRounding = 0.0f;
+    style.GrabRounding = 0.0f;
+    style.ChildRounding = 0.0f;
+    style.PopupRounding = 0.0f;
+    style.ScrollbarRounding = 0.0f;
+    style.TabRounding = 0.0f;
+    style.AntiAliasedFill = false;
     style.WindowBorderSize = 1.0f;
     style.ItemSpacing = ImVec2(6, 5);
+    usePanelBackgroundByClear();
 }
 
 }  // namespace
@@ -100,6 +109,18 @@ void EditorWindow::pollEvents(bool idle) {
 
 void EditorWindow::beginFrame() {
     ImGui_ImplOpenGL3_NewFrame();
+    if (!fontFilterSet_) {
+        // Nearest filtering of the font atlas: text is drawn pixel-aligned, so it looks the same,
+        // and software GL (llvmpipe) samples it several times faster for every GUI pixel.
+        const GLuint texture = static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+        if (texture) {
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glBindTexture(GL_TEXTURE_2D, 0);
+            fontFilterSet_ = true;
+        }
+    }
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
 }

@@ -44,6 +44,7 @@ private:
     std::string title_;
     double lastInput_ = 0.0;
     bool imgui_ = false;
+    bool fontFilterSet_ = false;
 };
 
 }  // namespace app

@@ -1,6 +1,7 @@
 // camera-editor: the keyframed camera-path editor and its headless commands.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "editor_window.h"
 #include "file_actions.h"
 #include "frame_stats.h"
+#include "panel_layout.h"
 #include "screenshot.h"
 #include "view_framing.h"
 #include "viewport_renderer.h"
@@ -27,6 +29,8 @@ namespace {
 // Size of the window of screenshot and benchmark runs.
 constexpr int kAutomatedWidth = 1280;
 constexpr int kAutomatedHeight = 720;
+// The benchmark turns the view a little every frame so nothing can be cached between frames.
+constexpr double kBenchDegreesPerFrame = 0.5;
 
 // Open the options' file (or start untitled) and place the free camera.
 bool startDocument(app::EditorState& state, const app::EditorOptions& options) {
@@ -40,6 +44,13 @@ bool startDocument(app::EditorState& state, const app::EditorOptions& options) {
     if (options.overview || state.document.keyframes.empty()) app::frameWholePath(state);
     else app::viewFromCurrentKeyframe(state);
     return true;
+}
+
+// CPU time of the whole process (every thread, including the GL driver's) in milliseconds.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 // True while something moves or the user is interacting: render continuously, else wait for input.
@@ -93,7 +104,7 @@ int main(int argc, char** argv) {
 
     // --- loop
     const int framesToRender = options->benchFrames > 0 ? options->benchFrames : options->frames;
-    std::vector<double> frameMs;
+    std::vector<double> frameMs, frameCpuMs;  // wall time and process CPU time (all threads) per frame
     int frame = 0;
     int exitCode = 0;
     auto previous = std::chrono::steady_clock::now();
@@ -101,9 +112,11 @@ int main(int argc, char** argv) {
         window.pollEvents(!state.automated && !isBusy(state, window));
         if (window.takeCloseRequest()) app::requestQuit(state);
         const auto start = std::chrono::steady_clock::now();
+        const double cpuStart = processCpuMs();
         const double seconds = std::chrono::duration<double>(start - previous).count();
         previous = start;
 
+        if (options->benchFrames > 0) app::orbitAroundPath(state, kBenchDegreesPerFrame);
         window.beginFrame();
         app::buildEditorFrame(state, seconds);
         ImGui::Render();
@@ -111,7 +124,7 @@ int main(int argc, char** argv) {
         window.framebufferSize(fbWidth, fbHeight);
         window.windowSize(winWidth, winHeight);
         glViewport(0, 0, fbWidth, fbHeight);
-        glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+        glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         renderer.render(state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
                         winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
@@ -130,6 +143,7 @@ int main(int argc, char** argv) {
         if (options->benchFrames > 0) {
             glFinish();
             frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            frameCpuMs.push_back(processCpuMs() - cpuStart);
             if (frame >= framesToRender) state.quit = true;
         }
     }
@@ -137,8 +151,11 @@ int main(int argc, char** argv) {
     // --- shutdown
     if (options->benchFrames > 0) {
         const app::FrameStats stats = app::summarizeFrameTimes(frameMs);
-        std::printf("frames %d  keyframes %zu  median %.3f ms  p95 %.3f ms  min %.3f ms  max %.3f ms\n", stats.frames,
-                    state.document.keyframes.size(), stats.medianMs, stats.p95Ms, stats.minMs, stats.maxMs);
+        const app::FrameStats cpu = app::summarizeFrameTimes(frameCpuMs);
+        std::printf("frames %d  keyframes %zu  median %.3f ms  p95 %.3f ms  min %.3f ms  max %.3f ms  "
+                    "(CPU time of all threads per frame: median %.3f ms, p95 %.3f ms)\n",
+                    stats.frames, state.document.keyframes.size(), stats.medianMs, stats.p95Ms, stats.minMs, stats.maxMs,
+                    cpu.medianMs, cpu.p95Ms);
     }
     if (!state.automated) {
         window.windowSize(state.config.windowWidth, state.config.windowHeight);

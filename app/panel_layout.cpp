@@ -39,6 +39,10 @@ PanelLayout computeLayout(const EditorConfig& c, ImVec2 display, float menuHeigh
     return l;
 }
 
+void usePanelBackgroundByClear() {
+    ImGui::GetStyle().Colors[ImGuiCol_WindowBg] = ImVec4(0, 0, 0, 0);
+}
+
 void placeNextWindow(const PanelRect& r) {
     ImGui::SetNextWindowPos(r.pos);
     ImGui::SetNextWindowSize(r.size);

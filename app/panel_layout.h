@@ -20,6 +20,12 @@ struct PanelLayout {
     PanelRect velocitySplitter;  // horizontal bar above the velocity panel
 };
 
+// Background of the panels. Panel windows draw no background of their own: the frame is cleared
+// to this colour first, which saves software GL (llvmpipe) a blended layer over most of the window.
+inline constexpr float kPanelBackground[4] = {0.075f, 0.078f, 0.086f, 1.0f};
+// ImGui style for that: transparent window backgrounds (popups, tooltips and modals keep theirs).
+void usePanelBackgroundByClear();
+
 // Thickness of a splitter bar (pixels).
 inline constexpr float kSplitterThickness = 6.0f;
 

@@ -106,16 +106,16 @@ void velocityPlot(EditorState& s, ImVec2 size) {
     const auto yOf = [&](double v) { return b.y - static_cast<float>(std::clamp(v / top, 0.0, 1.05)) * h; };
     const auto vOf = [&](float y) { return std::clamp((b.y - y) / h * top, 0.0, top); };
 
-    // Keyframe times (thinned to one line per 2 pixels).
+    // Keyframe times (thinned to one line per 4 pixels).
     float lastX = -1e9f;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const float x = xOf(s.path.keyframeTime(i));
-        if (x - lastX < 2.0f && i != keys.current()) continue;
+        if (x - lastX < 4.0f && i != keys.current()) continue;
         lastX = x;
         dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), IM_COL32(80, 90, 110, 255));
     }
-    // v(t) and s(t), sampled every 2 pixels; s by the trapezoid rule over the same samples.
-    const int samples = std::max(2, static_cast<int>(w / 2.0f));
+    // v(t) and s(t), sampled every 3 pixels; s by the trapezoid rule over the same samples.
+    const int samples = std::max(2, static_cast<int>(w / 3.0f));
     std::vector<ImVec2> vLine(static_cast<std::size_t>(samples) + 1), sLine(vLine.size());
     double distance = 0.0, previous = s.path.speedAt(0.0);
     for (int j = 0; j <= samples; ++j) {
@@ -145,10 +145,10 @@ void velocityPlot(EditorState& s, ImVec2 size) {
             hotDistance = dx * dx + dy * dy;
         }
         const bool current = i == keys.current();
-        if (p.x - lastX < 3.0f && !current) continue;
+        if (p.x - lastX < 4.0f && !current) continue;
         lastX = p.x;
-        dl->AddCircleFilled(p, current ? kPointRadius + 1.5f : kPointRadius,
-                            current ? IM_COL32(255, 235, 25, 255) : IM_COL32(230, 230, 240, 255));
+        if (current) dl->AddCircleFilled(p, kPointRadius + 1.5f, IM_COL32(255, 235, 25, 255));
+        else dl->AddRectFilled(ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3), IM_COL32(230, 230, 240, 255));
     }
 
     // Interaction: drag a point (velocity), or press elsewhere and drag to scrub.

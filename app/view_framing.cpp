@@ -28,6 +28,16 @@ void frameWholePath(EditorState& s) {
     s.camera.speed = std::clamp(radius * 0.25, kMinFlySpeed, kMaxFlySpeed);
 }
 
+void orbitAroundPath(EditorState& s, double degrees) {
+    glm::dvec3 centre(0.0);
+    const auto& keys = s.document.keyframes.keys();
+    for (const campath::Keyframe& k : keys) centre += k.position / static_cast<double>(keys.size());
+    // Pivot: the point of the view ray nearest to the centre, so the view keeps its aim.
+    const glm::dvec3 forward = cameraForward(s.camera);
+    const glm::dvec3 pivot = s.camera.position + forward * std::max(1.0, glm::dot(centre - s.camera.position, forward));
+    orbitCamera(s.camera, pivot, degrees, 0.0);
+}
+
 void viewFromCurrentKeyframe(EditorState& s) {
     const campath::KeyframeList& keys = s.document.keyframes;
     if (keys.empty()) return;

@@ -10,4 +10,8 @@ void frameWholePath(EditorState& state);
 // the list is empty).
 void viewFromCurrentKeyframe(EditorState& state);
 
+// Turn the free camera by `degrees` about the vertical axis through the centre of the keyframes
+// (the benchmark's moving view).
+void orbitAroundPath(EditorState& state, double degrees);
+
 }  // namespace app

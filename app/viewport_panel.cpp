@@ -22,6 +22,9 @@ constexpr double kLookDegreesPerPixel = 0.15;
 constexpr double kShiftSpeedFactor = 4.0;
 constexpr float kPickRadius = 14.0f;
 constexpr float kHandleRadius = 6.0f;
+// Labels closer than this (pixels) to the previous one drawn are skipped: dense paths stay
+// readable, and software GL pays for every glyph quad.
+constexpr float kLabelSpacing = 24.0f;
 
 // Screen position (window pixels) of world point p, or false when behind the eye.
 bool project(const ViewportFrame& v, const glm::dvec3& p, ImVec2& out) {
@@ -175,18 +178,21 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
         // Numbers: skip a label that would sit on the previous one (dense paths stay readable).
         ImVec2 last(-1e9f, -1e9f);
         char text[32];
+        // Long paths label every 5th or 10th key (numbers 5, 10, ...), plus the current one.
+        const std::size_t step = keys.size() <= 100 ? 1 : keys.size() <= 400 ? 5 : 10;
         for (std::size_t i = 0; i < keys.size(); ++i) {
+            const bool current = i == keys.current();
+            if (!current && (i + 1) % step != 0 && i != 0) continue;
             ImVec2 sp;
             if (!project(v, keys[i].position, sp) || sp.x < lo.x || sp.y < lo.y || sp.x > hi.x || sp.y > hi.y) continue;
-            const bool current = i == keys.current();
-            if (!current && distance2(sp, last) < 18.0f * 18.0f) continue;
+            if (!current && distance2(sp, last) < kLabelSpacing * kLabelSpacing) continue;
             last = sp;
             const KeyProblem p = i < s.keyProblems.size() ? s.keyProblems[i] : KeyProblem::None;
             const bool problem = p != KeyProblem::None, error = p == KeyProblem::Error;
             std::snprintf(text, sizeof text, problem ? "%zu !" : "%zu", i + 1);
             ImU32 colour = current ? colourU32(kCurrentKeyColour) : IM_COL32(235, 245, 255, 255);
             if (problem) colour = error ? IM_COL32(255, 80, 70, 255) : IM_COL32(255, 190, 60, 255);
-            dl->AddText(ImVec2(sp.x + 6, sp.y - 16), IM_COL32(0, 0, 0, 160), text);
+            if (current) dl->AddText(ImVec2(sp.x + 6, sp.y - 16), IM_COL32(0, 0, 0, 190), text);  // shadow
             dl->AddText(ImVec2(sp.x + 5, sp.y - 17), colour, text);
         }
     }

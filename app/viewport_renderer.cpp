@@ -32,7 +32,7 @@ void ViewportRenderer::render(EditorState& s, float sx, float sy, int framebuffe
     std::optional<campath::CameraPose> pathCamera;
     if (s.view.pathCamera && !s.view.lookThroughPathCamera && s.path.keyframeCount() >= 2)
         pathCamera = s.path.evaluate(s.playback.time);
-    path_.draw(v.viewProjection, v.eye, s.view, s.path, s.document, pathCamera);
+    path_.draw(v.viewProjection, static_cast<float>(w), static_cast<float>(h), v.eye, s.view, s.path, s.document, pathCamera);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
 }
