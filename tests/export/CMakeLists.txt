@@ -1,25 +1,30 @@
 # Export (glTF, nerfstudio, CSV) through the real binary, read back with independent readers
 # (tinygltf's loader, nlohmann json, a CSV parser), and the glTF checked by the Khronos validator.
-add_executable(export_tests export_tests.cpp frame_sampling_tests.cpp ${PROJECT_SOURCE_DIR}/app/gltf_export.cpp)
-target_include_directories(export_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(export_tests PRIVATE camera::core doctest::doctest TinyGLTF::TinyGLTF)
-target_compile_options(export_tests PRIVATE -Wall -Wextra)
-
 find_program(NODE_EXECUTABLE node)
 if(NOT NODE_EXECUTABLE)
   set(NODE_EXECUTABLE "")
 endif()
 set(VALIDATOR_DIR ${PROJECT_SOURCE_DIR}/tests/validator)
-target_compile_definitions(export_tests PRIVATE
-  CAMERA_EDITOR_BINARY="$<TARGET_FILE:camera-editor>"
-  CAMERA_EDITOR_ASSETS="${PROJECT_SOURCE_DIR}/assets"
-  NODE_EXECUTABLE="${NODE_EXECUTABLE}"
-  GLTF_VALIDATE_SCRIPT="${VALIDATOR_DIR}/validate.js")
-add_dependencies(export_tests camera-editor)
 
-# Installs the npm package gltf-validator into tests/validator/node_modules (git-ignored) once
-# per ctest run; the validator tests require it.
+function(export_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app)
+  target_link_libraries(${name} PRIVATE camera::core doctest::doctest TinyGLTF::TinyGLTF)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE
+    CAMERA_EDITOR_BINARY="$<TARGET_FILE:camera-editor>"
+    CAMERA_EDITOR_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+    NODE_EXECUTABLE="${NODE_EXECUTABLE}"
+    GLTF_VALIDATE_SCRIPT="${VALIDATOR_DIR}/validate.js")
+  add_dependencies(${name} camera-editor)
+endfunction()
+
+export_test_executable(export_tests export_tests.cpp frame_sampling_tests.cpp ${PROJECT_SOURCE_DIR}/app/gltf_export.cpp)
+doctest_discover_tests(export_tests TEST_PREFIX "export: ")
+
+# The validator: the npm package gltf-validator, installed into tests/validator/node_modules
+# (git-ignored) once per ctest run by a fixture that only the validator test requires.
+export_test_executable(export_validator_tests validator_tests.cpp)
 add_test(NAME "export: install gltf-validator" COMMAND bash ${VALIDATOR_DIR}/setup.sh)
 set_tests_properties("export: install gltf-validator" PROPERTIES FIXTURES_SETUP gltf_validator TIMEOUT 300)
-
-doctest_discover_tests(export_tests TEST_PREFIX "export: " PROPERTIES FIXTURES_REQUIRED gltf_validator)
+doctest_discover_tests(export_validator_tests TEST_PREFIX "export: " PROPERTIES FIXTURES_REQUIRED gltf_validator)
