@@ -3,6 +3,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -224,4 +225,32 @@ TEST_CASE("fly camera: forward, orbit keeps the distance") {
     const glm::dvec3 pivot = c.position + app::cameraForward(c) * 5.0;
     app::orbitCamera(c, pivot, 30.0, 10.0);
     CHECK(glm::length(pivot - c.position) == doctest::Approx(5.0));
+}
+
+TEST_CASE("edits: dragging a tangent length on a 1000-key path stays fast (incremental re-bake)") {
+    app::EditorState s;
+    std::vector<Keyframe> keys;
+    for (int i = 0; i < 1000; ++i) {
+        Keyframe k = key(0.0);
+        k.position = {14.0 * std::cos(i * 0.157), 2.0 + 0.004 * i, 14.0 * std::sin(i * 0.157)};
+        k.lookAt = {0.0, 2.0, 0.0};
+        keys.push_back(k);
+    }
+    Document d;
+    d.keyframes = campath::KeyframeList(keys);
+    app::replaceDocument(s, d, "");
+    app::beginWidgetEdit(s);
+    const auto start = std::chrono::steady_clock::now();
+    const int steps = 200;  // a drag of 200 frames
+    for (int i = 0; i < steps; ++i) {
+        Keyframe k = s.document.keyframes[500];
+        k.tangentLength = 2.5 + 0.01 * i;
+        app::setKeyframe(s, 500, k);
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / steps;
+    app::endWidgetEdit(s);
+    MESSAGE("one tangent-length drag step on 1000 keys: " << ms << " ms");
+    CHECK(ms < 4.0);
+    CHECK(s.history.undoCount() == 1);
+    CHECK(s.pathChange.keys);
 }
