@@ -24,7 +24,7 @@ if(XVFB_RUN)
   add_test(NAME "gui: bench 1000 keyframes"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>
             ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties("gui: bench 1000 keyframes" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+  set_tests_properties("gui: bench 1000 keyframes" PROPERTIES TIMEOUT 300 LABELS "gui;benchmark" RUN_SERIAL TRUE)
   if(XDOTOOL AND PYTHON3)
     add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
