@@ -296,7 +296,9 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
     // Each step's own size predicts the next error (quadratic convergence), so the usual case
     // needs a single partial integral.
     double lo = e0.u, hi = e1.u;
-    const double tolerance = 1e-10 * length_;  // 10x inside the contract's 1e-9 L
+    // Far inside the contract's 1e-9 L: the error must also be smooth in distance, or 1 kHz finite
+    // differences of positions show it as speed error (1e-10 L measured 1e-5 relative there).
+    const double tolerance = 1e-12 * length_;
     for (int iter = 0; iter < 100; ++iter) {
         // The partial integral from the nearer end of the piece.
         const double su = (u - e0.u) <= (e1.u - u) ? e0.s + gauss5(curve, e0.u, u)

@@ -27,7 +27,7 @@ TEST_CASE("arc length: straight segment with zero tangents, s(u) = 3u^2 - 2u^3 (
         const double s = 3 * u * u - 2 * u * u * u;
         CHECK(arc.distanceAt(c, u) == doctest::Approx(s).epsilon(1e-13));
         CHECK(std::abs(arc.parameterAt(c, s) - u) < 1e-9);
-        CHECK(std::abs(c.position(arc.parameterAt(c, s)).x - s) < 1e-10);  // the inverse's tolerance, 1e-10 L
+        CHECK(std::abs(c.position(arc.parameterAt(c, s)).x - s) < 1e-11);  // the inverse's tolerance is 1e-12 L
     }
 }
 
