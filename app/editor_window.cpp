@@ -1,5 +1,6 @@
 #include "editor_window.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 
@@ -44,6 +45,10 @@ void EditorWindow::keyCallback(GLFWwindow* window, int key, int, int action, int
     self->lastInput_ = glfwGetTime();
     const bool repeatable = key == GLFW_KEY_PAGE_UP || key == GLFW_KEY_PAGE_DOWN || key == GLFW_KEY_Z || key == GLFW_KEY_Y;
     if (action == GLFW_PRESS || (action == GLFW_REPEAT && repeatable)) self->state_->keyPresses.push_back({key, mods});
+    if (action == GLFW_PRESS) self->pressedThisPoll_.push_back(key);
+    if (action == GLFW_RELEASE && std::find(self->pressedThisPoll_.begin(), self->pressedThisPoll_.end(), key) !=
+                                      self->pressedThisPoll_.end())
+        self->releaseNextPoll_.push_back(key);
 }
 
 void EditorWindow::inputCallback(GLFWwindow* window) {
@@ -103,8 +108,15 @@ void EditorWindow::close() {
 }
 
 void EditorWindow::pollEvents(bool idle) {
+    ImGuiIO& io = ImGui::GetIO();
+    for (int key : releaseNextPoll_)
+        if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = false;
+    releaseNextPoll_.clear();
+    pressedThisPoll_.clear();
     if (idle) glfwWaitEventsTimeout(0.25);
     else glfwPollEvents();
+    for (int key : releaseNextPoll_)  // pressed and released within this poll: down for one frame
+        if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = true;
 }
 
 void EditorWindow::beginFrame() {

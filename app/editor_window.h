@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -45,6 +46,10 @@ private:
     double lastInput_ = 0.0;
     bool imgui_ = false;
     bool fontFilterSet_ = false;
+    // ImGui 1.86 reads key state once per frame, so a press and release within one poll would be
+    // lost: such keys are held down for one frame, then released.
+    std::vector<int> pressedThisPoll_;
+    std::vector<int> releaseNextPoll_;
 };
 
 }  // namespace app

@@ -105,6 +105,28 @@ bool openFileNow(EditorState& s, const std::string& path) {
 }
 
 void drawFileDialogs(EditorState& s) {
+    // Load and save errors. Drawn first: a popup opened in the frame another one closes would be
+    // dropped by ImGui 1.86, so an error found below opens its modal next frame.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    if (s.files.showError) {
+        ImGui::OpenPopup(kErrorPopup);
+        s.files.showError = false;
+    }
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(display.x * 0.8f, display.y * 0.8f));
+    if (ImGui::BeginPopupModal(kErrorPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted(s.files.errorTitle.c_str());
+        ImGui::Separator();
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+        ImGui::TextUnformatted(s.files.errorMessage.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::Spacing();
+        if (ImGui::Button("OK", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+
     // The file browser (Open or Save As).
     if (const auto chosen = drawFileBrowser(s.files.browser)) {
         if (s.files.browser.purpose == FileBrowser::Purpose::Open) {
@@ -119,7 +141,6 @@ void drawFileDialogs(EditorState& s) {
         ImGui::OpenPopup(kUnsavedPopup);
         s.files.askUnsaved = false;
     }
-    const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal(kUnsavedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         const std::string name = s.filePath.empty() ? "the untitled document" : std::filesystem::path(s.filePath).filename().string();
@@ -144,25 +165,6 @@ void drawFileDialogs(EditorState& s) {
         ImGui::EndPopup();
     }
 
-    // Load and save errors.
-    if (s.files.showError) {
-        ImGui::OpenPopup(kErrorPopup);
-        s.files.showError = false;
-    }
-    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(display.x * 0.8f, display.y * 0.8f));
-    if (ImGui::BeginPopupModal(kErrorPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted(s.files.errorTitle.c_str());
-        ImGui::Separator();
-        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
-        ImGui::TextUnformatted(s.files.errorMessage.c_str());
-        ImGui::PopTextWrapPos();
-        ImGui::Spacing();
-        if (ImGui::Button("OK", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-            ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-    }
 }
 
 std::string windowTitle(const EditorState& s) {
