@@ -20,3 +20,18 @@ add_test(NAME bench.core_bench.smoke
          COMMAND core_bench --benchmark_min_time=0.001)
 add_test(NAME bench.core_accuracy COMMAND core_accuracy)
 set_tests_properties(bench.core_bench.smoke bench.core_accuracy PROPERTIES LABELS bench TIMEOUT 300)
+
+# Arc length and motion quality report (issue 5): every arc-length method swept over its sample
+# count or tolerance, next to Boost.Math (header-only: libboost-dev), on the demo, a spiral, a
+# cusp path and 1,000 random keys. Full run (docs/arc-length.md):
+#   arc_length_report --csv arc-length.csv --view-csv arc-length-view.csv
+# CTest runs a quick sweep; it asserts accuracy orderings (never timing).
+find_package(Boost 1.71 REQUIRED)
+add_executable(arc_length_report arc_length_report.cpp)
+target_link_libraries(arc_length_report PRIVATE campath_bench_support Boost::headers)
+target_compile_definitions(arc_length_report PRIVATE CAMPATH_DEMO_FILE="${PROJECT_SOURCE_DIR}/assets/demo.json")
+target_compile_options(arc_length_report PRIVATE -Wall -Wextra)
+add_test(NAME bench.arc_length_report.quick
+         COMMAND arc_length_report --quick --allow-known-zero-speed-bug --csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-quick.csv
+                 --view-csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-view-quick.csv)
+set_tests_properties(bench.arc_length_report.quick PROPERTIES LABELS bench TIMEOUT 300)

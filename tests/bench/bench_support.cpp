@@ -160,6 +160,7 @@ ReferencePath::ReferencePath(const campath::Document& document, int subintervals
     const std::size_t n = keys.size();
     if (n < 2) throw std::invalid_argument("reference: needs at least 2 keys");
     const long double alpha = std::clamp(static_cast<long double>(st.easeFraction), 0.0L, 0.5L);
+    sine_ = st.speedProfile == campath::SpeedProfile::Sine;
 
     // Tangents T_i = lambda_i * normalize(B_i - P_i), in long double.
     std::vector<std::array<long double, 3>> tangents(n);
@@ -292,8 +293,11 @@ long double ReferencePath::distanceFraction(std::size_t i, long double tau) cons
         d = s.va * tau;
     } else if (tau <= s.b && s.b > s.a) {
         const long double w = s.b - s.a, x = (tau - s.a) / w;
-        // integral of (vb - va) w(x) over the ramp: linear profile W(x) = x^2 / 2 (default).
-        d = s.va * s.a + s.va * (tau - s.a) + (s.vb - s.va) * w * 0.5L * x * x;
+        // integral of (vb - va) w(x) over the ramp: W(x) = x^2 / 2 (linear, the default) or
+        // x / 2 - sin(pi x) / (2 pi) (sine).
+        const long double pi = std::numbers::pi_v<long double>;
+        const long double W = sine_ ? 0.5L * x - std::sin(pi * x) / (2.0L * pi) : 0.5L * x * x;
+        d = s.va * s.a + s.va * (tau - s.a) + (s.vb - s.va) * w * W;
     } else {
         d = s.va * s.a + (s.va + s.vb) * (s.b - s.a) / 2.0L + s.vb * (tau - s.b);
     }
@@ -306,7 +310,9 @@ long double ReferencePath::speedAt(std::size_t i, long double tau) const {
     if (tau < s.a) return s.va;
     if (tau > s.b) return s.vb;
     if (!(s.b > s.a)) return s.vb;
-    return s.va + (s.vb - s.va) * (tau - s.a) / (s.b - s.a);
+    const long double x = (tau - s.a) / (s.b - s.a);
+    const long double w = sine_ ? 0.5L * (1.0L - std::cos(std::numbers::pi_v<long double> * x)) : x;
+    return s.va + (s.vb - s.va) * w;
 }
 
 void ReferencePath::positionAtDistance(std::size_t i, long double distance, long double out[3]) const {

@@ -45,8 +45,9 @@ std::vector<double> randomTimes(double duration, std::size_t count, std::uint64_
 // Settings with the given arc-length method (everything else default).
 campath::PathSettings settingsFor(campath::ArcLengthMethod method, int samples);
 
-// The independent reference of a whole path (default settings except the arc-length method,
-// which the reference does not need: it is always "exact").
+// The independent reference of a whole path (the "view" tangent mode, the document's ease
+// fraction and speed profile, linear or sine; the arc-length method is not needed: it is always
+// "exact").
 class ReferencePath {
 public:
     // `subintervals` equal pieces of u per segment, 8-point Gauss-Legendre on each.
@@ -102,6 +103,7 @@ private:
     std::vector<Segment> segments_;
     std::vector<long double> durations_, starts_;
     int subintervals_;
+    bool sine_ = false;  // speed profile: w(x) = x (linear) or (1 - cos(pi x)) / 2 (sine)
     long double selfCheck_ = 0.0L;
     mutable std::vector<SegmentSample> samples_;
 };
