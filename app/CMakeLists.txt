@@ -44,3 +44,7 @@ target_compile_options(camera-editor PRIVATE -Wall -Wextra)
 # `camera-editor export`: glTF (tinygltf), nerfstudio camera_path.json and CSV.
 target_sources(camera-editor PRIVATE export_command.cpp gltf_export.cpp)
 target_link_libraries(camera-editor PRIVATE TinyGLTF::TinyGLTF)
+
+# `camera-editor render`: the flythrough drawn offscreen (a framebuffer object in a hidden window)
+# to numbered PNGs, or piped to ffmpeg for a video.
+target_sources(camera-editor PRIVATE render_command.cpp offscreen_renderer.cpp)

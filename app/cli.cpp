@@ -12,6 +12,7 @@
 #include "campath/camera_path.h"
 #include "campath/scene_file.h"
 #include "export_command.h"
+#include "render_command.h"
 
 namespace app {
 namespace {
@@ -131,7 +132,8 @@ int runSample(const std::vector<std::string>& args) {
 }  // namespace
 
 bool isCommand(const std::vector<std::string>& args) {
-    return !args.empty() && (args[0] == "info" || args[0] == "sample" || args[0] == "export");
+    return !args.empty() && (args[0] == "info" || args[0] == "sample" || args[0] == "export" ||
+                              args[0] == "render");
 }
 
 std::string usage() {
@@ -140,8 +142,13 @@ std::string usage() {
            "       camera-editor sample FILE --fps N    camera position and look-at as CSV\n"
            "       camera-editor export FILE --format gltf|nerfstudio|csv --fps N [--size WxH] -o OUT\n"
            "                                            bake the path to glTF, nerfstudio JSON or CSV\n"
+           "       camera-editor render FILE --fps N --size WxH -o DIR|OUT.mp4\n"
+           "                                            render the flythrough to PNG frames or a video\n"
            "       camera-editor --screenshot OUT.png [--frames N] [--overview] FILE\n"
            "                                            render N frames (default 3), save the window as PNG\n"
+           "       camera-editor ... [--look-through] [--time T] FILE\n"
+           "                                            start at time T seconds, looking through the path\n"
+           "                                            camera without the overlay (what render draws)\n"
            "       camera-editor --bench-frames N FILE  render N frames, print median and p95 frame time\n"
            "       camera-editor COMMAND --help         help for one command\n";
 }
@@ -151,6 +158,7 @@ int runCommand(const std::vector<std::string>& args) {
     if (args[0] == "info") return runInfo(args);
     if (args[0] == "sample") return runSample(args);
     if (args[0] == "export") return runExportCommand(args);
+    if (args[0] == "render") return runRenderCommand(args);  // the only command that opens a GL context
     return usageError("unknown command '" + args[0] + "'", usage().c_str());
 }
 

@@ -1,5 +1,6 @@
 #include "editor_options.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace app {
@@ -30,6 +31,13 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
                 return error = "--bench-frames needs a count >= 1", std::nullopt;
         } else if (a == "--overview") {
             o.overview = true;
+        } else if (a == "--look-through") {
+            o.lookThrough = true;
+        } else if (a == "--time") {
+            char* end = nullptr;
+            if (hasValue) o.time = std::strtod(args[++i].c_str(), &end);
+            if (!hasValue || end == args[i].c_str() || *end != '\0' || !std::isfinite(o.time) || o.time < 0.0)
+                return error = "--time needs seconds >= 0", std::nullopt;
         } else if (!a.empty() && a[0] == '-') {
             return error = "unknown option " + a, std::nullopt;
         } else if (o.file.empty()) {

@@ -6,7 +6,7 @@
 namespace app {
 
 // How the editor was started: camera-editor [--screenshot OUT.png] [--frames N]
-// [--bench-frames N] [--overview] [FILE].
+// [--bench-frames N] [--overview] [--look-through [--time T]] [FILE].
 struct EditorOptions {
     // Scene to open; empty starts with a new, untitled document.
     std::string file;
@@ -18,6 +18,13 @@ struct EditorOptions {
     int benchFrames = 0;
     // Start with the free camera framing the whole path instead of at the current keyframe.
     bool overview = false;
+    // Start looking through the path camera with the path overlay hidden (View > Keyframes,
+    // Look-at lines, Path, Tangent handles, Path camera off): the viewport then shows what
+    // `camera-editor render` draws for t = time. A screenshot run also prints
+    // "viewport X Y W H" (the 3D view's rectangle in window pixels, origin top left) on stdout.
+    bool lookThrough = false;
+    // Playback time to start at (seconds, >= 0; clamped to the path's duration).
+    double time = 0.0;
     // Screenshot and benchmark runs: fixed 1280x720 window, no vsync, config neither read nor written.
     bool automated() const { return !screenshotPath.empty() || benchFrames > 0; }
 };

@@ -43,6 +43,9 @@ bool startDocument(app::EditorState& state, const app::EditorOptions& options) {
     }
     if (options.overview || state.document.keyframes.empty()) app::frameWholePath(state);
     else app::viewFromCurrentKeyframe(state);
+    state.playback.time = options.time;
+    // What `camera-editor render` draws at t = options.time: the path camera's view, no overlay.
+    if (options.lookThrough) state.view = app::ViewToggles{false, false, false, false, false, true};
     return true;
 }
 
@@ -136,6 +139,9 @@ int main(int argc, char** argv) {
                 std::cerr << "camera-editor: " << error << "\n";
                 exitCode = 1;
             }
+            if (options->lookThrough)  // where the 3D view is in the screenshot (window pixels, top left)
+                std::printf("viewport %g %g %g %g\n", state.viewport.origin.x, state.viewport.origin.y,
+                            state.viewport.size.x, state.viewport.size.y);
             state.quit = true;
         }
         window.swapBuffers();

@@ -1,0 +1,24 @@
+# `camera-editor render`: PNG frames and video against `sample`, and a rendered frame against the
+# editor's screenshot of the same pose. GL runs start their own Xvfb (xvfb-run).
+add_executable(render_image_check render_image_check.cpp)
+target_link_libraries(render_image_check PRIVATE stb::stb)
+target_compile_options(render_image_check PRIVATE -Wall -Wextra)
+
+find_program(XVFB_RUN xvfb-run)
+set(RENDER_SCENE ${PROJECT_SOURCE_DIR}/assets/demo.json)
+set(RENDER_TEST ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh)
+
+function(render_test mode name needs_display)
+  if(needs_display AND NOT XVFB_RUN)
+    return()
+  endif()
+  add_test(NAME "render: ${name}"
+    COMMAND ${RENDER_TEST} ${mode} $<TARGET_FILE:camera-editor> $<TARGET_FILE:render_image_check> ${RENDER_SCENE}
+            ${CMAKE_CURRENT_BINARY_DIR}/${mode})
+  set_tests_properties("render: ${name}" PROPERTIES TIMEOUT 400 LABELS render SKIP_RETURN_CODE 77)
+endfunction()
+
+render_test(frames "PNG frames, one per sample row, not blank" TRUE)
+render_test(video "mp4 with one frame per sample row (ffprobe)" TRUE)
+render_test(screenshot "a rendered frame equals the editor's look-through screenshot" TRUE)
+render_test(usage "bad usage, odd video size, missing ffmpeg, no keyframes" FALSE)
