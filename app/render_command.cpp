@@ -5,12 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <deque>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -213,9 +216,9 @@ private:
 };
 
 bool writePng(const fs::path& file, int width, int height, const std::vector<unsigned char>& bottomUp,
-              std::vector<unsigned char>& scratch, std::string& error) {
+              std::string& error) {
     const std::size_t row = static_cast<std::size_t>(width) * 3;
-    scratch.resize(bottomUp.size());
+    std::vector<unsigned char> scratch(bottomUp.size());
     for (int y = 0; y < height; ++y)
         std::memcpy(&scratch[static_cast<std::size_t>(y) * row], &bottomUp[static_cast<std::size_t>(height - 1 - y) * row], row);
     fs::path temporary = file;
@@ -346,7 +349,17 @@ RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& op
         return result;
     };
 
-    std::vector<unsigned char> pixels, scratch;
+    // PNG encoding (~100 ms for 1280x720, 6x the drawing on llvmpipe) runs on up to one thread per
+    // core, `encoders` frames at a time; a frame is encoded while the next ones are drawn.
+    const std::size_t encoders = std::max(1u, std::thread::hardware_concurrency());
+    std::deque<std::future<std::string>> writing;  // each: empty, or the error of one frame
+    const auto waitForWriter = [&]() {
+        const std::string error = writing.front().get();
+        writing.pop_front();
+        if (!error.empty() && result.message.empty()) result.message = error;
+        return error.empty();
+    };
+    std::vector<unsigned char> pixels;
     const auto start = Clock::now();
     for (std::size_t k = 0; k < times.size(); ++k) {
         const auto t0 = Clock::now();
@@ -360,8 +373,20 @@ RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& op
                 return failVideo("ffmpeg stopped at frame " + std::to_string(k) + " of " + std::to_string(times.size()) +
                                  " (exit status " + std::to_string(status) + ")");
             }
-        } else if (!writePng(target / frameName(k), options.width, options.height, pixels, scratch, result.message)) {
-            return result;
+        } else {
+            writing.push_back(std::async(std::launch::async, [file = target / frameName(k), w = options.width,
+                                                              h = options.height, frame = std::move(pixels)]() {
+                std::string error;
+                writePng(file, w, h, frame, error);
+                return error;
+            }));
+            pixels = {};
+            bool ok = true;
+            while (writing.size() >= encoders) ok = waitForWriter() && ok;
+            if (!ok) {
+                while (!writing.empty()) waitForWriter();
+                return result;
+            }
         }
         const auto t2 = Clock::now();
         result.renderSeconds += std::chrono::duration<double>(t1 - t0).count();
@@ -372,6 +397,7 @@ RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& op
             const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
             const double left = elapsed / static_cast<double>(k + 1) * static_cast<double>(times.size() - k - 1);
             if (!progress(k + 1, times.size(), left)) {
+                while (!writing.empty()) waitForWriter();
                 result.cancelled = true;
                 result.message = "cancelled after " + std::to_string(k + 1) + " of " + std::to_string(times.size()) + " frames";
                 if (video) return failVideo(result.message);
@@ -380,6 +406,13 @@ RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& op
         }
     }
     renderer.close();
+    {
+        const auto t0 = Clock::now();
+        bool ok = true;
+        while (!writing.empty()) ok = waitForWriter() && ok;
+        result.encodeSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (!ok) return result;
+    }
 
     if (video) {
         const auto t0 = Clock::now();
@@ -396,6 +429,7 @@ RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& op
         }
     }
     result.ok = true;
+    result.totalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
 }
 
@@ -477,9 +511,12 @@ int runRenderCommand(const std::vector<std::string>& args) {
         return 1;
     }
     const double n = static_cast<double>(std::max<std::size_t>(result.frames, 1));
-    std::fprintf(stderr, "rendered %zu frames of %dx%d to %s: %.1f ms per frame drawing and reading back, %.1f ms %s\n",
-                 result.frames, options.width, options.height, out.c_str(), 1e3 * result.renderSeconds / n,
-                 1e3 * result.encodeSeconds / n, isVideoOutput(out) ? "piping to ffmpeg" : "encoding and writing PNG");
+    std::fprintf(stderr,
+                 "rendered %zu frames of %dx%d to %s in %.1f s: %.1f ms per frame in all, of which %.1f ms drawing and "
+                 "reading back, %.1f ms waiting for %s\n",
+                 result.frames, options.width, options.height, out.c_str(), result.totalSeconds,
+                 1e3 * result.totalSeconds / n, 1e3 * result.renderSeconds / n, 1e3 * result.encodeSeconds / n,
+                 isVideoOutput(out) ? "ffmpeg" : "the PNG encoders");
     return 0;
 }
 

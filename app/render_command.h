@@ -22,7 +22,8 @@ struct RenderResult {
     bool cancelled = false;
     std::size_t frames = 0;       // frames rendered and written
     double renderSeconds = 0.0;   // GL draw + glFinish + read-back, all frames
-    double encodeSeconds = 0.0;   // PNG encoding and writing, or piping to ffmpeg and its finish
+    double encodeSeconds = 0.0;   // waiting for the PNG encoder threads, or piping to ffmpeg and its finish
+    double totalSeconds = 0.0;    // wall time of the whole render (on success)
     std::string message;          // on failure: one line naming the file and what went wrong
 };
 
@@ -42,7 +43,8 @@ bool isVideoOutput(const std::string& out);
 //
 // `out` is either a folder (created if missing) that receives frame_000000.png, frame_000001.png,
 // ... (RGB, top row first; each written to a temporary name and renamed; frame_NNNNNN.png files
-// numbered right after the last frame, left by an earlier longer render, are removed), or a video
+// numbered right after the last frame, left by an earlier longer render, are removed; PNGs are
+// encoded on one thread per core while the next frames are drawn), or a video
 // file (isVideoOutput) encoded by ffmpeg from raw RGBA frames piped to it: H.264 (libx264) when
 // ffmpeg has it, else MPEG-4 Part 2, yuv420p, so width and height must be even. The video is
 // written to a temporary file next to `out` and renamed at the end: a failed or cancelled render

@@ -22,3 +22,17 @@ render_test(frames "PNG frames, one per sample row, not blank" TRUE)
 render_test(video "mp4 with one frame per sample row (ffprobe)" TRUE)
 render_test(screenshot "a rendered frame equals the editor's look-through screenshot" TRUE)
 render_test(usage "bad usage, odd video size, missing ffmpeg, no keyframes" FALSE)
+
+# renderPath as the editor's File > Render calls it (progress, Cancel, the caller's context).
+add_executable(render_api_tests render_api_tests.cpp
+  ${PROJECT_SOURCE_DIR}/app/render_command.cpp ${PROJECT_SOURCE_DIR}/app/offscreen_renderer.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene_renderer.cpp ${PROJECT_SOURCE_DIR}/app/gl_program.cpp)
+target_link_libraries(render_api_tests PRIVATE camera_editor_model camera::core imgui::imgui stb::stb doctest::doctest)
+target_compile_definitions(render_api_tests PRIVATE RENDER_SCENE="${RENDER_SCENE}"
+                                                   RENDER_WORK="${CMAKE_CURRENT_BINARY_DIR}/api")
+target_compile_options(render_api_tests PRIVATE -Wall -Wextra)
+if(XVFB_RUN)
+  add_test(NAME "render: renderPath progress, Cancel and the caller's GL context"
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_api_tests>)
+  set_tests_properties("render: renderPath progress, Cancel and the caller's GL context" PROPERTIES TIMEOUT 300 LABELS render)
+endif()
