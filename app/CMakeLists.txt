@@ -1,19 +1,24 @@
 # camera-editor: one executable. Headless commands (cli.cpp) need no display; the editor needs GL.
 # The editor's GUI-free parts live in camera_editor_model so tests can link them without a window.
 add_library(camera_editor_model STATIC
+  autosave.cpp
+  background_job.cpp
+  diagnostic_text.cpp
   editor_config.cpp
   editor_options.cpp
   fly_camera.cpp
   frame_stats.cpp
   keyframe_capture.cpp
   playback.cpp
+  recovery.cpp
   test_scene.cpp
   undo_history.cpp
   document_edits.cpp
   view_framing.cpp
 )
 target_include_directories(camera_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camera_editor_model PUBLIC camera::core)
+find_package(Threads REQUIRED)
+target_link_libraries(camera_editor_model PUBLIC camera::core Threads::Threads)
 target_compile_options(camera_editor_model PRIVATE -Wall -Wextra)
 
 add_executable(camera-editor
@@ -21,6 +26,7 @@ add_executable(camera-editor
   cli.cpp
   editor_frame.cpp
   editor_window.cpp
+  export_dialog.cpp
   file_actions.cpp
   file_browser.cpp
   gl_program.cpp
@@ -28,6 +34,7 @@ add_executable(camera-editor
   main_menu.cpp
   panel_layout.cpp
   path_renderer.cpp
+  recovery_prompt.cpp
   scene_renderer.cpp
   screenshot.cpp
   shortcuts.cpp

@@ -2,10 +2,12 @@
 
 #include <imgui.h>
 
+#include "export_dialog.h"
 #include "file_actions.h"
 #include "keyframe_sheet_panel.h"
 #include "main_menu.h"
 #include "panel_layout.h"
+#include "recovery_prompt.h"
 #include "shortcuts.h"
 #include "status_bar.h"
 #include "toolbar_panel.h"
@@ -30,6 +32,8 @@ void buildEditorFrame(EditorState& s, double seconds) {
     if (drawSplitters(s.config, layout, display) && !s.automated) saveConfig(s.config);
     drawShortcutsWindow(s);
     drawFileDialogs(s);
+    drawRecoveryPrompt(s);
+    drawExportDialog(s);
 }
 
 }  // namespace app

@@ -38,6 +38,11 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
             if (hasValue) o.time = std::strtod(args[++i].c_str(), &end);
             if (!hasValue || end == args[i].c_str() || *end != '\0' || !std::isfinite(o.time) || o.time < 0.0)
                 return error = "--time needs seconds >= 0", std::nullopt;
+        } else if (a == "--autosave-seconds") {
+            char* end = nullptr;
+            if (hasValue) o.autosaveSeconds = std::strtod(args[++i].c_str(), &end);
+            if (!hasValue || end == args[i].c_str() || *end != '\0' || !(o.autosaveSeconds > 0.0 && o.autosaveSeconds <= 86400.0))
+                return error = "--autosave-seconds needs seconds in (0, 86400]", std::nullopt;
         } else if (!a.empty() && a[0] == '-') {
             return error = "unknown option " + a, std::nullopt;
         } else if (o.file.empty()) {

@@ -25,6 +25,8 @@ struct EditorOptions {
     bool lookThrough = false;
     // Playback time to start at (seconds, >= 0; clamped to the path's duration).
     double time = 0.0;
+    // Seconds between recovery copies of unsaved changes (> 0; tests use short intervals).
+    double autosaveSeconds = 30.0;
     // Screenshot and benchmark runs: fixed 1280x720 window, no vsync, config neither read nor written.
     bool automated() const { return !screenshotPath.empty() || benchFrames > 0; }
 };

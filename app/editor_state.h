@@ -7,7 +7,9 @@
 #include "campath/camera_path.h"
 #include "campath/diagnostic.h"
 #include "campath/document.h"
+#include "autosave.h"
 #include "editor_config.h"
+#include "export_dialog.h"
 #include "file_browser.h"
 #include "fly_camera.h"
 #include "path_change.h"
@@ -100,6 +102,8 @@ struct EditorState {
     // --- shell
     EditorConfig config;
     FileUi files;
+    Autosave autosave;          // recovery copies of unsaved changes
+    ExportDialog exportDialog;  // File > Export
     std::vector<KeyPress> keyPresses;  // this frame's key presses, cleared after handling
     bool showShortcuts = false;
     std::string statusMessage;  // the last action's result, shown in the status bar

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include "campath/scene_file.h"
+#include "diagnostic_text.h"
 #include "document_edits.h"
 
 namespace app {
@@ -96,7 +97,8 @@ bool openFileNow(EditorState& s, const std::string& path) {
     replaceDocument(s, *loaded.document, absolutePath(path));
     std::size_t warnings = loaded.diagnostics.size();
     s.statusMessage = "Opened " + s.filePath;
-    if (warnings) s.statusMessage += " (" + std::to_string(warnings) + " warning(s): " + loaded.diagnostics[0].text() + ")";
+    if (warnings)
+        s.statusMessage += " (" + std::to_string(warnings) + " warning(s): " + diagnosticDisplayText(loaded.diagnostics[0]) + ")";
     if (!s.automated) {
         rememberRecentFile(s.config, s.filePath);
         saveConfig(s.config);
@@ -128,12 +130,17 @@ void drawFileDialogs(EditorState& s) {
     }
 
     // The file browser (Open or Save As).
-    if (const auto chosen = drawFileBrowser(s.files.browser)) {
+    const FileBrowserResult browsed = drawFileBrowser(s.files.browser);
+    if (const auto& chosen = browsed.chosen) {
         if (s.files.browser.purpose == FileBrowser::Purpose::Open) {
             openFileNow(s, *chosen);
-        } else if (saveTo(s, *chosen) && s.files.pending != PendingAction::None) {
-            runPending(s);  // "Save" in the prompt of an untitled document, then go on
+        } else if (saveTo(s, *chosen)) {
+            runPending(s);  // "Save" in the prompt of an untitled document, then go on (if any)
+        } else {
+            s.files.pending = PendingAction::None;  // the save failed: the guarded action is off
         }
+    } else if (browsed.cancelled) {
+        s.files.pending = PendingAction::None;  // Save As cancelled after "Save" in the prompt
     }
 
     // Save / Discard / Cancel.

@@ -56,11 +56,15 @@ void openFileBrowser(FileBrowser& b, FileBrowser::Purpose purpose, const std::st
     if (folder.empty() || !fs::is_directory(folder, ec)) folder = fs::current_path(ec);
     enterFolder(b, folder);
     if (!startPath.empty() && !fs::is_directory(start, ec)) b.pathField = start.string();
+    if (purpose == FileBrowser::Purpose::Output) {
+        b.showAllFiles = true;
+        listFolder(b);
+    }
     if (purpose == FileBrowser::Purpose::SaveAs && startPath.empty())
         b.pathField = (fs::path(b.folder) / "untitled.json").string();
 }
 
-std::optional<std::string> drawFileBrowser(FileBrowser& b) {
+FileBrowserResult drawFileBrowser(FileBrowser& b) {
     if (b.requestOpen) {
         ImGui::OpenPopup(kPopupName);
         b.requestOpen = false;
@@ -69,10 +73,14 @@ std::optional<std::string> drawFileBrowser(FileBrowser& b) {
     ImGui::SetNextWindowSize(ImVec2(std::min(640.0f, display.x - 40), std::min(460.0f, display.y - 40)),
                              ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    std::optional<std::string> chosen;
-    if (!ImGui::BeginPopupModal(kPopupName, nullptr, ImGuiWindowFlags_NoSavedSettings)) return chosen;
+    FileBrowserResult result;
+    std::optional<std::string>& chosen = result.chosen;
+    if (!ImGui::BeginPopupModal(kPopupName, nullptr, ImGuiWindowFlags_NoSavedSettings)) return result;
 
-    ImGui::TextUnformatted(b.purpose == FileBrowser::Purpose::Open ? "Open scene" : "Save scene as");
+    const FileBrowser::Purpose purpose = b.purpose;
+    ImGui::TextUnformatted(purpose == FileBrowser::Purpose::Open     ? "Open scene"
+                           : purpose == FileBrowser::Purpose::SaveAs ? "Save scene as"
+                                                                     : "Output file");
     ImGui::TextDisabled("%s", b.folder.c_str());
     if (ImGui::Button("Up")) enterFolder(b, fs::path(b.folder).parent_path());
     ImGui::SameLine();
@@ -101,7 +109,7 @@ std::optional<std::string> drawFileBrowser(FileBrowser& b) {
     ImGui::SetNextItemWidth(-1);
     const bool entered = ImGui::InputText("##path", &b.pathField, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
-    const char* okLabel = b.purpose == FileBrowser::Purpose::Open ? "Open" : "Save";
+    const char* okLabel = purpose == FileBrowser::Purpose::Open ? "Open" : purpose == FileBrowser::Purpose::SaveAs ? "Save" : "Choose";
     if (ImGui::Button(okLabel, ImVec2(90, 0)) || entered) {
         std::error_code ec;
         const fs::path typed = fs::absolute(b.pathField, ec);
@@ -116,10 +124,11 @@ std::optional<std::string> drawFileBrowser(FileBrowser& b) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         ImGui::CloseCurrentPopup();
+        result.cancelled = true;
     }
     if (chosen) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
-    return chosen;
+    return result;
 }
 
 }  // namespace app

@@ -8,7 +8,8 @@ namespace app {
 // The in-app file browser (no native dialog is packaged): a modal with a path field, the folders
 // and .json files of one folder, and OK / Cancel.
 struct FileBrowser {
-    enum class Purpose { Open, SaveAs };
+    // Open and SaveAs a scene (.json); Output: any output file (an export), every file listed.
+    enum class Purpose { Open, SaveAs, Output };
     struct Entry {
         std::string name;
         bool folder = false;
@@ -25,7 +26,12 @@ struct FileBrowser {
 // Start the browser for `purpose` in the folder of `startPath` (or the working folder) with the
 // path field set to `startPath` (or the folder).
 void openFileBrowser(FileBrowser& browser, FileBrowser::Purpose purpose, const std::string& startPath);
-// Draw the modal when it is open; returns the chosen absolute path the frame OK is pressed.
-std::optional<std::string> drawFileBrowser(FileBrowser& browser);
+// What the browser's modal did this frame.
+struct FileBrowserResult {
+    std::optional<std::string> chosen;  // the absolute path, the frame OK is pressed
+    bool cancelled = false;             // the frame Cancel (or Escape) closed it
+};
+// Draw the modal when it is open.
+FileBrowserResult drawFileBrowser(FileBrowser& browser);
 
 }  // namespace app

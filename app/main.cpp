@@ -11,6 +11,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "autosave.h"
 #include "cli.h"
 #include "document_edits.h"
 #include "editor_frame.h"
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
         window.close();
         return 1;
     }
+    if (!state.automated) app::startAutosave(state, options->autosaveSeconds, glfwGetTime());
 
     // --- loop
     const int framesToRender = options->benchFrames > 0 ? options->benchFrames : options->frames;
@@ -146,6 +148,7 @@ int main(int argc, char** argv) {
         }
         window.swapBuffers();
         window.setTitle(app::windowTitle(state));
+        app::autosaveTick(state, glfwGetTime());
         if (options->benchFrames > 0) {
             glFinish();
             frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -155,6 +158,7 @@ int main(int argc, char** argv) {
     }
 
     // --- shutdown
+    app::stopAutosave(state);  // a clean exit leaves no recovery copy
     if (options->benchFrames > 0) {
         const app::FrameStats stats = app::summarizeFrameTimes(frameMs);
         const app::FrameStats cpu = app::summarizeFrameTimes(frameCpuMs);

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "document_edits.h"
+#include "export_dialog.h"
 #include "file_actions.h"
 #include "view_framing.h"
 
@@ -28,6 +29,8 @@ void fileMenu(EditorState& s) {
     ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s);
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.document.keyframes.empty())) requestExport(s);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();

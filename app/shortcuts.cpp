@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include "document_edits.h"
+#include "export_dialog.h"
 #include "file_actions.h"
 #include "view_framing.h"
 
@@ -36,6 +37,7 @@ constexpr ShortcutLine kShortcuts[] = {
     {"F", "frame the whole path"},
     {"Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y", "undo, redo, redo"},
     {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"},
+    {"Ctrl+E", "export (glTF, nerfstudio, CSV)"},
     {"Ctrl+Q", "quit"},
     {"F1", "this window"},
 };
@@ -50,6 +52,9 @@ void handleCtrl(EditorState& s, const KeyPress& k, bool typing) {
             else saveDocument(s);
             break;
         case GLFW_KEY_O: requestOpenFile(s, ""); break;
+        case GLFW_KEY_E:
+            if (!s.document.keyframes.empty()) requestExport(s);
+            break;
         case GLFW_KEY_Q: requestQuit(s); break;
         case GLFW_KEY_Z:
             if (typing) break;  // the text field has its own undo

@@ -1,7 +1,7 @@
 # GUI tests: the editor's GUI-free model (unit tests), a screenshot of the real window, and the
 # editor driven by real key presses under Xvfb. The window tests start their own Xvfb (xvfb-run),
 # so they pass with or without a DISPLAY.
-add_executable(gui_model_tests gui_model_tests.cpp)
+add_executable(gui_model_tests gui_model_tests.cpp recovery_tests.cpp)
 target_link_libraries(gui_model_tests PRIVATE camera_editor_model doctest::doctest)
 target_compile_options(gui_model_tests PRIVATE -Wall -Wextra)
 doctest_discover_tests(gui_model_tests TEST_PREFIX "gui model: ")
@@ -29,5 +29,8 @@ if(XVFB_RUN)
     add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    add_test(NAME "gui: autosave, SIGKILL, restore with Enter, save"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recovery_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: autosave, SIGKILL, restore with Enter, save" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
   endif()
 endif()
