@@ -11,8 +11,10 @@
 // repetition (the CTest entry). Exit 1 when an assertion fails (accuracy only, never timing):
 //  - accurate is within the contract (max position error <= 1e-9 L) and beats table N = 10 in max
 //    position error by more than 1000x on every path;
-//  - midpoint and variance errors shrink as their tolerance shrinks; tableLerp beats table at the
-//    same N; the tight Boost configuration agrees with the reference (<= 1e-9 L);
+//  - every table/tableLerp/midpoint/variance sweep converges: length and position errors never
+//    grow from coarse to fine and drop >= 5x (not midpoint's position error on paths with zero
+//    tangents, where its criterion cannot converge); tableLerp beats table at the same N; the
+//    tight Boost configurations agree with the reference (<= 1e-9 L) where there is no cusp;
 //  - "smooth" has less than half of slerp's view angular-velocity jump at keys (max and mean) on
 //    every path where slerp's jump is not negligible;
 //  - every reference converged (self-check <= 1e-12).
@@ -23,7 +25,6 @@
 // the core is fixed.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +39,8 @@
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include <time.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/roots.hpp>
@@ -64,7 +67,6 @@ using campath::Keyframe;
 using campath::PathSettings;
 using campath_bench::ReferencePath;
 using glm::dvec3;
-using Clock = std::chrono::steady_clock;
 
 // ---------------------------------------------------------------------------------------------
 // The paths.
@@ -73,7 +75,8 @@ struct NamedPath {
     std::string name;
     std::string description;
     Document doc;
-    bool zeroSpeed = false;  // has points with C'(u) = 0 (cusps, zero tangents at both ends)
+    bool zeroSpeed = false;    // has cusps (C'(u) = 0 inside a segment): the cusp path
+    bool zeroTangent = false;  // has a key with tangent length 0 (|C'| = 0 at that key)
 };
 
 Keyframe key(dvec3 p, dvec3 dir, double tangentLength, double velocity) {
@@ -440,8 +443,6 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
 volatile double gSink = 0.0;
 
 struct Lookup {
@@ -455,19 +456,27 @@ std::vector<Lookup> lookups(std::size_t segments, std::size_t count) {
     return out;
 }
 
-// Repeat `body` (one pass, returns the number of items done) until at least minSeconds have
-// passed in each repetition's batch; returns the median seconds per item.
+// CPU time of this thread (seconds): on a shared machine, wall time also counts the time the
+// thread waits for a core; CPU time does not (caches shared with other work still add noise).
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Repeat `body` (one pass, returns the number of items done) until at least minSeconds of CPU
+// time have passed in each repetition's batch; returns the median CPU seconds per item.
 double timePerItem(int reps, double minSeconds, const std::function<std::size_t()>& body) {
     std::vector<double> perItem;
     for (int r = 0; r < reps; ++r) {
         std::size_t items = 0;
-        const auto t0 = Clock::now();
-        Clock::time_point t1;
+        const double t0 = threadCpuSeconds();
+        double t1;
         do {
             items += body();
-            t1 = Clock::now();
-        } while (seconds(t0, t1) < minSeconds);
-        perItem.push_back(seconds(t0, t1) / static_cast<double>(items));
+            t1 = threadCpuSeconds();
+        } while (t1 - t0 < minSeconds);
+        perItem.push_back((t1 - t0) / static_cast<double>(items));
     }
     return median(perItem);
 }
@@ -708,11 +717,13 @@ int main(int argc, char** argv) {
                          std::to_string(randomKeys) + " random keys (randomDocument, seed 20240601)",
                          campath_bench::randomDocument(randomKeys, 20240601)});
     }
+    for (NamedPath& np : paths)
+        for (const Keyframe& k : np.doc.keyframes.keys()) np.zeroTangent = np.zeroTangent || k.tangentLength == 0.0;
     const std::vector<Config> configs = sweep(quick);
 
     std::printf("# Arc-length report%s\n\n", quick ? " (quick mode)" : "");
-    std::printf("Machine: %u hardware threads, load average at start %s (shared: timings are medians of %d "
-                "repetitions, noisy). Position error: per segment at fixed normalised times, the path's point "
+    std::printf("Machine: %u hardware threads, load average at start %s (shared: timings are thread CPU time, medians "
+                "of %d repetitions, still noisy). Position error: per segment at fixed normalised times, the path's point "
                 "against the reference point at the contract's fraction of the true length. Speed: 1 kHz, windows "
                 "with a segment end or ramp corner skipped; FD = |dP/dt| (Richardson, 1 and 2 ms) where the path "
                 "turns <= %.2f rad in 4 ms, ds/dt = the reference arc length at the path's u, differenced; both "
@@ -819,19 +830,27 @@ int main(int argc, char** argv) {
             contract(np.name + ": accurate max position error " + sci(acc->q.posErrRelMax) + " L > 1e-9 L");
         if (acc && t10 && !(acc->q.posErrMax * 1000.0 < t10->q.posErrMax))
             contract(np.name + ": accurate (" + sci(acc->q.posErrMax) + ") does not beat table N=10 (" + sci(t10->q.posErrMax) + ") by 1000x");
-        // Adaptive methods: the error at each tolerance is below the error at a 100x looser one.
-        // Not asserted for midpoint on paths with |C'| = 0: its criterion (midpoint distance to the
-        // chord) cannot see a non-uniform speed along a straight piece, so it does not converge there.
-        for (const std::string m : {"midpoint", "variance"}) {
-            if (m == "midpoint" && np.zeroSpeed) continue;
-            for (const Row& r : rows) {
-                if (r.path != np.name || r.method != m) continue;
-                const Row* looser = find(np.name, m, r.value * 100.0);
-                if (!looser) looser = find(np.name, m, r.value * 1e4);  // the quick sweep
-                if (looser && !(r.q.posErrMax < looser->q.posErrMax))
-                    fail(np.name + ": " + m + " error did not shrink from " + looser->param + " (" + sci(looser->q.posErrMax) +
-                         ") to " + r.param + " (" + sci(r.q.posErrMax) + ")");
-            }
+        // Every sweep converges: from the coarsest to the finest setting the error never grows (by
+        // more than 1 %) and ends at least 5x lower, for the length and the position error. Not
+        // the position error of midpoint on paths with zero tangents: its criterion (the midpoint's
+        // distance to the chord) cannot see a non-uniform speed along a straight piece, as near a
+        // zero tangent where |C'| -> 0, so its position error does not converge there.
+        for (const std::string m : {"table", "tableLerp", "midpoint", "variance"}) {
+            std::vector<const Row*> sweepRows;
+            for (const Row& r : rows)
+                if (r.path == np.name && r.method == m) sweepRows.push_back(&r);
+            if (sweepRows.size() < 2) continue;  // rows are in sweep order, coarsest first
+            auto converges = [&](const char* what, double Quality::*field) {
+                for (std::size_t k = 1; k < sweepRows.size(); ++k)
+                    if (!(sweepRows[k]->q.*field <= 1.01 * (sweepRows[k - 1]->q.*field)))
+                        fail(np.name + ": " + m + " " + what + " grew from " + sweepRows[k - 1]->param + " (" +
+                             sci(sweepRows[k - 1]->q.*field) + ") to " + sweepRows[k]->param + " (" + sci(sweepRows[k]->q.*field) + ")");
+                if (!(sweepRows.back()->q.*field * 5.0 < sweepRows.front()->q.*field))
+                    fail(np.name + ": " + m + " " + what + " did not drop 5x from " + sweepRows.front()->param + " (" +
+                         sci(sweepRows.front()->q.*field) + ") to " + sweepRows.back()->param + " (" + sci(sweepRows.back()->q.*field) + ")");
+            };
+            converges("length error", &Quality::lenErrRelMax);
+            if (m != "midpoint" || !np.zeroTangent) converges("position error", &Quality::posErrMax);
         }
         for (const Row& r : rows) {
             if (r.path != np.name || r.method != "tableLerp") continue;
