@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Frame-time benchmark: a 1,000-keyframe path at 1280x720 under Xvfb (Mesa llvmpipe).
-# Prints the editor's figures; fails only when the median is far over the 8 ms target (> 16 ms),
-# so a busy machine does not fail it.
+# Prints the editor's figures; checks that --bench-frames ran and reported them. No timing
+# assertion: speed targets are benchmarks (README), a loaded CI machine must not fail a test.
 #   bench_test.sh EDITOR MAKE_SCENE OUT_FOLDER
 set -euo pipefail
 editor=$1 make_scene=$2 out=$3
@@ -11,4 +11,5 @@ trap 'rm -rf "$XDG_CONFIG_HOME"' EXIT
 result=$(timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$editor" --bench-frames 300 --overview "$out/bench_1000.json")
 echo "$result"
 median=$(echo "$result" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')
-awk -v m="$median" 'BEGIN { exit !(m != "" && m <= 16.0) }'
+frames=$(echo "$result" | sed -n 's/^frames \([0-9]*\) .*/\1/p')
+[ "$frames" = 300 ] && awk -v m="$median" 'BEGIN { exit !(m != "" && m > 0) }'
