@@ -35,6 +35,7 @@ add_executable(camera-editor
   panel_layout.cpp
   path_renderer.cpp
   recovery_prompt.cpp
+  render_dialog.cpp
   scene_renderer.cpp
   screenshot.cpp
   shortcuts.cpp

@@ -8,6 +8,7 @@
 #include "main_menu.h"
 #include "panel_layout.h"
 #include "recovery_prompt.h"
+#include "render_dialog.h"
 #include "shortcuts.h"
 #include "status_bar.h"
 #include "toolbar_panel.h"
@@ -34,6 +35,7 @@ void buildEditorFrame(EditorState& s, double seconds) {
     drawFileDialogs(s);
     drawRecoveryPrompt(s);
     drawExportDialog(s);
+    drawRenderDialog(s);
 }
 
 }  // namespace app

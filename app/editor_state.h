@@ -14,6 +14,7 @@
 #include "fly_camera.h"
 #include "path_change.h"
 #include "playback.h"
+#include "render_dialog.h"
 #include "test_scene.h"
 #include "undo_history.h"
 #include "view_toggles.h"
@@ -104,6 +105,7 @@ struct EditorState {
     FileUi files;
     Autosave autosave;          // recovery copies of unsaved changes
     ExportDialog exportDialog;  // File > Export
+    RenderDialog renderDialog;  // File > Render
     std::vector<KeyPress> keyPresses;  // this frame's key presses, cleared after handling
     bool showShortcuts = false;
     std::string statusMessage;  // the last action's result, shown in the status bar

@@ -21,6 +21,7 @@
 #include "file_actions.h"
 #include "frame_stats.h"
 #include "panel_layout.h"
+#include "render_dialog.h"
 #include "screenshot.h"
 #include "view_framing.h"
 #include "viewport_renderer.h"
@@ -149,6 +150,31 @@ int main(int argc, char** argv) {
         window.swapBuffers();
         window.setTitle(app::windowTitle(state));
         app::autosaveTick(state, glfwGetTime());
+        if (state.renderDialog.startRequested) {
+            // File > Render: renderPath runs here on the main thread and calls back once per frame;
+            // each call draws one editor frame with the dialog's progress bar and Cancel.
+            bool closeRequested = false;
+            app::runPendingRender(state, [&] {
+                window.pollEvents(false);
+                if (window.takeCloseRequest()) state.renderDialog.cancel = closeRequested = true;
+                state.keyPresses.clear();  // no shortcuts (edits, other dialogs) while rendering
+                window.beginFrame();
+                app::buildEditorFrame(state, 0.0);
+                ImGui::Render();
+                int fbW = 0, fbH = 0, winW = 0, winH = 0;
+                window.framebufferSize(fbW, fbH);
+                window.windowSize(winW, winH);
+                glViewport(0, 0, fbW, fbH);
+                glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                renderer.render(state, winW > 0 ? float(fbW) / winW : 1.0f, winH > 0 ? float(fbH) / winH : 1.0f, fbH);
+                glViewport(0, 0, fbW, fbH);
+                window.renderGui();
+                window.swapBuffers();
+            });
+            if (closeRequested) app::requestQuit(state);
+            previous = std::chrono::steady_clock::now();
+        }
         if (options->benchFrames > 0) {
             glFinish();
             frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

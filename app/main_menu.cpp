@@ -8,6 +8,7 @@
 #include "document_edits.h"
 #include "export_dialog.h"
 #include "file_actions.h"
+#include "render_dialog.h"
 #include "view_framing.h"
 
 namespace app {
@@ -31,6 +32,7 @@ void fileMenu(EditorState& s) {
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s);
     ImGui::Separator();
     if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.document.keyframes.empty())) requestExport(s);
+    if (ImGui::MenuItem("Render...", "Ctrl+R", false, !s.document.keyframes.empty())) requestRender(s);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();

@@ -7,6 +7,7 @@
 #include "document_edits.h"
 #include "export_dialog.h"
 #include "file_actions.h"
+#include "render_dialog.h"
 #include "view_framing.h"
 
 namespace app {
@@ -38,6 +39,7 @@ constexpr ShortcutLine kShortcuts[] = {
     {"Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y", "undo, redo, redo"},
     {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"},
     {"Ctrl+E", "export (glTF, nerfstudio, CSV)"},
+    {"Ctrl+R", "render the flythrough (PNG frames or a video)"},
     {"Ctrl+Q", "quit"},
     {"F1", "this window"},
 };
@@ -54,6 +56,9 @@ void handleCtrl(EditorState& s, const KeyPress& k, bool typing) {
         case GLFW_KEY_O: requestOpenFile(s, ""); break;
         case GLFW_KEY_E:
             if (!s.document.keyframes.empty()) requestExport(s);
+            break;
+        case GLFW_KEY_R:
+            if (!s.document.keyframes.empty()) requestRender(s);
             break;
         case GLFW_KEY_Q: requestQuit(s); break;
         case GLFW_KEY_Z:

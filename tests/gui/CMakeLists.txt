@@ -32,5 +32,8 @@ if(XVFB_RUN)
     add_test(NAME "gui: autosave, SIGKILL, restore with Enter, save"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recovery_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: autosave, SIGKILL, restore with Enter, save" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    add_test(NAME "gui: File > Render, progress modal, Escape cancels"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: File > Render, progress modal, Escape cancels" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
   endif()
 endif()
