@@ -307,8 +307,15 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
         const glm::dvec3 d1 = curve.derivative(u);
         const double speed2 = glm::dot(d1, d1);
         const double speed = std::sqrt(speed2);
-        if (std::abs(f) <= tolerance) {  // one last Newton step squares the remaining error
-            if (speed > 0.0) u = std::clamp(u - f / speed, lo, hi);
+        // |C''| bounds |s''| = |C'.C''| / |C'| and stays meaningful where |C'| -> 0 (cusps).
+        const double bend = glm::length(curve.secondDerivative(u));
+        if (std::abs(f) <= tolerance) {
+            // One last Newton step squares the remaining error, unless |C'| ~ 0 makes it
+            // unreliable (its second-order term would exceed the tolerance): then u stands.
+            if (speed > 0.0) {
+                const double step = f / speed;
+                if (0.5 * bend * step * step <= tolerance) u = std::clamp(u - step, lo, hi);
+            }
             break;
         }
         if (f < 0.0) lo = u; else hi = u;
@@ -316,10 +323,9 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
             const double step = f / speed;
             const double next = u - step;
             if (next > lo && next < hi) {
-                // Error after this step ~ |s''| step^2 / 2, with s'' = (C'.C'')/|C'|.
-                const double curvature = std::abs(glm::dot(d1, curve.secondDerivative(u))) / speed;
+                // Error after this step <= |s''| step^2 / 2 <= |C''| step^2 / 2.
                 u = next;
-                if (0.5 * curvature * step * step <= tolerance) break;
+                if (0.5 * bend * step * step <= tolerance) break;
                 continue;
             }
         }

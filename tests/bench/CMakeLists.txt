@@ -32,6 +32,6 @@ target_link_libraries(arc_length_report PRIVATE campath_bench_support Boost::hea
 target_compile_definitions(arc_length_report PRIVATE CAMPATH_DEMO_FILE="${PROJECT_SOURCE_DIR}/assets/demo.json")
 target_compile_options(arc_length_report PRIVATE -Wall -Wextra)
 add_test(NAME bench.arc_length_report.quick
-         COMMAND arc_length_report --quick --allow-known-zero-speed-bug --csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-quick.csv
+         COMMAND arc_length_report --quick --csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-quick.csv
                  --view-csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-view-quick.csv)
 set_tests_properties(bench.arc_length_report.quick PROPERTIES LABELS bench TIMEOUT 300)

@@ -42,6 +42,12 @@ TEST_CASE("arc length: a cusp (C'(1/2) = 0, the path goes out and comes back)") 
         const double s = u <= 0.5 ? u - u * u : u * u - u + 0.5;
         CHECK(std::abs(s - d) < 1e-10 * 0.5);  // 1e-10 L
     }
+    // Distances within the inverse's tolerance of the cusp (C' = 0 at u = 1/2): the camera must
+    // be at the cusp point, not a Newton step of f / |C'| ~ 0 away.
+    for (double offset : {-3e-13, -1e-13, 0.0, 1e-13, 3e-13}) {
+        const double u = arc.parameterAt(c, 0.25 + offset);
+        CHECK(std::abs(c.position(u).x - 0.25) < 1e-9);
+    }
 }
 
 TEST_CASE("arc length: a point segment has length 0 and returns u = 0") {
