@@ -24,8 +24,8 @@ set_tests_properties(bench.core_bench.smoke bench.core_accuracy PROPERTIES LABEL
 # Arc length and motion quality report (issue 5): every arc-length method swept over its sample
 # count or tolerance, next to Boost.Math (header-only: libboost-dev), on the demo, a spiral, a
 # cusp path and 1,000 random keys. Full run (docs/arc-length.md):
-#   arc_length_report --allow-known-zero-speed-bug --csv arc-length.csv --view-csv arc-length-view.csv
-# (docs/plot-arc-length.gp plots the CSV; the flag: see docs/arc-length.md, "Anomalies").
+#   arc_length_report --csv arc-length.csv --view-csv arc-length-view.csv
+# (docs/plot-arc-length.gp plots the CSV).
 # CTest runs a quick sweep; it asserts accuracy orderings (never timing).
 find_package(Boost 1.71 REQUIRED)
 add_executable(arc_length_report arc_length_report.cpp)

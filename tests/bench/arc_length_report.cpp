@@ -4,7 +4,6 @@
 // interior keys, "slerp" against "smooth".
 //
 //   arc_length_report [--quick] [--demo FILE] [--csv FILE] [--view-csv FILE] [--reps N]
-//                     [--allow-known-zero-speed-bug]
 //
 // Prints Markdown tables to stdout; --csv / --view-csv also write them as CSV (for plotting, see
 // docs/plot-arc-length.gp). --quick: a small sweep, a short random path and one timing
@@ -18,11 +17,8 @@
 //  - "smooth" has less than half of slerp's view angular-velocity jump at keys (max and mean) on
 //    every path where slerp's jump is not negligible;
 //  - every reference converged (self-check <= 1e-12).
-// --allow-known-zero-speed-bug turns the two accurate checks on the cusp path into "KNOWN"
-// lines: the core's accurate inverse takes a final Newton step f / |C'| with |C'| ~ 0 when the
-// distance is within its tolerance of a point where C' = 0 (a cusp, a zero tangent), and lands up
-// to a piece away (8.7e-3 units at the cusp of segment 0). Drop the flag from the CTest entry when
-// the core is fixed.
+// (The cusp path's position sample at the cusp itself found the accurate inverse's final Newton
+// step at |C'| ~ 0, fixed in the core; the accurate checks keep it fixed.)
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -681,7 +677,7 @@ std::string loadAverage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool quick = false, allowKnownBug = false;
+    bool quick = false;
     std::string demoFile = CAMPATH_DEMO_FILE, csvFile, viewCsvFile;
     int reps = -1;
     for (int i = 1; i < argc; ++i) {
@@ -691,10 +687,8 @@ int main(int argc, char** argv) {
         else if (a == "--csv" && i + 1 < argc) csvFile = argv[++i];
         else if (a == "--view-csv" && i + 1 < argc) viewCsvFile = argv[++i];
         else if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
-        else if (a == "--allow-known-zero-speed-bug") allowKnownBug = true;
         else {
-            std::fprintf(stderr, "usage: %s [--quick] [--demo FILE] [--csv FILE] [--view-csv FILE] [--reps N]\n"
-                         "       [--allow-known-zero-speed-bug]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--demo FILE] [--csv FILE] [--view-csv FILE] [--reps N]\n", argv[0]);
             return a == "--help" ? 0 : 2;
         }
     }
@@ -735,7 +729,7 @@ int main(int argc, char** argv) {
                 sizeof(campath::ArcLengthTable));
 
     std::vector<Row> rows;
-    std::vector<std::string> failures, known;
+    std::vector<std::string> failures;
     auto fail = [&](const std::string& s) { failures.push_back(s); };
     struct ViewRow {
         std::string path;
@@ -819,17 +813,12 @@ int main(int argc, char** argv) {
         return nullptr;
     };
     for (const NamedPath& np : paths) {
-        // The core's accurate inverse at |C'| = 0 (see --allow-known-zero-speed-bug).
-        auto contract = [&](const std::string& s) {
-            if (np.zeroSpeed && allowKnownBug) known.push_back(s);
-            else fail(s);
-        };
         const Row* acc = find(np.name, "accurate", 0.0);
         const Row* t10 = find(np.name, "table", 10);
         if (acc && !(acc->q.posErrRelMax <= 1e-9))
-            contract(np.name + ": accurate max position error " + sci(acc->q.posErrRelMax) + " L > 1e-9 L");
+            fail(np.name + ": accurate max position error " + sci(acc->q.posErrRelMax) + " L > 1e-9 L");
         if (acc && t10 && !(acc->q.posErrMax * 1000.0 < t10->q.posErrMax))
-            contract(np.name + ": accurate (" + sci(acc->q.posErrMax) + ") does not beat table N=10 (" + sci(t10->q.posErrMax) + ") by 1000x");
+            fail(np.name + ": accurate (" + sci(acc->q.posErrMax) + ") does not beat table N=10 (" + sci(t10->q.posErrMax) + ") by 1000x");
         // Every sweep converges: from the coarsest to the finest setting the error never grows (by
         // more than 1 %) and ends at least 5x lower, for the length and the position error. Not
         // the position error of midpoint on paths with zero tangents: its criterion (the midpoint's
@@ -892,8 +881,6 @@ int main(int argc, char** argv) {
     }
 
     std::printf("Load average at the end: %s.\n\n", loadAverage().c_str());
-    for (const std::string& k : known)
-        std::printf("KNOWN core bug (allowed by --allow-known-zero-speed-bug): %s\n", k.c_str());
     for (const std::string& f : failures) std::fprintf(stderr, "FAIL %s\n", f.c_str());
     std::printf("%s\n", failures.empty() ? "report assertions: OK" : "report assertions: FAILED");
     return failures.empty() ? 0 : 1;
