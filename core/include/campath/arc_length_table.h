@@ -40,7 +40,7 @@ public:
     double distanceAt(const HermiteSegment& curve, double u) const;
 
     ArcLengthMethod method() const { return method_; }
-    // Number of stored breakpoints (memory use is about 24 bytes each).
+    // Number of stored breakpoints (memory use is 32 bytes each).
     std::size_t entryCount() const { return entries_.size(); }
 
 private:

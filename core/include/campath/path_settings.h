@@ -26,10 +26,10 @@ struct PathSettings {
     int arcLengthSamples = 10;
     // Midpoint: split a piece while its midpoint is farther than this from the chord (scene
     // units), in (0, 1e9].
-    double midpointTolerance = 1e-3;
+    double midpointTolerance = 1e-4;
     // Variance: split a piece while integral |C(u) - chord(u)|^2 du over it exceeds this
     // (scene units squared), in (0, 1e18].
-    double varianceTolerance = 1e-8;
+    double varianceTolerance = 1e-10;
 
     friend bool operator==(const PathSettings&, const PathSettings&) = default;
 };
