@@ -44,7 +44,12 @@ step "2/3 AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAMERA_EDITOR_BUILD_BENCHMARKS=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null && cmake --build build-asan -j "$jobs" || exit 1
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+# Mesa unloads its DRI driver (dlclose) before LeakSanitizer's check at exit, which leaves the
+# driver's own leaks with "<unknown module>" frames that no suppression can name. Preloading the
+# driver keeps it mapped, so its frames are named and lsan.supp suppresses exactly those.
+dri=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
+LD_PRELOAD=${dri} \
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:verify_asan_link_order=0 \
 LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_ctest --test-dir build-asan -j "$jobs" -LE benchmark
