@@ -24,6 +24,7 @@ target_compile_options(camera_editor_model PRIVATE -Wall -Wextra)
 add_executable(camera-editor
   main.cpp
   cli.cpp
+  command_line.cpp
   editor_frame.cpp
   editor_window.cpp
   export_dialog.cpp

@@ -1,4 +1,5 @@
 #include "cli.h"
+#include "command_line.h"
 
 #include <cerrno>
 #include <cmath>
@@ -39,33 +40,13 @@ int usageError(const std::string& message, const char* help) {
     return 2;
 }
 
-// Loads and bakes FILE; prints the first error (or warnings) to stderr. nullopt on error.
-std::optional<campath::CameraPath> loadPath(const std::string& file) {
-    const campath::LoadResult loaded = campath::loadSceneFile(file);
-    for (const campath::Diagnostic& d : loaded.diagnostics)
-        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
-    if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics)) {
-        std::cerr << "error: " << e->text() << "\n";
-        return std::nullopt;
-    }
-    campath::CameraPath path(*loaded.document);
-    const campath::Diagnostics baked = path.diagnostics();
-    for (const campath::Diagnostic& d : baked)
-        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
-    if (const campath::Diagnostic* e = campath::firstError(baked)) {
-        std::cerr << "error: " << file << ": " << e->text() << "\n";
-        return std::nullopt;
-    }
-    return path;
-}
-
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::cout << kInfoHelp;
         return 0;
     }
     if (args.size() != 2) return usageError("info takes exactly one FILE", kInfoHelp);
-    const auto path = loadPath(args[1]);
+    const auto path = loadPathForCommand(args[1]);
     if (!path) return 1;
     nlohmann::json out;
     out["duration"] = path->duration();
@@ -88,12 +69,8 @@ int runSample(const std::vector<std::string>& args) {
     for (std::size_t i = 1; i < args.size(); ++i) {
         if (args[i] == "--fps") {
             if (i + 1 >= args.size()) return usageError("--fps needs a value", kSampleHelp);
-            char* end = nullptr;
-            errno = 0;
-            const double v = std::strtod(args[i + 1].c_str(), &end);
-            if (errno != 0 || end == args[i + 1].c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
-                return usageError("--fps must be a positive number, got '" + args[i + 1] + "'", kSampleHelp);
-            fps = v;
+            fps = parsePositiveNumber(args[i + 1]);
+            if (!fps) return usageError("--fps must be a positive number, got '" + args[i + 1] + "'", kSampleHelp);
             ++i;
         } else if (file.empty() && (args[i].empty() || args[i][0] != '-')) {
             file = args[i];
@@ -103,7 +80,7 @@ int runSample(const std::vector<std::string>& args) {
     }
     if (file.empty()) return usageError("sample needs a FILE", kSampleHelp);
     if (!fps) return usageError("sample needs --fps N", kSampleHelp);
-    const auto path = loadPath(file);
+    const auto path = loadPathForCommand(file);
     if (!path) return 1;
     if (path->keyframeCount() == 0) std::cerr << "warning: " << file << ": no keyframes, no samples\n";
     const double duration = path->duration();

@@ -16,6 +16,7 @@
 #include "campath/frame_sampling.h"
 #include "campath/nerfstudio_export.h"
 #include "campath/scene_file.h"
+#include "command_line.h"
 #include "gltf_export.h"
 
 namespace app {
@@ -41,34 +42,6 @@ constexpr const char* kExportHelp =
 int usageError(const std::string& message) {
     std::cerr << "camera-editor: " << message << "\n" << kExportHelp;
     return 2;
-}
-
-// Loads and bakes FILE like `sample`: warnings and the first error on stderr; nullopt on error.
-std::optional<campath::CameraPath> loadPath(const std::string& file) {
-    const campath::LoadResult loaded = campath::loadSceneFile(file);
-    for (const campath::Diagnostic& d : loaded.diagnostics)
-        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
-    if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics)) {
-        std::cerr << "error: " << e->text() << "\n";
-        return std::nullopt;
-    }
-    campath::CameraPath path(*loaded.document);
-    const campath::Diagnostics baked = path.diagnostics();
-    for (const campath::Diagnostic& d : baked)
-        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
-    if (const campath::Diagnostic* e = campath::firstError(baked)) {
-        std::cerr << "error: " << file << ": " << e->text() << "\n";
-        return std::nullopt;
-    }
-    return path;
-}
-
-std::optional<double> parsePositive(const std::string& text) {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) return std::nullopt;
-    return v;
 }
 
 std::optional<int> parseSide(const std::string& text) {
@@ -202,7 +175,7 @@ int runExportCommand(const std::vector<std::string>& args) {
             format = parseExportFormat(args[++i]);
             if (!format) return usageError("--format must be gltf, nerfstudio or csv, got '" + args[i] + "'");
         } else if (a == "--fps") {
-            fps = parsePositive(args[++i]);
+            fps = parsePositiveNumber(args[++i]);
             if (!fps) return usageError("--fps must be a positive number, got '" + args[i] + "'");
         } else if (a == "--size") {
             const std::string& v = args[++i];
@@ -228,7 +201,7 @@ int runExportCommand(const std::vector<std::string>& args) {
     options.format = *format;
     options.fps = *fps;
 
-    const auto path = loadPath(file);
+    const auto path = loadPathForCommand(file);
     if (!path) return 1;
     if (path->keyframeCount() == 0) std::cerr << "warning: " << file << ": no keyframes, no frames\n";
     const ExportResult result = exportPath(*path, options, out);

@@ -24,6 +24,7 @@
 #include <GLFW/glfw3.h>
 #include <stb/stb_image_write.h>
 
+#include "command_line.h"
 #include "campath/frame_sampling.h"
 #include "campath/scene_file.h"
 #include "offscreen_renderer.h"
@@ -51,34 +52,6 @@ constexpr const char* kRenderHelp =
 int usageError(const std::string& message) {
     std::cerr << "camera-editor: " << message << "\n" << kRenderHelp;
     return 2;
-}
-
-// Loads and bakes FILE like `sample`: warnings and the first error on stderr; nullopt on error.
-std::optional<campath::CameraPath> loadPath(const std::string& file) {
-    const campath::LoadResult loaded = campath::loadSceneFile(file);
-    for (const campath::Diagnostic& d : loaded.diagnostics)
-        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
-    if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics)) {
-        std::cerr << "error: " << e->text() << "\n";
-        return std::nullopt;
-    }
-    campath::CameraPath path(*loaded.document);
-    const campath::Diagnostics baked = path.diagnostics();
-    for (const campath::Diagnostic& d : baked)
-        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
-    if (const campath::Diagnostic* e = campath::firstError(baked)) {
-        std::cerr << "error: " << file << ": " << e->text() << "\n";
-        return std::nullopt;
-    }
-    return path;
-}
-
-std::optional<double> parsePositive(const std::string& text) {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(text.c_str(), &end);
-    if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) return std::nullopt;
-    return v;
 }
 
 std::optional<int> parseSide(const std::string& text) {
@@ -449,7 +422,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
         const bool takesValue = a == "--fps" || a == "--size" || a == "-o" || a == "--output";
         if (takesValue && i + 1 >= args.size()) return usageError(a + " needs a value");
         if (a == "--fps") {
-            fps = parsePositive(args[++i]);
+            fps = parsePositiveNumber(args[++i]);
             if (!fps) return usageError("--fps must be a positive number, got '" + args[i] + "'");
         } else if (a == "--size") {
             const std::string& v = args[++i];
@@ -477,7 +450,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
         return usageError("a video needs an even width and height (yuv420p), got " + std::to_string(options.width) + "x" +
                           std::to_string(options.height));
 
-    const auto path = loadPath(file);
+    const auto path = loadPathForCommand(file);
     if (!path) return 1;
     if (path->keyframeCount() == 0) {
         std::cerr << "error: " << file << ": no keyframes, nothing to render\n";

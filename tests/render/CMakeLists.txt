@@ -25,7 +25,7 @@ render_test(usage "bad usage, odd video size, missing ffmpeg, no keyframes" FALS
 
 # renderPath as the editor's File > Render calls it (progress, Cancel, the caller's context).
 add_executable(render_api_tests render_api_tests.cpp
-  ${PROJECT_SOURCE_DIR}/app/render_command.cpp ${PROJECT_SOURCE_DIR}/app/offscreen_renderer.cpp
+  ${PROJECT_SOURCE_DIR}/app/render_command.cpp ${PROJECT_SOURCE_DIR}/app/command_line.cpp ${PROJECT_SOURCE_DIR}/app/offscreen_renderer.cpp
   ${PROJECT_SOURCE_DIR}/app/scene_renderer.cpp ${PROJECT_SOURCE_DIR}/app/gl_program.cpp)
 target_link_libraries(render_api_tests PRIVATE camera_editor_model camera::core imgui::imgui stb::stb doctest::doctest)
 target_compile_definitions(render_api_tests PRIVATE RENDER_SCENE="${RENDER_SCENE}"

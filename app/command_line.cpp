@@ -1,0 +1,39 @@
+#include "command_line.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "campath/scene_file.h"
+
+namespace app {
+
+std::optional<campath::CameraPath> loadPathForCommand(const std::string& file) {
+    const campath::LoadResult loaded = campath::loadSceneFile(file);
+    for (const campath::Diagnostic& d : loaded.diagnostics)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
+    if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics)) {
+        std::cerr << "error: " << e->text() << "\n";
+        return std::nullopt;
+    }
+    campath::CameraPath path(*loaded.document);
+    const campath::Diagnostics baked = path.diagnostics();
+    for (const campath::Diagnostic& d : baked)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
+    if (const campath::Diagnostic* e = campath::firstError(baked)) {
+        std::cerr << "error: " << file << ": " << e->text() << "\n";
+        return std::nullopt;
+    }
+    return path;
+}
+
+std::optional<double> parsePositiveNumber(const std::string& text) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) return std::nullopt;
+    return v;
+}
+
+}  // namespace app

@@ -1,0 +1,18 @@
+#pragma once
+#include <optional>
+#include <string>
+
+#include "campath/camera_path.h"
+
+namespace app {
+
+// Shared pieces of the headless commands (info, sample, export, render).
+
+// Loads and bakes scene FILE: warnings and the first error go to stderr, each naming the file;
+// nullopt when the file does not load or the path has an error (e.g. a segment never arrives).
+std::optional<campath::CameraPath> loadPathForCommand(const std::string& file);
+
+// `text` as a finite number > 0 written in full (no trailing characters); nullopt otherwise.
+std::optional<double> parsePositiveNumber(const std::string& text);
+
+}  // namespace app
