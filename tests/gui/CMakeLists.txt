@@ -20,7 +20,7 @@ if(XVFB_RUN)
   add_test(NAME "gui: screenshot shows the scene and the path"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:png_check>
             ${GUI_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/screenshot.png)
-  set_tests_properties("gui: screenshot shows the scene and the path" PROPERTIES TIMEOUT 180 LABELS gui)
+  set_tests_properties("gui: screenshot shows the scene and the path" PROPERTIES TIMEOUT 180 LABELS gui RUN_SERIAL TRUE)
   add_test(NAME "gui: bench 1000 keyframes"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>
             ${CMAKE_CURRENT_BINARY_DIR})

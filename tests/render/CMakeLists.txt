@@ -1,4 +1,6 @@
 # `camera-editor render`: PNG frames and video against `sample`, and a rendered frame against the
+# Every test that starts Xvfb runs serially: two `xvfb-run -a` starting at once can pick the same
+# display number, and one of them then fails to open a window (seen under ctest -j2).
 # editor's screenshot of the same pose. GL runs start their own Xvfb (xvfb-run).
 add_executable(render_image_check render_image_check.cpp)
 target_link_libraries(render_image_check PRIVATE stb::stb)
@@ -15,7 +17,7 @@ function(render_test mode name needs_display)
   add_test(NAME "render: ${name}"
     COMMAND ${RENDER_TEST} ${mode} $<TARGET_FILE:camera-editor> $<TARGET_FILE:render_image_check> ${RENDER_SCENE}
             ${CMAKE_CURRENT_BINARY_DIR}/${mode})
-  set_tests_properties("render: ${name}" PROPERTIES TIMEOUT 400 LABELS render SKIP_RETURN_CODE 77)
+  set_tests_properties("render: ${name}" PROPERTIES TIMEOUT 400 LABELS render SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endfunction()
 
 render_test(frames "PNG frames, one per sample row, not blank" TRUE)
@@ -34,5 +36,5 @@ target_compile_options(render_api_tests PRIVATE -Wall -Wextra)
 if(XVFB_RUN)
   add_test(NAME "render: renderPath progress, Cancel and the caller's GL context"
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_api_tests>)
-  set_tests_properties("render: renderPath progress, Cancel and the caller's GL context" PROPERTIES TIMEOUT 300 LABELS render)
+  set_tests_properties("render: renderPath progress, Cancel and the caller's GL context" PROPERTIES TIMEOUT 300 LABELS render RUN_SERIAL TRUE)
 endif()
