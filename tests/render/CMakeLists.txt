@@ -1,7 +1,7 @@
 # `camera-editor render`: PNG frames and video against `sample`, and a rendered frame against the
+# editor's screenshot of the same pose. GL runs start their own Xvfb (xvfb-run).
 # Every test that starts Xvfb runs serially: two `xvfb-run -a` starting at once can pick the same
 # display number, and one of them then fails to open a window (seen under ctest -j2).
-# editor's screenshot of the same pose. GL runs start their own Xvfb (xvfb-run).
 add_executable(render_image_check render_image_check.cpp)
 target_link_libraries(render_image_check PRIVATE stb::stb)
 target_compile_options(render_image_check PRIVATE -Wall -Wextra)
