@@ -36,4 +36,13 @@ std::optional<double> parsePositiveNumber(const std::string& text) {
     return v;
 }
 
+std::optional<int> parseImageSide(const std::string& text, int max) {
+    if (text.empty() || text.size() > 6) return std::nullopt;
+    for (const char ch : text)
+        if (ch < '0' || ch > '9') return std::nullopt;
+    const int v = std::atoi(text.c_str());
+    if (v < 1 || v > max) return std::nullopt;
+    return v;
+}
+
 }  // namespace app

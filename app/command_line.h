@@ -15,4 +15,7 @@ std::optional<campath::CameraPath> loadPathForCommand(const std::string& file);
 // `text` as a finite number > 0 written in full (no trailing characters); nullopt otherwise.
 std::optional<double> parsePositiveNumber(const std::string& text);
 
+// `text` as an image side in pixels: decimal digits only, in [1, max]; nullopt otherwise.
+std::optional<int> parseImageSide(const std::string& text, int max);
+
 }  // namespace app

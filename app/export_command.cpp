@@ -44,15 +44,6 @@ int usageError(const std::string& message) {
     return 2;
 }
 
-std::optional<int> parseSide(const std::string& text) {
-    if (text.empty() || text.size() > 6) return std::nullopt;
-    for (const char c : text)
-        if (c < '0' || c > '9') return std::nullopt;
-    const int v = std::atoi(text.c_str());
-    if (v < 1 || v > kMaxImageSide) return std::nullopt;
-    return v;
-}
-
 // Writes `bytes` to `out` atomically: a temporary file in the same folder, then rename.
 std::string writeAtomically(const std::string& out, const std::string& bytes) {
     if (out == "-") {
@@ -180,8 +171,8 @@ int runExportCommand(const std::vector<std::string>& args) {
         } else if (a == "--size") {
             const std::string& v = args[++i];
             const std::size_t x = v.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseSide(v.substr(0, x));
-            const auto h = x == std::string::npos ? std::nullopt : parseSide(v.substr(x + 1));
+            const auto w = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(0, x), kMaxImageSide);
+            const auto h = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(x + 1), kMaxImageSide);
             if (!w || !h) return usageError("--size must be WxH with 1 <= W, H <= 65536, got '" + v + "'");
             options.width = *w;
             options.height = *h;

@@ -54,15 +54,6 @@ int usageError(const std::string& message) {
     return 2;
 }
 
-std::optional<int> parseSide(const std::string& text) {
-    if (text.empty() || text.size() > 6) return std::nullopt;
-    for (const char c : text)
-        if (c < '0' || c > '9') return std::nullopt;
-    const int v = std::atoi(text.c_str());
-    if (v < 1 || v > kMaxRenderSize) return std::nullopt;
-    return v;
-}
-
 std::string frameName(std::size_t k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06zu.png", k);
@@ -427,8 +418,8 @@ int runRenderCommand(const std::vector<std::string>& args) {
         } else if (a == "--size") {
             const std::string& v = args[++i];
             const std::size_t x = v.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseSide(v.substr(0, x));
-            const auto h = x == std::string::npos ? std::nullopt : parseSide(v.substr(x + 1));
+            const auto w = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(0, x), kMaxRenderSize);
+            const auto h = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(x + 1), kMaxRenderSize);
             if (!w || !h)
                 return usageError("--size must be WxH with 1 <= W, H <= " + std::to_string(kMaxRenderSize) + ", got '" + v + "'");
             options.width = *w;
