@@ -21,4 +21,7 @@ add_library(camera_core STATIC
 target_include_directories(camera_core PUBLIC include)
 target_link_libraries(camera_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_options(camera_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# The core never reads errno: without this, every sqrt carries a branch to the library call and
+# the quadrature loops (HermiteSegment::speeds) cannot be vectorized.
+target_compile_options(camera_core PRIVATE -fno-math-errno)
 add_library(camera::core ALIAS camera_core)

@@ -42,14 +42,20 @@ struct QuadratureResult {
 QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
     const double half = 0.5 * (hi - lo);
     const double mid = 0.5 * (hi + lo);
-    const double fc = c.speed(mid);
-    double kronrod = fc * kKronrodWeights[7];
-    double gauss = fc * kGaussWeights[3];
+    // Nodes mid -+ half * x_j (j < 7) and mid, evaluated in one vectorizable call.
+    double u[15], f[15];
     for (int j = 0; j < 7; ++j) {
-        const double dx = half * kKronrodNodes[j];
-        const double f = c.speed(mid - dx) + c.speed(mid + dx);
-        kronrod += kKronrodWeights[j] * f;
-        if (j % 2 == 1) gauss += kGaussWeights[j / 2] * f;
+        u[j] = mid - half * kKronrodNodes[j];
+        u[7 + j] = mid + half * kKronrodNodes[j];
+    }
+    u[14] = mid;
+    c.speeds(u, f, 15);
+    double kronrod = f[14] * kKronrodWeights[7];
+    double gauss = f[14] * kGaussWeights[3];
+    for (int j = 0; j < 7; ++j) {
+        const double pair = f[j] + f[7 + j];
+        kronrod += kKronrodWeights[j] * pair;
+        if (j % 2 == 1) gauss += kGaussWeights[j / 2] * pair;
     }
     return {kronrod * half, gauss * half};
 }
@@ -58,11 +64,15 @@ QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
 double gauss7(const HermiteSegment& c, double lo, double hi) {
     const double half = 0.5 * (hi - lo);
     const double mid = 0.5 * (hi + lo);
-    double sum = c.speed(mid) * kGaussWeights[3];
+    double u[7], f[7];
     for (int j = 0; j < 3; ++j) {
-        const double dx = half * kKronrodNodes[2 * j + 1];
-        sum += kGaussWeights[j] * (c.speed(mid - dx) + c.speed(mid + dx));
+        u[j] = mid - half * kKronrodNodes[2 * j + 1];
+        u[3 + j] = mid + half * kKronrodNodes[2 * j + 1];
     }
+    u[6] = mid;
+    c.speeds(u, f, 7);
+    double sum = f[6] * kGaussWeights[3];
+    for (int j = 0; j < 3; ++j) sum += kGaussWeights[j] * (f[j] + f[3 + j]);
     return sum * half;
 }
 
@@ -85,9 +95,10 @@ double gauss5(const HermiteSegment& c, double lo, double hi) {
                      w2 = 0.236926885056189087514264040720;
     const double half = 0.5 * (hi - lo);
     const double mid = 0.5 * (hi + lo);
-    const double sum = w0 * c.speed(mid) + w1 * (c.speed(mid - half * x1) + c.speed(mid + half * x1)) +
-                       w2 * (c.speed(mid - half * x2) + c.speed(mid + half * x2));
-    return sum * half;
+    const double u[5] = {mid - half * x1, mid + half * x1, mid - half * x2, mid + half * x2, mid};
+    double f[5];
+    c.speeds(u, f, 5);
+    return (w0 * f[4] + w1 * (f[0] + f[1]) + w2 * (f[2] + f[3])) * half;
 }
 
 // Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 (clamped to [0, 3]).
@@ -221,7 +232,7 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& 
         double lo, hi;
         int depth;
     };
-    std::array<Piece, kMaxDepth + 2> stack{};
+    std::array<Piece, kMaxDepth + 2> stack;  // no zero-fill: only pushed entries are read
     for (int p = 0; p < kInitialPieces; ++p) {
         int top = 0;
         const double lo = static_cast<double>(p) / kInitialPieces;

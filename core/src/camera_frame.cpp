@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "campath/sin_cos.h"
+
 namespace campath {
 
 CameraFrame makeFrame(const glm::dvec3& forward, const glm::dvec3& right, double rollDegrees) {
@@ -31,7 +33,8 @@ CameraFrame frameFromUnitRight(const glm::dvec3& forward, const glm::dvec3& righ
     if (rollDegrees != 0.0) {
         // Right-hand rotation about forward: up turns towards right.
         const double a = rollDegrees * (std::numbers::pi / 180.0);
-        const double c = std::cos(a), s = std::sin(a);
+        const SinCos sc = sinCos(a);
+        const double c = sc.cos, s = sc.sin;
         const glm::dvec3 rolledRight = r * c - up * s;
         up = up * c + r * s;
         r = rolledRight;

@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "campath/sin_cos.h"
+
 namespace campath {
 namespace {
 
@@ -20,7 +22,8 @@ glm::dvec3 perpendicularUnit(const glm::dvec3& v, const glm::dvec3& f) {
 
 // v (perpendicular to unit f) turned about f by angle a, right-handed.
 glm::dvec3 turnAbout(const glm::dvec3& v, const glm::dvec3& f, double a) {
-    return v * std::cos(a) + glm::cross(f, v) * std::sin(a);
+    const SinCos sc = sinCos(a);
+    return v * sc.cos + glm::cross(f, v) * sc.sin;
 }
 
 // The u in (lo, hi] where inVerticalZone(view.at(u)) first differs from its value at lo.

@@ -1,75 +1,123 @@
 #include "campath/segment_time_index.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace campath {
+namespace {
+
+// Two doubles / two 64-bit masks (GCC and Clang vector extensions: SSE2 on x86-64, emulated
+// elsewhere). A comparison gives -1 (true) or 0 per lane.
+typedef double Double2 __attribute__((vector_size(16)));
+typedef long long Mask2 __attribute__((vector_size(16)));
+
+}  // namespace
+
+void SegmentTimeIndex::rebuildGroup(std::size_t l, std::size_t g) {
+    Group& group = levels_[l].groups[g];
+    double sum = 0.0;
+    unsigned parity = 0, bits = 0;
+    for (std::size_t j = 0; j < kFanout; ++j) {
+        const std::size_t child = g * kFanout + j;
+        double value = 0.0;
+        unsigned flip = 0;
+        if (l == 0) {
+            if (child < durations_.size()) {
+                value = durations_[child];
+                flip = flips_[child] ? 1u : 0u;
+            }
+        } else if (child < levels_[l - 1].groups.size()) {
+            value = levels_[l - 1].groups[child].prefix[kFanout - 1];
+            flip = (levels_[l - 1].flips[child] >> (kFanout - 1)) & 1u;
+        }
+        sum += value;
+        parity ^= flip;
+        group.prefix[j] = sum;
+        bits |= parity << j;
+    }
+    levels_[l].flips[g] = static_cast<std::uint8_t>(bits);
+}
 
 void SegmentTimeIndex::assign(const std::vector<double>& durations, const std::vector<std::uint8_t>& flips) {
     assert(durations.size() == flips.size());
-    count_ = durations.size();
-    leaves_ = 1;
-    while (leaves_ < count_) leaves_ *= 2;
-    nodes_.assign(2 * leaves_, Node{});
-    for (std::size_t i = 0; i < count_; ++i) nodes_[leaves_ + i] = {durations[i], flips[i] ? 1u : 0u};
-    for (std::size_t node = leaves_ - 1; node >= 1; --node)
-        nodes_[node] = {nodes_[2 * node].duration + nodes_[2 * node + 1].duration,
-                        nodes_[2 * node].flips ^ nodes_[2 * node + 1].flips};
+    durations_ = durations;
+    flips_ = flips;
+    levels_.clear();
+    if (durations_.empty()) return;
+    std::size_t children = durations_.size();
+    do {
+        const std::size_t groups = (children + kFanout - 1) / kFanout;
+        levels_.push_back(Level{std::vector<Group>(groups), std::vector<std::uint8_t>(groups, 0)});
+        for (std::size_t g = 0; g < groups; ++g) rebuildGroup(levels_.size() - 1, g);
+        children = groups;
+    } while (children > 1);
 }
 
 void SegmentTimeIndex::set(std::size_t i, double duration, bool flip) {
-    assert(i < count_);
-    std::size_t node = leaves_ + i;
-    nodes_[node] = {duration, flip ? 1u : 0u};
-    for (node /= 2; node >= 1; node /= 2)
-        nodes_[node] = {nodes_[2 * node].duration + nodes_[2 * node + 1].duration,
-                        nodes_[2 * node].flips ^ nodes_[2 * node + 1].flips};
+    assert(i < durations_.size());
+    durations_[i] = duration;
+    flips_[i] = flip ? 1 : 0;
+    std::size_t g = i;
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+        g >>= kFanoutBits;
+        rebuildGroup(l, g);
+    }
 }
 
 double SegmentTimeIndex::startTime(std::size_t i) const {
-    assert(i <= count_);
-    if (i >= count_) return total();
-    // Walk down from the root, adding every left subtree passed: the same order of additions
-    // as find(), so find(startTime(i)) lands on i exactly.
-    double sum = 0.0;
-    std::size_t node = 1, first = 0, span = leaves_;
-    while (node < leaves_) {
-        span /= 2;
-        if (i >= first + span) {
-            sum += nodes_[2 * node].duration;
-            node = 2 * node + 1;
-            first += span;
-        } else {
-            node = 2 * node;
-        }
+    assert(i <= durations_.size());
+    if (i >= durations_.size()) return total();
+    // The same additions in the same order as find(): acc + prefix[c - 1] at each level.
+    double acc = 0.0;
+    for (std::size_t l = levels_.size(); l-- > 0;) {
+        const std::size_t child = (i >> (kFanoutBits * l)) & (kFanout - 1);
+        const std::size_t g = i >> (kFanoutBits * (l + 1));
+        if (child > 0) acc = acc + levels_[l].groups[g].prefix[child - 1];
     }
-    return sum;
+    return acc;
 }
 
 bool SegmentTimeIndex::flipsBefore(std::size_t i) const {
-    assert(i <= count_);
-    if (nodes_.empty()) return false;
-    if (i >= count_) return nodes_[1].flips != 0;
-    std::uint32_t parity = 0;
-    for (std::size_t node = leaves_ + i; node > 1; node /= 2)
-        if (node & 1) parity ^= nodes_[node - 1].flips;
+    assert(i <= durations_.size());
+    if (levels_.empty()) return false;
+    if (i >= durations_.size()) return (levels_.back().flips[0] >> (kFanout - 1)) & 1u;
+    unsigned parity = 0;
+    for (std::size_t l = levels_.size(); l-- > 0;) {
+        const std::size_t child = (i >> (kFanoutBits * l)) & (kFanout - 1);
+        const std::size_t g = i >> (kFanoutBits * (l + 1));
+        if (child > 0) parity ^= (levels_[l].flips[g] >> (child - 1)) & 1u;
+    }
     return parity != 0;
 }
 
 SegmentTimeIndex::Location SegmentTimeIndex::find(double t) const {
-    if (count_ == 0 || !(t < total())) return {count_, total(), !nodes_.empty() && nodes_[1].flips != 0};
-    // Branch-free descent: at each level go right when t lies past the left subtree.
+    const std::size_t n = durations_.size();
+    if (n == 0 || !(t < total())) return {n, total(), n > 0 && ((levels_.back().flips[0] >> (kFanout - 1)) & 1u)};
     double acc = 0.0;
-    std::uint32_t parity = 0;
-    std::size_t node = 1;
-    while (node < leaves_) {
-        const Node& left = nodes_[2 * node];
-        const double passed = acc + left.duration;
-        const bool right = !(t < passed);
-        acc = right ? passed : acc;
-        parity ^= right ? left.flips : 0u;
-        node = 2 * node + static_cast<std::size_t>(right);
+    unsigned parity = 0;
+    std::size_t g = 0;
+    for (std::size_t l = levels_.size(); l-- > 0;) {
+        const Group& group = levels_[l].groups[g];
+        // Children passed: those whose end acc + prefix[j] is <= t (prefix is non-decreasing).
+        const Double2 accs = {acc, acc}, ts = {t, t};
+        Mask2 count = {0, 0};
+        for (std::size_t j = 0; j < kFanout; j += 2) {
+            const Double2 prefix = {group.prefix[j], group.prefix[j + 1]};
+            count += (accs + prefix <= ts);
+        }
+        std::size_t passed = static_cast<std::size_t>(-(count[0] + count[1]));
+        // t lies before this group's end, up to rounding (its end was summed in another order
+        // one level up): stay within the group's children.
+        const std::size_t children = l == 0 ? n : levels_[l - 1].groups.size();
+        const std::size_t last = std::min(kFanout, children - g * kFanout) - 1;
+        passed = std::min(passed, last);
+        if (passed > 0) {
+            acc = acc + group.prefix[passed - 1];
+            parity ^= (levels_[l].flips[g] >> (passed - 1)) & 1u;
+        }
+        g = g * kFanout + passed;
     }
-    return {node - leaves_, acc, parity != 0};
+    return {g, acc, parity != 0};
 }
 
 }  // namespace campath

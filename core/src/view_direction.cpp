@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "campath/sin_cos.h"
+
 namespace campath {
 namespace {
 
@@ -54,14 +56,14 @@ GreatCircleArc::GreatCircleArc(const glm::dvec3& from, const glm::dvec3& to) : f
 glm::dvec3 GreatCircleArc::at(double u) const {
     if (u >= 1.0) return to_;
     if (angle_ == 0.0 || u <= 0.0) return from_;
-    const double phi = u * angle_;
-    return std::cos(phi) * from_ + std::sin(phi) * perp_;
+    const SinCos sc = sinCos(u * angle_);
+    return sc.cos * from_ + sc.sin * perp_;
 }
 
 glm::dvec3 GreatCircleArc::rotate(const glm::dvec3& v, double u) const {
     if (angle_ == 0.0 || u <= 0.0) return v;
-    const double phi = std::min(u, 1.0) * angle_;
-    return rotateAbout(v, axis_, std::cos(phi), std::sin(phi));
+    const SinCos sc = sinCos(std::min(u, 1.0) * angle_);
+    return rotateAbout(v, axis_, sc.cos, sc.sin);
 }
 
 double GreatCircleArc::maxAbsY() const {

@@ -7,6 +7,7 @@ add_executable(core_tests
   test_keyframe_list.cpp
   test_scene_file.cpp
   test_segment_time_index.cpp
+  test_sin_cos.cpp
   test_speed_ramp.cpp
   test_view_direction.cpp
 )

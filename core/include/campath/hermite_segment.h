@@ -1,4 +1,6 @@
 #pragma once
+#include <cmath>
+
 #include <glm/vec3.hpp>
 
 namespace campath {
@@ -18,7 +20,13 @@ public:
         return (a3_ * u + b2_) * u + c_;
     }
     // |dC/du| at u: the integrand of the arc length.
-    double speed(double u) const;
+    double speed(double u) const {
+        const glm::dvec3 d = derivative(u);
+        return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    }
+    // |dC/du| at `count` parameters u[0..count) into out[0..count): the same values as speed(),
+    // in one loop the compiler vectorizes (the quadrature rules call this).
+    void speeds(const double* u, double* out, int count) const;
     // Second derivative d2C/du2 at u.
     glm::dvec3 secondDerivative(double u) const { return 2.0 * a3_ * u + b2_; }
 

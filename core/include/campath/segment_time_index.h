@@ -5,11 +5,13 @@
 
 namespace campath {
 
-// Per-segment prefix quantities with O(log n) update, prefix and lookup, in one complete binary
-// tree: the durations (summed: start times) and a flip bit (XOR-ed: whether the camera frame is
-// upside down relative to the level frame after the segments before). Each inner node is
-// recomputed from its children, so results do not depend on the edit history. Durations must
-// be finite and >= 0.
+// Per-segment prefix quantities with O(log n) update, prefix and lookup: the durations (summed:
+// start times) and a flip bit (XOR-ed: whether the camera frame is upside down relative to the
+// level frame after the segments before). A tree of fanout 8: each group of 8 children stores
+// their inclusive prefix sums (one cache line) and prefix XORs, so a lookup reads one line per
+// level (4 levels for 1,000 segments, 6 for 100,000) and compares t with 8 sums at once. Each
+// group is recomputed from its children, so results do not depend on the edit history.
+// Durations must be finite and >= 0.
 class SegmentTimeIndex {
 public:
     SegmentTimeIndex() = default;
@@ -18,11 +20,11 @@ public:
     // Set the duration and flip bit of segment i (< size()); O(log n).
     void set(std::size_t i, double duration, bool flip);
 
-    std::size_t size() const { return count_; }
-    double duration(std::size_t i) const { return nodes_[leaves_ + i].duration; }
-    bool flip(std::size_t i) const { return nodes_[leaves_ + i].flips != 0; }
+    std::size_t size() const { return durations_.size(); }
+    double duration(std::size_t i) const { return durations_[i]; }
+    bool flip(std::size_t i) const { return flips_[i] != 0; }
     // Sum of all durations (0 when empty).
-    double total() const { return nodes_.empty() ? 0.0 : nodes_[1].duration; }
+    double total() const { return levels_.empty() ? 0.0 : levels_.back().groups[0].prefix[kFanout - 1]; }
     // Start time of segment i: the sum of durations before it; i may equal size() (gives total()).
     double startTime(std::size_t i) const;
     // XOR of the flip bits of the segments before i; i may equal size().
@@ -35,18 +37,29 @@ public:
         bool flipsBefore = false;
     };
     // For 0 <= t < total(): the segment i with startTime(i) <= t < startTime(i) + duration(i)
-    // (duration(i) > 0 up to rounding). For t >= total() (or NaN) returns segment == size(),
-    // start == total() and the XOR of all flips.
+    // (duration(i) > 0 up to rounding); find(startTime(i)) is i for every i with duration > 0.
+    // For t >= total() (or NaN) returns segment == size(), start == total() and the XOR of all
+    // flips.
     Location find(double t) const;
 
 private:
-    struct Node {
-        double duration = 0.0;
-        std::uint32_t flips = 0;  // XOR of the leaves below
+    static constexpr std::size_t kFanout = 8;
+    static constexpr std::size_t kFanoutBits = 3;
+    // Eight children: prefix[j] = sum of children 0..j (unused children count 0), and bit j of
+    // flips = XOR of the children's flips 0..j.
+    struct alignas(64) Group {
+        double prefix[kFanout] = {0, 0, 0, 0, 0, 0, 0, 0};
     };
-    std::vector<Node> nodes_;  // nodes_[1] is the root; leaves at [leaves_, leaves_ + count_)
-    std::size_t leaves_ = 0;
-    std::size_t count_ = 0;
+    struct Level {
+        std::vector<Group> groups;
+        std::vector<std::uint8_t> flips;  // one byte of prefix XOR bits per group
+    };
+    // Recompute group g of level l from its children (segments for l == 0, else level l - 1).
+    void rebuildGroup(std::size_t l, std::size_t g);
+
+    std::vector<Level> levels_;  // levels_[0] groups the segments; levels_.back() has one group
+    std::vector<double> durations_;
+    std::vector<std::uint8_t> flips_;
 };
 
 }  // namespace campath
