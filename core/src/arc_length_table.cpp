@@ -29,7 +29,7 @@ constexpr std::array<double, 4> kGaussWeights{
 // Relative accuracy asked of the arc length, against the control-polygon length.
 constexpr double kRelativeTolerance = 1e-13;
 // Initial equal pieces per segment (more pieces: better inverse guesses, slower bake).
-constexpr int kInitialPieces = 8;
+constexpr int kInitialPieces = 6;
 constexpr int kMaxDepth = 40;
 // Hard cap on pieces per segment: bounds memory and bake time for pathological input.
 constexpr std::size_t kMaxPieces = 2048;

@@ -77,6 +77,7 @@ void CameraPath::bakeSegment(std::size_t i) {
     const double duration = (s.arc.length() > 0.0 && mean > 0.0) ? s.arc.length() / mean : 0.0;
     s.neverArrives = mean <= 0.0 || !(duration <= kMaxSegmentDuration);
     s.duration = s.neverArrives ? 0.0 : duration;
+    s.inverseDuration = s.duration > 0.0 ? 1.0 / s.duration : 0.0;
 }
 
 void CameraPath::bakeFrames(std::size_t i) {
@@ -177,7 +178,7 @@ CameraPath::Place CameraPath::locate(double t) const {
     place.sign = where.flipsBefore ? -1.0 : 1.0;
     const BakedSegment& s = segments_[where.segment];
     if (!(s.duration > 0.0)) return place;
-    place.tau = std::clamp((t - where.start) / s.duration, 0.0, 1.0);
+    place.tau = std::clamp((t - where.start) * s.inverseDuration, 0.0, 1.0);
     place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));
     return place;
 }

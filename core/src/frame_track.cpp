@@ -44,7 +44,9 @@ bool inVerticalZone(const glm::dvec3& d) {
 
 glm::dvec3 levelRight(const glm::dvec3& d) {
     const double len = std::sqrt(d.x * d.x + d.z * d.z);
-    return len > 0.0 ? glm::dvec3(-d.z / len, 0.0, d.x / len) : glm::dvec3(1.0, 0.0, 0.0);
+    if (!(len > 0.0)) return glm::dvec3(1.0, 0.0, 0.0);
+    const double inv = 1.0 / len;
+    return glm::dvec3(-d.z * inv, 0.0, d.x * inv);
 }
 
 FrameTrack::FrameTrack(const ViewCurve& view, const glm::dvec3& entryRight) {
@@ -105,6 +107,7 @@ FrameTrack::FrameTrack(const ViewCurve& view, const glm::dvec3& entryRight) {
 }
 
 glm::dvec3 FrameTrack::rightAt(double u, const glm::dvec3& forward) const {
+    if (zones_.empty()) return signAfter_ * levelRight(forward);  // almost every segment
     for (const Zone& z : zones_) {
         if (u < z.enter) return z.signBefore * levelRight(forward);
         if (u <= z.exit) {

@@ -103,6 +103,7 @@ private:
         ViewCurve view;
         FrameTrack frames;  // right vector along the segment, relative to its entry sign
         double duration = 0.0;
+        double inverseDuration = 0.0;  // 1 / duration (0 when the duration is 0)
         bool neverArrives = false;
     };
 
