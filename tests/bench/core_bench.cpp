@@ -8,6 +8,9 @@
 //   BM_EvaluatePlayback/<method>
 //                            evaluate(t) with t in playback order (60 fps), for comparison: the
 //                            path's data stays in cache.
+//   BM_EvaluateSmallPath/<method>
+//                            evaluate(t), random t, on a 10-key path whose tables stay in the L1
+//                            cache: the arithmetic alone, without BM_Evaluate's cache misses.
 //   BM_PositionAt/<method>   the same as BM_Evaluate for positionAt(t).
 //   BM_Rebuild/<method>/n    CameraPath::rebuild of n keys. Target <= 1 ms for n = 1,000.
 //   BM_EditKeyframe/<method>/n
@@ -100,6 +103,19 @@ void BM_EvaluatePlayback(benchmark::State& state, ArcLengthMethod method, int sa
         benchmark::DoNotOptimize(pose);
         t += 1.0 / 60.0;
         if (t >= duration) t -= duration;
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+void BM_EvaluateSmallPath(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const Document doc = campath_bench::randomDocument(10, kPathSeed, campath_bench::settingsFor(method, samples));
+    const CameraPath path(doc);
+    const std::vector<double> times = campath_bench::randomTimes(path.duration(), kTimeCount, kPathSeed + 1);
+    std::size_t j = 0;
+    for (auto _ : state) {
+        campath::CameraPose pose = path.evaluate(times[j]);
+        benchmark::DoNotOptimize(pose);
+        j = (j + 1) & (kTimeCount - 1);
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -210,6 +226,8 @@ BENCHMARK_CAPTURE(BM_Evaluate, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_Evaluate, table100, ArcLengthMethod::Table, 100);
 BENCHMARK_CAPTURE(BM_EvaluatePlayback, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_EvaluatePlayback, table10, ArcLengthMethod::Table, 10);
+BENCHMARK_CAPTURE(BM_EvaluateSmallPath, accurate, ArcLengthMethod::Accurate, 10);
+BENCHMARK_CAPTURE(BM_EvaluateSmallPath, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, table100, ArcLengthMethod::Table, 100);
