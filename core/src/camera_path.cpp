@@ -163,7 +163,7 @@ double CameraPath::keyframeTime(std::size_t i) const {
     return times_.startTime(std::min(i, segments_.size()));
 }
 
-CameraPath::Place CameraPath::locate(double t) const {
+CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
     assert(!segments_.empty());
     const SegmentTimeIndex::Location where = times_.find(std::isnan(t) ? 0.0 : std::max(t, 0.0));
     Place place;
@@ -179,7 +179,7 @@ CameraPath::Place CameraPath::locate(double t) const {
     const BakedSegment& s = segments_[where.segment];
     if (!(s.duration > 0.0)) return place;
     place.tau = std::clamp((t - where.start) * s.inverseDuration, 0.0, 1.0);
-    place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));
+    if (withParameter) place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));
     return place;
 }
 
@@ -227,7 +227,7 @@ glm::dvec3 CameraPath::positionAt(double t) const {
 
 double CameraPath::speedAt(double t) const {
     if (segments_.empty()) return 0.0;
-    const Place at = locate(t);
+    const Place at = locate(t, false);  // the speed needs tau only, not the arc-length inverse
     return segments_[at.segment].ramp.speedAt(at.tau);
 }
 

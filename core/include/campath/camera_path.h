@@ -115,12 +115,13 @@ private:
     void bakeFrames(std::size_t i);
     // Where time t falls: segment, curve parameter u, normalised time tau, and the sign of the
     // level frame at the segment's start (-1 after an odd number of over-the-top passes).
+    // withParameter == false leaves u at 0 (skips the arc-length inverse).
     struct Place {
         std::size_t segment = 0;
         double u = 0.0, tau = 0.0;
         double sign = 1.0;
     };
-    Place locate(double t) const;
+    Place locate(double t, bool withParameter = true) const;
     CameraPose stillPose(std::size_t key) const;
 
     PathSettings settings_;
