@@ -192,11 +192,15 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
     length_ = s;
 }
 
-ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings)
-    : method_(settings.arcLength) {
+ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings) { assign(curve, settings); }
+
+void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& settings) {
+    method_ = settings.arcLength;
+    entries_.clear();  // keeps its memory for the new entries
+    length_ = 0.0;
     if (curve.isPoint()) {
-        entries_ = {{0.0, 0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
-        length_ = 0.0;
+        entries_.push_back({0.0, 0.0, 0.0, 0.0});
+        entries_.push_back({1.0, 0.0, 0.0, 0.0});
         return;
     }
     if (method_ == ArcLengthMethod::Midpoint || method_ == ArcLengthMethod::Variance) {

@@ -68,7 +68,7 @@ void CameraPath::bakeSegment(std::size_t i) {
     const BakedKey& k1 = keys_[i + 1];
     BakedSegment& s = segments_[i];
     s.curve = HermiteSegment(k0.position, k1.position, k0.tangent, k1.tangent);
-    s.arc = ArcLengthTable(s.curve, settings_);
+    s.arc.assign(s.curve, settings_);
     s.ramp = SpeedRamp(k0.velocity, k1.velocity, settings_.easeFraction, settings_.speedProfile);
     const glm::dvec3& before = i == 0 ? k0.direction : keys_[i - 1].direction;
     const glm::dvec3& after = i + 2 < keys_.size() ? keys_[i + 2].direction : k1.direction;
@@ -97,8 +97,10 @@ void CameraPath::rebuild(const Document& document) {
         settings_.varianceTolerance = defaults.varianceTolerance;
     const std::vector<Keyframe> keys = sanitizedKeys(document.keyframes.keys(), 0, document.keyframes.size());
     const std::size_t n = keys.size();
-    keys_.assign(n, BakedKey{});
-    segments_.assign(n > 1 ? n - 1 : 0, BakedSegment{});
+    // resize, not assign: a re-bake reuses the segments' arc-length tables and their memory
+    // (bakeKey, bakeSegment and bakeFrames set every field).
+    keys_.resize(n);
+    segments_.resize(n > 1 ? n - 1 : 0);
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i);
     std::vector<double> durations(segments_.size());
     std::vector<std::uint8_t> flips(segments_.size());

@@ -28,6 +28,8 @@ public:
     ArcLengthTable() = default;
     // Measures `curve` with settings.arcLength and its parameters.
     ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings);
+    // Re-measure in place (reusing the table's memory): the same as *this = ArcLengthTable(...).
+    void assign(const HermiteSegment& curve, const PathSettings& settings);
     // Shorthand: default parameters but for the method and the table's step count (>= 1).
     ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples);
 
