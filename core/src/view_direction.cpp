@@ -69,11 +69,13 @@ glm::dvec3 GreatCircleArc::rotate(const glm::dvec3& v, double u) const {
 double GreatCircleArc::maxAbsY() const {
     double best = std::max(std::abs(from_.y), std::abs(to_.y));
     if (angle_ == 0.0) return best;
-    // y(phi) = cos(phi) from.y + sin(phi) perp.y = A cos(phi - phi0): extremes at phi0 + k pi.
-    const double amplitude = std::hypot(from_.y, perp_.y);
-    const double phi0 = std::atan2(perp_.y, from_.y);
-    for (double phi : {phi0 - std::numbers::pi, phi0, phi0 + std::numbers::pi, phi0 + 2 * std::numbers::pi})
-        if (phi >= 0.0 && phi <= angle_) best = std::max(best, amplitude);
+    // y(phi) = cos(phi) from.y + sin(phi) perp.y = A cos(phi - phi0): extremes at phi0 + k pi, of
+    // which one, psi, lies in [0, pi]; its cosine is +-from.y / A (the sign that makes sin(psi) =
+    // +-perp.y / A >= 0). It is on the arc when psi <= angle, i.e. cos(psi) >= cos(angle).
+    const double amplitude = std::sqrt(from_.y * from_.y + perp_.y * perp_.y);
+    if (!(amplitude > 0.0)) return best;
+    const double cosPsi = (perp_.y >= 0.0 ? from_.y : -from_.y) / amplitude;
+    if (cosPsi >= sinCos(angle_).cos) best = std::max(best, amplitude);
     return best;
 }
 

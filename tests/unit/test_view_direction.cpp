@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -113,4 +114,23 @@ TEST_CASE("slerp view interpolation is only C0 at keys: its angular velocity jum
     const glm::dvec3 left = (s0.at(1.0) - s0.at(1.0 - h)) / h;
     const glm::dvec3 right = (s1.at(h) - s1.at(0.0)) / h;
     CHECK(glm::length(left - right) > 0.1);
+}
+
+TEST_CASE("great-circle arc: maxAbsY is the largest |y| along the arc (against dense sampling)") {
+    std::mt19937_64 rng(4711);
+    std::normal_distribution<double> g(0.0, 1.0);
+    const auto randomUnit = [&] { return glm::normalize(glm::dvec3(g(rng), g(rng), g(rng))); };
+    for (int trial = 0; trial < 2000; ++trial) {
+        const glm::dvec3 from = randomUnit();
+        glm::dvec3 to = randomUnit();
+        if (trial % 10 == 0) to = -from;  // antipodal: the world-up rule picks the circle
+        if (trial % 10 == 1) to = from;   // no turn
+        const campath::GreatCircleArc arc(from, to);
+        double sampled = 0.0;
+        for (int k = 0; k <= 4000; ++k) sampled = std::max(sampled, std::abs(arc.at(k / 4000.0).y));
+        CAPTURE(trial);
+        CHECK(arc.maxAbsY() >= sampled - 1e-12);
+        // Between samples |y| can rise by at most (angle / 4000)^2 / 2 above them.
+        CHECK(arc.maxAbsY() <= sampled + 1e-6);
+    }
 }
