@@ -49,7 +49,7 @@ QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
         u[7 + j] = mid + half * kKronrodNodes[j];
     }
     u[14] = mid;
-    c.speeds(u, f, 15);
+    c.speeds(u, f);
     double kronrod = f[14] * kKronrodWeights[7];
     double gauss = f[14] * kGaussWeights[3];
     for (int j = 0; j < 7; ++j) {
@@ -70,7 +70,7 @@ double gauss7(const HermiteSegment& c, double lo, double hi) {
         u[3 + j] = mid + half * kKronrodNodes[2 * j + 1];
     }
     u[6] = mid;
-    c.speeds(u, f, 7);
+    c.speeds(u, f);
     double sum = f[6] * kGaussWeights[3];
     for (int j = 0; j < 3; ++j) sum += kGaussWeights[j] * (f[j] + f[3 + j]);
     return sum * half;
@@ -97,7 +97,7 @@ double gauss5(const HermiteSegment& c, double lo, double hi) {
     const double mid = 0.5 * (hi + lo);
     const double u[5] = {mid - half * x1, mid + half * x1, mid - half * x2, mid + half * x2, mid};
     double f[5];
-    c.speeds(u, f, 5);
+    c.speeds(u, f);
     return (w0 * f[4] + w1 * (f[0] + f[1]) + w2 * (f[2] + f[3])) * half;
 }
 

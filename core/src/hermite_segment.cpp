@@ -22,17 +22,6 @@ glm::dvec3 HermiteSegment::position(double u) const {
     return ((a_ * u + b_) * u + c_) * u + p0_;
 }
 
-void HermiteSegment::speeds(const double* u, double* out, int count) const {
-    const double ax = a3_.x, ay = a3_.y, az = a3_.z, bx = b2_.x, by = b2_.y, bz = b2_.z;
-    const double cx = c_.x, cy = c_.y, cz = c_.z;
-    for (int j = 0; j < count; ++j) {
-        const double x = (ax * u[j] + bx) * u[j] + cx;
-        const double y = (ay * u[j] + by) * u[j] + cy;
-        const double z = (az * u[j] + bz) * u[j] + cz;
-        out[j] = std::sqrt(x * x + y * y + z * z);
-    }
-}
-
 double HermiteSegment::controlPolygonLength() const {
     const glm::dvec3 q1 = p0_ + t0_ / 3.0;
     const glm::dvec3 q2 = p1_ - t1_ / 3.0;

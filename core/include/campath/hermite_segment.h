@@ -24,9 +24,19 @@ public:
         const glm::dvec3 d = derivative(u);
         return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
     }
-    // |dC/du| at `count` parameters u[0..count) into out[0..count): the same values as speed(),
-    // in one loop the compiler vectorizes (the quadrature rules call this).
-    void speeds(const double* u, double* out, int count) const;
+    // |dC/du| at the N parameters u into out: the same values as speed(), in one fixed-size loop
+    // the compiler unrolls and vectorizes (the quadrature rules call this).
+    template <int N>
+    void speeds(const double (&u)[N], double (&out)[N]) const {
+        const double ax = a3_.x, ay = a3_.y, az = a3_.z, bx = b2_.x, by = b2_.y, bz = b2_.z;
+        const double cx = c_.x, cy = c_.y, cz = c_.z;
+        for (int j = 0; j < N; ++j) {
+            const double x = (ax * u[j] + bx) * u[j] + cx;
+            const double y = (ay * u[j] + by) * u[j] + cy;
+            const double z = (az * u[j] + bz) * u[j] + cz;
+            out[j] = std::sqrt(x * x + y * y + z * z);
+        }
+    }
     // Second derivative d2C/du2 at u.
     glm::dvec3 secondDerivative(double u) const { return 2.0 * a3_ * u + b2_; }
 
