@@ -39,17 +39,8 @@ struct QuadratureResult {
     double gauss;
 };
 
-QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
-    const double half = 0.5 * (hi - lo);
-    const double mid = 0.5 * (hi + lo);
-    // Nodes mid -+ half * x_j (j < 7) and mid, evaluated in one vectorizable call.
-    double u[15], f[15];
-    for (int j = 0; j < 7; ++j) {
-        u[j] = mid - half * kKronrodNodes[j];
-        u[7 + j] = mid + half * kKronrodNodes[j];
-    }
-    u[14] = mid;
-    c.speeds(u, f);
+// The Kronrod and Gauss sums of one piece from its 15 node speeds (ordered as in nodesOf).
+QuadratureResult combine(const double* f, double half) {
     double kronrod = f[14] * kKronrodWeights[7];
     double gauss = f[14] * kGaussWeights[3];
     for (int j = 0; j < 7; ++j) {
@@ -58,6 +49,36 @@ QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
         if (j % 2 == 1) gauss += kGaussWeights[j / 2] * pair;
     }
     return {kronrod * half, gauss * half};
+}
+
+// The 15 nodes of [lo, hi]: mid - half x_j, mid + half x_j (j < 7), mid.
+void nodesOf(double lo, double hi, double* u) {
+    const double half = 0.5 * (hi - lo);
+    const double mid = 0.5 * (hi + lo);
+    for (int j = 0; j < 7; ++j) {
+        u[j] = mid - half * kKronrodNodes[j];
+        u[7 + j] = mid + half * kKronrodNodes[j];
+    }
+    u[14] = mid;
+}
+
+QuadratureResult gaussKronrod15(const HermiteSegment& c, double lo, double hi) {
+    double u[15], f[15];
+    nodesOf(lo, hi, u);
+    c.speeds(u, f);
+    return combine(f, 0.5 * (hi - lo));
+}
+
+// Gauss-Kronrod on the N equal pieces of [0, 1], all 15 N speeds in one vectorized batch.
+template <int N>
+std::array<QuadratureResult, N> gaussKronrod15Pieces(const HermiteSegment& c) {
+    double u[15 * N], f[15 * N];
+    for (int p = 0; p < N; ++p) nodesOf(static_cast<double>(p) / N, p + 1 == N ? 1.0 : static_cast<double>(p + 1) / N, u + 15 * p);
+    c.speeds(u, f);
+    std::array<QuadratureResult, N> result;
+    for (int p = 0; p < N; ++p)
+        result[p] = combine(f + 15 * p, 0.5 * ((p + 1 == N ? 1.0 : static_cast<double>(p + 1) / N) - static_cast<double>(p) / N));
+    return result;
 }
 
 // 7-point Gauss-Legendre integral of |C'| over [lo, hi] (lo > hi gives the negative).
@@ -237,6 +258,7 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
         int depth;
     };
     std::array<Piece, kMaxDepth + 2> stack;  // no zero-fill: only pushed entries are read
+    const std::array<QuadratureResult, kInitialPieces> initial = gaussKronrod15Pieces<kInitialPieces>(curve);
     for (int p = 0; p < kInitialPieces; ++p) {
         int top = 0;
         const double lo = static_cast<double>(p) / kInitialPieces;
@@ -244,7 +266,7 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
         stack[top++] = {lo, hi, 0};
         while (top > 0) {
             const Piece piece = stack[--top];
-            const QuadratureResult q = gaussKronrod15(curve, piece.lo, piece.hi);
+            const QuadratureResult q = piece.depth == 0 ? initial[p] : gaussKronrod15(curve, piece.lo, piece.hi);
             const double allowed = tolerance * (piece.hi - piece.lo);
             if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || entries_.size() >= kMaxPieces) {
                 s += q.kronrod;
