@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
         window.windowSize(winWidth, winHeight);
         glViewport(0, 0, fbWidth, fbHeight);
         glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         renderer.render(state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
                         winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
         glViewport(0, 0, fbWidth, fbHeight);
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
                 window.windowSize(winW, winH);
                 glViewport(0, 0, fbW, fbH);
                 glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
                 renderer.render(state, winW > 0 ? float(fbW) / winW : 1.0f, winH > 0 ? float(fbH) / winH : 1.0f, fbH);
                 glViewport(0, 0, fbW, fbH);
                 window.renderGui();

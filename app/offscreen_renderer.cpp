@@ -99,9 +99,10 @@ void OffscreenRenderer::draw(const campath::CameraPose& pose) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glViewport(0, 0, width_, height_);
     glDisable(GL_SCISSOR_TEST);
-    // The same state and calls as ViewportRenderer::render before its path overlay.
+    // The same pixels as ViewportRenderer::render before its path overlay: its sky pass fills with
+    // kSky what this clear leaves showing.
     glClearColor(SceneRenderer::kSky[0], SceneRenderer::kSky[1], SceneRenderer::kSky[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_BLEND);
     const double aspect = static_cast<double>(static_cast<float>(width_)) / static_cast<float>(height_);
     scene_.draw(pathCameraViewProjection(pose, aspect), glm::vec3(pose.position));

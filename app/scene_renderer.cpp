@@ -80,6 +80,22 @@ void main() {
 }
 )";
 
+// The sky: one triangle over the whole viewport on the far plane. Drawn after the scene with the
+// depth test, so it shades only the pixels nothing else covered: cheaper for software GL than
+// clearing the viewport to the sky colour on top of the window's clear.
+const char* kSkyVertex = R"(#version 330 core
+void main() {
+    vec2 corner = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+    gl_Position = vec4(corner, 1.0, 1.0);
+}
+)";
+
+const char* kSkyFragment = R"(#version 330 core
+uniform vec3 uSky;
+out vec4 fragColour;
+void main() { fragColour = vec4(uSky, 1.0); }
+)";
+
 void addFace(std::vector<float>& v, const glm::vec3 corners[4], const glm::vec3& n, const glm::vec3& c) {
     const int order[6] = {0, 1, 2, 0, 2, 3};
     for (int i : order) {
@@ -112,6 +128,9 @@ bool SceneRenderer::init(const TestScene& scene, std::string& error) {
     if (!boxProgram_) return false;
     groundProgram_ = buildProgram(kGroundVertex, kGroundFragment, error);
     if (!groundProgram_) return false;
+    skyProgram_ = buildProgram(kSkyVertex, kSkyFragment, error);
+    if (!skyProgram_) return false;
+    glGenVertexArrays(1, &skyVao_);  // no attributes: the vertices come from gl_VertexID
 
     std::vector<float> boxes;
     for (const SceneBox& b : scene.boxes) addBox(boxes, b);
@@ -148,29 +167,44 @@ void SceneRenderer::destroy() {
     glDeleteBuffers(1, &groundVbo_);
     glDeleteVertexArrays(1, &boxVao_);
     glDeleteVertexArrays(1, &groundVao_);
+    glDeleteVertexArrays(1, &skyVao_);
     glDeleteProgram(boxProgram_);
     glDeleteProgram(groundProgram_);
-    boxProgram_ = groundProgram_ = boxVao_ = boxVbo_ = groundVao_ = groundVbo_ = 0;
+    glDeleteProgram(skyProgram_);
+    boxProgram_ = groundProgram_ = skyProgram_ = boxVao_ = boxVbo_ = groundVao_ = groundVbo_ = skyVao_ = 0;
 }
 
 void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye) const {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    glUseProgram(groundProgram_);
-    glUniformMatrix4fv(glGetUniformLocation(groundProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform3fv(glGetUniformLocation(groundProgram_, "uEye"), 1, glm::value_ptr(eye));
-    glUniform3fv(glGetUniformLocation(groundProgram_, "uSky"), 1, kSky);
-    glBindVertexArray(groundVao_);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
-
+    // Boxes first: the ground's dearer shader then skips the pixels the boxes already cover.
     glUseProgram(boxProgram_);
     glUniformMatrix4fv(glGetUniformLocation(boxProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
     glUniform3fv(glGetUniformLocation(boxProgram_, "uEye"), 1, glm::value_ptr(eye));
     glUniform3fv(glGetUniformLocation(boxProgram_, "uSky"), 1, kSky);
     glBindVertexArray(boxVao_);
     glDrawArrays(GL_TRIANGLES, 0, boxVertices_);
+
+    glUseProgram(groundProgram_);
+    glUniformMatrix4fv(glGetUniformLocation(groundProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform3fv(glGetUniformLocation(groundProgram_, "uEye"), 1, glm::value_ptr(eye));
+    glUniform3fv(glGetUniformLocation(groundProgram_, "uSky"), 1, kSky);
+    glBindVertexArray(groundVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
     glBindVertexArray(0);
+}
+
+void SceneRenderer::drawSky() const {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);  // the far plane passes where the depth is still the cleared 1
+    glDepthMask(GL_FALSE);
+    glUseProgram(skyProgram_);
+    glUniform3fv(glGetUniformLocation(skyProgram_, "uSky"), 1, kSky);
+    glBindVertexArray(skyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
 }
 
 }  // namespace app

@@ -19,13 +19,17 @@ public:
     void destroy();
     // Draw into the bound framebuffer and viewport with depth testing; `eye` for the fog.
     void draw(const glm::mat4& viewProjection, const glm::vec3& eye) const;
+    // Fill the pixels of the bound viewport whose depth is still the cleared 1 (the far plane) with
+    // kSky. Call after everything else that writes depth, instead of clearing to the sky colour.
+    void drawSky() const;
 
     // Colour of the sky (clear colour), linear RGB.
     static constexpr float kSky[3] = {0.62f, 0.71f, 0.80f};
 
 private:
-    GLuint boxProgram_ = 0, groundProgram_ = 0;
+    GLuint boxProgram_ = 0, groundProgram_ = 0, skyProgram_ = 0;
     GLuint boxVao_ = 0, boxVbo_ = 0, groundVao_ = 0, groundVbo_ = 0;
+    GLuint skyVao_ = 0;  // empty vertex array of drawSky
     GLsizei boxVertices_ = 0;
     float groundHalfSize_ = 30.0f;
 };

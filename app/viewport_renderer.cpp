@@ -25,10 +25,11 @@ void ViewportRenderer::render(EditorState& s, float sx, float sy, int framebuffe
     glViewport(x, y, w, h);
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, w, h);
-    glClearColor(SceneRenderer::kSky[0], SceneRenderer::kSky[1], SceneRenderer::kSky[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The caller cleared the whole window (colour, depth and stencil): no second clear of the
+    // viewport, the sky pass fills what the scene leaves uncovered.
     glDisable(GL_BLEND);
     scene_.draw(v.viewProjection, glm::vec3(v.eye));
+    scene_.drawSky();  // before the overlay, which draws some lines without writing depth
     std::optional<campath::CameraPose> pathCamera;
     if (s.view.pathCamera && !s.view.lookThroughPathCamera && s.path.keyframeCount() >= 2)
         pathCamera = s.path.evaluate(s.playback.time);

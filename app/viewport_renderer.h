@@ -13,7 +13,8 @@ class ViewportRenderer {
 public:
     bool init(const TestScene& scene, std::string& error);
     void destroy();
-    // Upload changed path geometry and draw state.viewport's view. `framebufferScale` converts
+    // Upload changed path geometry and draw state.viewport's view into the default framebuffer,
+    // which the caller has cleared (colour, depth = 1, stencil). `framebufferScale` converts
     // window pixels to framebuffer pixels; `framebufferHeight` is in framebuffer pixels.
     void render(EditorState& state, float framebufferScaleX, float framebufferScaleY, int framebufferHeight);
 
