@@ -31,6 +31,7 @@ add_executable(camera-editor
   file_actions.cpp
   file_browser.cpp
   gl_program.cpp
+  gui_renderer.cpp
   keyframe_sheet_panel.cpp
   main_menu.cpp
   panel_layout.cpp

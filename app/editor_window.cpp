@@ -95,6 +95,7 @@ bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, s
 
 void EditorWindow::close() {
     if (imgui_) {
+        guiRenderer_.destroy();
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
@@ -137,7 +138,9 @@ void EditorWindow::beginFrame() {
     ImGui::NewFrame();
 }
 
-void EditorWindow::renderGui() { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); }
+void EditorWindow::renderGui(ImVec2 sceneMin, ImVec2 sceneMax) {
+    guiRenderer_.render(ImGui::GetDrawData(), sceneMin, sceneMax);
+}
 
 void EditorWindow::swapBuffers() { glfwSwapBuffers(window_); }
 

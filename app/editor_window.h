@@ -2,6 +2,8 @@
 #include <string>
 #include <vector>
 
+#include "gui_renderer.h"
+
 struct GLFWwindow;
 
 namespace app {
@@ -21,8 +23,9 @@ public:
     void pollEvents(bool idle);
     // Start an ImGui frame.
     void beginFrame();
-    // Draw ImGui's frame over what is in the back buffer.
-    void renderGui();
+    // Draw ImGui's frame over the back buffer. [sceneMin, sceneMax): where the 3D view is (ImGui
+    // display coordinates; empty: nowhere), whose pixels change every frame.
+    void renderGui(ImVec2 sceneMin, ImVec2 sceneMax);
     void swapBuffers();
     // Wall time of the last input event (glfwGetTime seconds).
     double lastInputTime() const { return lastInput_; }
@@ -46,6 +49,7 @@ private:
     double lastInput_ = 0.0;
     bool imgui_ = false;
     bool fontFilterSet_ = false;
+    GuiRenderer guiRenderer_;  // ImGui's draw data to GL, keeping the pixels of unchanged panels
     // ImGui 1.86 reads key state once per frame, so a press and release within one poll would be
     // lost: such keys are held down for one frame, then released.
     std::vector<int> pressedThisPoll_;

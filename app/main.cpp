@@ -58,6 +58,13 @@ double processCpuMs() {
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
+// Where the 3D view is in the window (ImGui display coordinates; empty when hidden).
+void sceneRect(const app::EditorState& state, ImVec2& min, ImVec2& max) {
+    const app::ViewportFrame& v = state.viewport;
+    min = ImVec2(v.origin.x, v.origin.y);
+    max = v.visible ? ImVec2(v.origin.x + v.size.x, v.origin.y + v.size.y) : min;
+}
+
 // True while something moves or the user is interacting: render continuously, else wait for input.
 bool isBusy(const app::EditorState& state, const app::EditorWindow& window) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -136,7 +143,9 @@ int main(int argc, char** argv) {
         renderer.render(state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
                         winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
         glViewport(0, 0, fbWidth, fbHeight);
-        window.renderGui();
+        ImVec2 sceneMin, sceneMax;
+        sceneRect(state, sceneMin, sceneMax);
+        window.renderGui(sceneMin, sceneMax);
         ++frame;
         if (!options->screenshotPath.empty() && frame >= framesToRender) {
             if (!app::writeScreenshot(options->screenshotPath, fbWidth, fbHeight, error)) {
@@ -170,7 +179,9 @@ int main(int argc, char** argv) {
                 glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
                 renderer.render(state, winW > 0 ? float(fbW) / winW : 1.0f, winH > 0 ? float(fbH) / winH : 1.0f, fbH);
                 glViewport(0, 0, fbW, fbH);
-                window.renderGui();
+                ImVec2 sceneMin, sceneMax;
+                sceneRect(state, sceneMin, sceneMax);
+                window.renderGui(sceneMin, sceneMax);
                 window.swapBuffers();
             });
             if (closeRequested) app::requestQuit(state);
