@@ -168,6 +168,7 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
     Box scene;
     scene.min = sceneMin;
     scene.max = sceneMax;
+    listsCopied_ = 0;
     for (SeenList& k : seen_) k.inFrame = false;
     // Another set or order of lists (a window opened or closed): what is under a list may have
     // changed without any list showing it, so nothing kept is used this frame.
@@ -234,8 +235,12 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
             continue;
         }
         drawDirect(data, pending, i);
-        if (kept.pixelsValid) blit(kept, framebufferHeight);
-        else capture(data, i, kept, framebufferHeight);
+        if (kept.pixelsValid) {
+            blit(kept, framebufferHeight);
+            ++listsCopied_;
+        } else {
+            capture(data, i, kept, framebufferHeight);
+        }
         pending = i + 1;
     }
     glViewport(0, 0, framebufferWidth, framebufferHeight);

@@ -23,6 +23,8 @@ public:
     void render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax);
     // Delete the GL objects; needs the context current.
     void destroy();
+    // How many lists the last render() copied back instead of drawing them.
+    int listsCopied() const { return listsCopied_; }
 
     // Lists with fewer triangles than this are always drawn (a blit is not cheaper for them).
     static constexpr int kMinKeptTriangles = 200;
@@ -53,6 +55,7 @@ private:
     void blit(const SeenList& kept, int framebufferHeight) const;
 
     std::vector<SeenList> seen_;
+    int listsCopied_ = 0;
     std::vector<bool> unchanged_;              // this frame, per list: the same as the frame before
     std::vector<const char*> previousOwners_;  // the lists of the frame before, in drawing order
     std::vector<const char*> owners_;          // this frame's (reused storage)

@@ -11,6 +11,12 @@ target_link_libraries(png_check PRIVATE stb::stb)
 add_executable(make_scene make_scene.cpp)
 target_link_libraries(make_scene PRIVATE camera::core)
 
+# app::GuiRenderer (kept panel pixels) against ImGui's backend, frame by frame (needs a display).
+add_executable(gui_renderer_tests gui_renderer_tests.cpp ${PROJECT_SOURCE_DIR}/app/gui_renderer.cpp)
+target_include_directories(gui_renderer_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(gui_renderer_tests PRIVATE imgui::imgui doctest::doctest)
+target_compile_options(gui_renderer_tests PRIVATE -Wall -Wextra)
+
 find_program(XVFB_RUN xvfb-run)
 find_program(XDOTOOL xdotool)
 find_program(PYTHON3 python3)
@@ -25,6 +31,9 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>
             ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties("gui: bench 1000 keyframes" PROPERTIES TIMEOUT 300 LABELS "gui;benchmark" RUN_SERIAL TRUE)
+  add_test(NAME "gui: kept panel pixels equal drawing them, frame by frame"
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:gui_renderer_tests>)
+  set_tests_properties("gui: kept panel pixels equal drawing them, frame by frame" PROPERTIES TIMEOUT 120 LABELS gui RUN_SERIAL TRUE)
   if(XDOTOOL AND PYTHON3)
     add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
