@@ -38,6 +38,7 @@ void replaceDocument(EditorState& s, campath::Document document, const std::stri
 
 void rebuildPath(EditorState& s) {
     s.path.rebuild(s.document);
+    ++s.pathRevision;
     refreshDiagnostics(s);
     s.pathChange.markAll();
 }
@@ -71,6 +72,7 @@ void setKeyframe(EditorState& s, std::size_t index, const campath::Keyframe& key
         s.path.rebuild(s.document);
         s.pathChange.markAll();
     }
+    ++s.pathRevision;
     refreshDiagnostics(s);
     if (s.editBefore) s.editChanged = true;
 }

@@ -54,6 +54,15 @@ struct HandleDrag {
     double sign = 1.0;  // +1: the outgoing handle end, -1: the incoming one
 };
 
+// Samples of the velocity plot's curves, taken again only when the path or the number of samples
+// changes (1000 keys: about a quarter millisecond per frame otherwise).
+struct VelocityPlotSamples {
+    std::uint64_t pathRevision = ~std::uint64_t{0};  // EditorState::pathRevision they were taken at
+    std::vector<double> keyTimes;   // time of each key (seconds)
+    std::vector<double> speeds;     // v(t) at t = duration * j / (size - 1) (scene units per second)
+    std::vector<double> distances;  // s(t) at the same times by the trapezoid rule (scene units)
+};
+
 // The velocity panel: the velocity range its sliders and plot show (kept while a drag lasts so
 // the scale does not move under the mouse), and the key whose plot point is being dragged.
 struct VelocityView {
@@ -62,6 +71,7 @@ struct VelocityView {
     std::size_t dragKey = 0;
     bool scrubbing = false;     // dragging the playhead in the plot
     bool showDistance = true;   // also plot s(t), normalised to the path length
+    VelocityPlotSamples samples;
 };
 
 // Orbit of the free camera around a pivot (middle drag or Alt+left drag).
@@ -81,6 +91,8 @@ struct EditorState {
     std::vector<KeyProblem> keyProblems;
     // Geometry the renderer must upload again.
     PathChange pathChange;
+    // Counts the changes of `path` (each rebuild or key update), for caches of values taken from it.
+    std::uint64_t pathRevision = 0;
     UndoHistory history;
     // Snapshot taken when a widget edit (a drag, typing) began, pushed to the history when it ends.
     std::optional<campath::Document> editBefore;

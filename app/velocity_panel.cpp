@@ -74,6 +74,29 @@ void sliderStrip(EditorState& s, ImVec2 size) {
     ImGui::EndChild();
 }
 
+// Take the plot's samples again unless those of s.velocityView are of this path and count.
+const VelocityPlotSamples& plotSamples(EditorState& s, int samples) {
+    VelocityPlotSamples& p = s.velocityView.samples;
+    const std::size_t keys = s.document.keyframes.size();
+    if (p.pathRevision == s.pathRevision && p.keyTimes.size() == keys &&
+        p.speeds.size() == static_cast<std::size_t>(samples) + 1)
+        return p;
+    p.pathRevision = s.pathRevision;
+    p.keyTimes.resize(keys);
+    for (std::size_t i = 0; i < keys; ++i) p.keyTimes[i] = s.path.keyframeTime(i);
+    const double duration = s.path.duration();
+    p.speeds.resize(static_cast<std::size_t>(samples) + 1);
+    p.distances.resize(p.speeds.size());
+    double distance = 0.0;
+    for (int j = 0; j <= samples; ++j) {
+        const double v = s.path.speedAt(duration * j / samples);
+        if (j > 0) distance += 0.5 * (v + p.speeds[j - 1]) * duration / samples;
+        p.speeds[j] = v;
+        p.distances[j] = distance;
+    }
+    return p;
+}
+
 void velocityPlot(EditorState& s, ImVec2 size) {
     ImGui::BeginChild("##plot", size, true, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -106,25 +129,25 @@ void velocityPlot(EditorState& s, ImVec2 size) {
     const auto yOf = [&](double v) { return b.y - static_cast<float>(std::clamp(v / top, 0.0, 1.05)) * h; };
     const auto vOf = [&](float y) { return std::clamp((b.y - y) / h * top, 0.0, top); };
 
+    // v(t) and s(t) sampled every 3 pixels (s by the trapezoid rule over the same samples), and
+    // the key times.
+    const int samples = std::max(2, static_cast<int>(w / 3.0f));
+    const VelocityPlotSamples& sampled = plotSamples(s, samples);
+
     // Keyframe times (thinned to one line per 4 pixels).
     float lastX = -1e9f;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        const float x = xOf(s.path.keyframeTime(i));
+        const float x = xOf(sampled.keyTimes[i]);
         if (x - lastX < 4.0f && i != keys.current()) continue;
         lastX = x;
         dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), IM_COL32(80, 90, 110, 255));
     }
-    // v(t) and s(t), sampled every 3 pixels; s by the trapezoid rule over the same samples.
-    const int samples = std::max(2, static_cast<int>(w / 3.0f));
     std::vector<ImVec2> vLine(static_cast<std::size_t>(samples) + 1), sLine(vLine.size());
-    double distance = 0.0, previous = s.path.speedAt(0.0);
+    const double distance = sampled.distances.back();
     for (int j = 0; j <= samples; ++j) {
         const double t = duration * j / samples;
-        const double v = s.path.speedAt(t);
-        if (j > 0) distance += 0.5 * (v + previous) * duration / samples;
-        previous = v;
-        vLine[j] = ImVec2(xOf(t), yOf(v));
-        sLine[j] = ImVec2(xOf(t), static_cast<float>(distance));
+        vLine[j] = ImVec2(xOf(t), yOf(sampled.speeds[j]));
+        sLine[j] = ImVec2(xOf(t), static_cast<float>(sampled.distances[j]));
     }
     if (s.velocityView.showDistance && distance > 0.0) {
         for (ImVec2& p : sLine) p.y = b.y - static_cast<float>(p.y / distance) * h;
@@ -138,7 +161,7 @@ void velocityPlot(EditorState& s, ImVec2 size) {
     float hotDistance = kPickRadius * kPickRadius;
     lastX = -1e9f;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        const ImVec2 p(xOf(s.path.keyframeTime(i)), yOf(keys[i].velocity));
+        const ImVec2 p(xOf(sampled.keyTimes[i]), yOf(keys[i].velocity));
         const float dx = p.x - mouse.x, dy = p.y - mouse.y;
         if (dx * dx + dy * dy < hotDistance) {
             hot = i;

@@ -118,6 +118,29 @@ TEST_CASE("edits: one widget edit with many changes is one undo step") {
     CHECK(s.document == original);
 }
 
+TEST_CASE("edits: every change of the baked path counts up pathRevision, selection does not") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(4), "");
+    std::uint64_t revision = s.pathRevision;
+    Keyframe k = s.document.keyframes[1];
+    k.velocity = 3.5;
+    app::setKeyframe(s, 1, k);  // incremental update of the path
+    CHECK(s.pathRevision > revision);
+    revision = s.pathRevision;
+    app::setKeyframe(s, 1, k);  // no change
+    CHECK(s.pathRevision == revision);
+    app::selectKeyframe(s, 2);
+    CHECK(s.pathRevision == revision);
+    app::applyEdit(s, [](Document& d) { d.keyframes.insertEmpty(); });
+    CHECK(s.pathRevision > revision);
+    revision = s.pathRevision;
+    CHECK(app::undoEdit(s));
+    CHECK(s.pathRevision > revision);
+    revision = s.pathRevision;
+    app::replaceDocument(s, documentWith(2), "");
+    CHECK(s.pathRevision > revision);
+}
+
 TEST_CASE("edits: a widget edit without changes records nothing") {
     app::EditorState s;
     app::replaceDocument(s, documentWith(2), "");
