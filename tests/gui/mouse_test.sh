@@ -1,0 +1,202 @@
+#!/usr/bin/env bash
+# The editor driven by the mouse under Xvfb, as a person would (xdotool: real pointer events; no
+# window manager, so GLFW's window has the focus without `windowactivate`). Each case ends with an
+# observable result written by the editor itself:
+#   look      hold the right button and move 100 px right over the 3D view, Ctrl+N, Ctrl+S: the new
+#             key sits at key 1 and looks 15 degrees (0.15 deg/px) to the right, same elevation.
+#   orbit     middle drag 80 px right from the view centre, Ctrl+N, Ctrl+S: the new key looks at a
+#             point of key 1's view ray (the pivot), is as far from it as key 1, 12 degrees around.
+#   orbit-alt the same with Alt + left drag.
+#   tangent   opened with --overview (SCENE: tangent_scene.json, where key 1's handles are well
+#             apart in that view); the handles found in a screen capture by their colour
+#             (find_handles.py); drag one 40 px outward, Ctrl+S: only key 1's tangentLength
+#             changed, and it grew.
+#   splitter  drag the bar between the 3D view and the keyframe sheet 100 px left, Ctrl+Q: the
+#             sheet is 100 px wider in $XDG_CONFIG_HOME/camera-editor/editor.ini, and stays so
+#             after a second run.
+#   mouse_test.sh EDITOR SCENE CASE
+set -euo pipefail
+editor=$1 scene=$2 case=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp "$scene" "$work/scene.json"
+cp "$scene" "$work/original.json"
+export XDG_CONFIG_HOME="$work/config"
+here=$(cd "$(dirname "$0")" && pwd)
+
+cat > "$work/drive.sh" <<'DRIVE'
+#!/usr/bin/env bash
+set -euo pipefail
+work=$1 editor=$2 case=$3 here=$4
+log() { echo "mouse_test($case): $*"; }
+# Layout of the default 1280x720 window (panel_layout.cpp, editor_config.h): the 3D view is
+# x 0..934, y 55..481; the sheet splitter is x 934..940.
+cx=467 cy=268
+start() {
+  "$editor" "$@" > "$work/editor.log" 2>&1 &
+  pid=$!
+  wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
+  log "window is up"
+  sleep 2
+}
+quit() {
+  xdotool key ctrl+q
+  for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+  if kill -0 "$pid" 2>/dev/null; then log "the editor did not quit on Ctrl+Q"; cat "$work/editor.log"; exit 1; fi
+  wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+  log "the editor quit"
+}
+save() {
+  local before
+  before=$(stat -c %Y.%s "$work/scene.json")
+  xdotool key ctrl+s
+  for i in $(seq 1 100); do
+    [ -e "$work/scene.json.bak" ] && [ "$(stat -c %Y.%s "$work/scene.json")" != "$before" ] && break
+    sleep 0.2
+  done
+  sleep 0.5
+  log "pressed Ctrl+S"
+}
+# Press `button` at (x, y) of the window, move by (dx, dy) in `steps` steps over several frames, release.
+drag() {
+  local button=$1 x=$2 y=$3 dx=$4 dy=$5 steps=$6 i
+  xdotool mousemove --window "$wid" "$x" "$y"
+  sleep 0.5
+  xdotool mousedown "$button"
+  sleep 0.5
+  for i in $(seq 1 "$steps"); do
+    xdotool mousemove --window "$wid" $((x + dx * i / steps)) $((y + dy * i / steps))
+    sleep 0.15
+  done
+  sleep 0.5
+  xdotool mouseup "$button"
+  sleep 0.5
+}
+trap 'kill "$pid" 2>/dev/null || true' EXIT
+case $case in
+  look)
+    start "$work/scene.json"
+    drag 3 $cx $cy 100 0 5
+    log "right-dragged 100 px"
+    xdotool key ctrl+n; sleep 1
+    save
+    quit ;;
+  orbit | orbit-alt)
+    start "$work/scene.json"
+    if [ "$case" = orbit ]; then
+      drag 2 $cx $cy 80 0 4
+    else
+      xdotool mousemove --window "$wid" $cx $cy; sleep 0.3
+      xdotool keydown alt; sleep 0.3
+      drag 1 $cx $cy 80 0 4
+      xdotool keyup alt; sleep 0.5
+    fi
+    log "orbited 80 px"
+    xdotool key ctrl+n; sleep 1
+    save
+    quit ;;
+  tangent)
+    start --overview "$work/scene.json"
+    xdotool mousemove --window "$wid" 1270 710; sleep 0.5  # no hover effects on the view
+    ffmpeg -loglevel error -y -f x11grab -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$work/view.png"
+    read -r hx hy ox oy < <(python3 "$here/find_handles.py" "$work/view.png")
+    log "handle at $hx,$hy, the other at $ox,$oy"
+    # 40 px further from the other handle, along the line between them.
+    read -r tx ty < <(python3 -c "import math; hx,hy,ox,oy=$hx,$hy,$ox,$oy; d=math.hypot(hx-ox,hy-oy); print(round(hx+40*(hx-ox)/d), round(hy+40*(hy-oy)/d))")
+    drag 1 "$hx" "$hy" $((tx - hx)) $((ty - hy)) 5
+    log "dragged the handle to $tx,$ty"
+    save
+    quit ;;
+  splitter)
+    start "$work/scene.json"
+    drag 1 937 268 -100 0 5
+    log "dragged the sheet splitter 100 px left"
+    quit
+    cp "$work/config/camera-editor/editor.ini" "$work/after_drag.ini"
+    start "$work/scene.json"
+    quit ;;
+esac
+trap - EXIT
+DRIVE
+chmod +x "$work/drive.sh"
+timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$work/drive.sh" "$work" "$editor" "$case" "$here"
+
+python3 - "$work" "$case" <<'CHECK'
+import json, math, sys
+work, case = sys.argv[1], sys.argv[2]
+def sub(a, b): return [x - y for x, y in zip(a, b)]
+def add(a, b): return [x + y for x, y in zip(a, b)]
+def mul(a, s): return [x * s for x in a]
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+def norm(a): return math.sqrt(dot(a, a))
+def unit(a): return mul(a, 1.0 / norm(a))
+def cross(a, b): return [a[1]*b[2] - a[2]*b[1], a[2]*b[0] - a[0]*b[2], a[0]*b[1] - a[1]*b[0]]
+def say(text): print(f"mouse_test({case}): {text}")
+
+if case == "splitter":
+    def ini(path):
+        return dict(l.strip().split("=", 1) for l in open(path) if "=" in l and not l.startswith("#"))
+    first, second = ini(f"{work}/after_drag.ini"), ini(f"{work}/config/camera-editor/editor.ini")
+    say(f"sheetWidth after the drag {first['sheetWidth']}, after a second run {second['sheetWidth']}")
+    assert abs(float(first["sheetWidth"]) - 440.0) <= 3.0, "the sheet did not get 100 px wider (default 340)"
+    assert second["sheetWidth"] == first["sheetWidth"], "the width did not persist across runs"
+    assert first["velocityHeight"] == "210", "the other splitter moved"
+    say("ok")
+    sys.exit(0)
+
+old = json.load(open(f"{work}/original.json"))["keyframes"]
+new = json.load(open(f"{work}/scene.json"))["keyframes"]
+if case == "tangent":
+    assert len(new) == len(old), f"expected {len(old)} keyframes, found {len(new)}"
+    assert new[1:] == old[1:], "keys other than key 1 changed"
+    a, b = dict(old[0]), dict(new[0])
+    say(f"key 1 tangentLength {a['tangentLength']} -> {b['tangentLength']}")
+    assert b["tangentLength"] > a["tangentLength"] + 0.2, "the tangent did not get longer"
+    a.pop("tangentLength"); b.pop("tangentLength")
+    assert a == b, "more than key 1's tangentLength changed"
+    say("ok")
+    sys.exit(0)
+
+assert len(new) == len(old) + 1, f"expected {len(old) + 1} keyframes, found {len(new)}"
+assert new[0] == old[0] and new[2:] == old[1:], "the old keys changed"
+k1, k = old[0], new[1]
+v1 = unit(sub(k1["lookAt"], k1["position"]))
+v = unit(sub(k["lookAt"], k["position"]))
+if case == "look":
+    moved = norm(sub(k["position"], k1["position"]))
+    up = [0.0, 1.0, 0.0]
+    right = unit(cross(v1, up))
+    flat1, flat = unit([v1[0], 0.0, v1[2]]), unit([v[0], 0.0, v[2]])
+    yaw = math.degrees(math.acos(max(-1.0, min(1.0, dot(flat1, flat)))))
+    elevation1, elevation = math.degrees(math.asin(v1[1])), math.degrees(math.asin(v[1]))
+    say(f"moved {moved:.4f}, turned {yaw:.2f} deg, {'right' if dot(v, right) > 0 else 'left'}; "
+        f"elevation {elevation1:.2f} -> {elevation:.2f} deg")
+    assert moved < 1e-3, "the camera moved while looking around"
+    assert abs(yaw - 15.0) < 1.5, f"expected a 15 deg turn, got {yaw:.2f}"
+    assert dot(v, right) > 0, "turned left for a mouse move to the right"
+    assert abs(elevation - elevation1) < 0.5, "the elevation changed for a horizontal mouse move"
+else:
+    # The pivot is on key 1's view ray (pressed at the view centre) and, after the orbit, on the new
+    # view ray (the camera faces it): where the two rays meet. (The new key's lookAt is the first
+    # surface on its ray, which may be in front of the pivot.)
+    p1, p2 = k1["position"], k["position"]
+    w = sub(p1, p2)
+    b, d, e = dot(v1, v), dot(v1, w), dot(v, w)
+    t1, t2 = (b * e - d) / (1 - b * b), (e - b * d) / (1 - b * b)  # closest points p1 + t1 v1, p2 + t2 v
+    q1, q2 = add(p1, mul(v1, t1)), add(p2, mul(v, t2))
+    pivot, gap = mul(add(q1, q2), 0.5), norm(sub(q1, q2))
+    r1, r = norm(sub(p1, pivot)), norm(sub(p2, pivot))
+    moved = norm(sub(p2, p1))
+    say(f"pivot {[round(x, 3) for x in pivot]} ({t1:.2f} ahead of key 1), rays {gap:.4f} apart there; "
+        f"distance {r1:.3f} -> {r:.3f}, moved {moved:.3f}")
+    assert t1 > 0 and t2 > 0, "the pivot is not in front of both views"
+    assert gap < 0.005 * r1 + 1e-3, "the new view does not face a point of key 1's view ray"
+    assert abs(r - r1) < 0.01 * r1, "the orbit changed the distance to the pivot"
+    assert moved > 0.05 * r1, "the camera did not orbit"
+    assert abs(p2[1] - p1[1]) < 0.01 * r1, "a horizontal drag changed the height"
+    # 80 px at 0.15 deg/px: 12 degrees around the pivot.
+    turned = math.degrees(math.acos(max(-1.0, min(1.0, dot(unit(sub(p1, pivot)), unit(sub(p2, pivot)))))))
+    say(f"orbited {turned:.2f} deg")
+    assert abs(turned - 12.0) < 1.5, f"expected a 12 deg orbit, got {turned:.2f}"
+say("ok")
+CHECK
