@@ -9,38 +9,35 @@
 namespace app {
 namespace {
 
+// Lighting of a face depends only on its normal, so it is computed per vertex; per pixel remain
+// the contact darkening and the fog (software GL pays for every fragment instruction).
 const char* kBoxVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec3 aColour;
 uniform mat4 uViewProjection;
 out vec3 vWorld;
-out vec3 vNormal;
-out vec3 vColour;
+out vec3 vLit;
 void main() {
+    vec3 sun = normalize(vec3(0.45, 0.85, 0.30));
+    float diffuse = max(dot(aNormal, sun), 0.0);
+    float sky = 0.5 + 0.5 * aNormal.y;
     vWorld = aPosition;
-    vNormal = aNormal;
-    vColour = aColour;
+    vLit = aColour * (0.30 * sky + 0.15 + 0.70 * diffuse);
     gl_Position = uViewProjection * vec4(aPosition, 1.0);
 }
 )";
 
 const char* kBoxFragment = R"(#version 330 core
 in vec3 vWorld;
-in vec3 vNormal;
-in vec3 vColour;
+in vec3 vLit;
 uniform vec3 uEye;
 uniform vec3 uSky;
 out vec4 fragColour;
 void main() {
-    vec3 n = normalize(vNormal);
-    vec3 sun = normalize(vec3(0.45, 0.85, 0.30));
-    float diffuse = max(dot(n, sun), 0.0);
-    float sky = 0.5 + 0.5 * n.y;
     float contact = mix(0.55, 1.0, smoothstep(0.0, 1.6, vWorld.y));
-    vec3 lit = vColour * (0.30 * sky + 0.15 + 0.70 * diffuse) * contact;
-    float fog = clamp((length(vWorld - uEye) - 25.0) / 140.0, 0.0, 0.85);
-    fragColour = vec4(mix(lit, uSky, fog), 1.0);
+    float fog = clamp((length(vWorld - uEye) - 25.0) * (1.0 / 140.0), 0.0, 0.85);
+    fragColour = vec4(mix(vLit * contact, uSky, fog), 1.0);
 }
 )";
 
@@ -59,23 +56,26 @@ in vec3 vWorld;
 uniform vec3 uEye;
 uniform vec3 uSky;
 out vec4 fragColour;
-float gridLine(vec2 p, float spacing, float width) {
-    vec2 g = abs(fract(p / spacing - 0.5) - 0.5) * spacing / (fwidth(p) * width);
+// Coverage of grid lines `spacing` apart and `width` pixels wide; `perPixel`: 1 / fwidth(p)
+// (one reciprocal per fragment instead of a division per use).
+float gridLine(vec2 p, float spacing, float width, vec2 perPixel) {
+    vec2 g = abs(fract(p * (1.0 / spacing) - 0.5) - 0.5) * (spacing / width) * perPixel;
     return 1.0 - min(min(g.x, g.y), 1.0);
 }
 void main() {
     vec2 p = vWorld.xz;
+    vec2 perPixel = 1.0 / fwidth(p);
     vec3 base = vec3(0.46, 0.50, 0.44);
-    float minor = gridLine(p, 1.0, 1.0);
-    float major = gridLine(p, 5.0, 1.6);
+    float minor = gridLine(p, 1.0, 1.0, perPixel);
+    float major = gridLine(p, 5.0, 1.6, perPixel);
     vec3 c = mix(base, vec3(0.36, 0.39, 0.35), minor * 0.6);
     c = mix(c, vec3(0.22, 0.24, 0.22), major * 0.8);
     // Axes through the origin: x red, z blue.
-    float ax = 1.0 - min(abs(p.y) / (fwidth(p.y) * 1.5), 1.0);
-    float az = 1.0 - min(abs(p.x) / (fwidth(p.x) * 1.5), 1.0);
+    float ax = 1.0 - min(abs(p.y) * perPixel.y * (1.0 / 1.5), 1.0);
+    float az = 1.0 - min(abs(p.x) * perPixel.x * (1.0 / 1.5), 1.0);
     c = mix(c, vec3(0.75, 0.25, 0.22), ax);
     c = mix(c, vec3(0.22, 0.35, 0.78), az);
-    float fog = clamp((length(vWorld - uEye) - 25.0) / 140.0, 0.0, 0.85);
+    float fog = clamp((length(vWorld - uEye) - 25.0) * (1.0 / 140.0), 0.0, 0.85);
     fragColour = vec4(mix(c, uSky, fog), 1.0);
 }
 )";
