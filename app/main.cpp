@@ -58,6 +58,13 @@ double processCpuMs() {
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
+// Where the 3D view is in the window (ImGui display coordinates; empty when hidden).
+void sceneRect(const app::EditorState& state, ImVec2& min, ImVec2& max) {
+    const app::ViewportFrame& v = state.viewport;
+    min = ImVec2(v.origin.x, v.origin.y);
+    max = v.visible ? ImVec2(v.origin.x + v.size.x, v.origin.y + v.size.y) : min;
+}
+
 // True while something moves or the user is interacting: render continuously, else wait for input.
 bool isBusy(const app::EditorState& state, const app::EditorWindow& window) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -131,11 +138,14 @@ int main(int argc, char** argv) {
         window.windowSize(winWidth, winHeight);
         glViewport(0, 0, fbWidth, fbHeight);
         glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         renderer.render(state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
                         winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
         glViewport(0, 0, fbWidth, fbHeight);
-        window.renderGui();
+        ImVec2 sceneMin, sceneMax;
+        sceneRect(state, sceneMin, sceneMax);
+        window.renderGui(sceneMin, sceneMax);
         ++frame;
         if (!options->screenshotPath.empty() && frame >= framesToRender) {
             if (!app::writeScreenshot(options->screenshotPath, fbWidth, fbHeight, error)) {
@@ -166,10 +176,12 @@ int main(int argc, char** argv) {
                 window.windowSize(winW, winH);
                 glViewport(0, 0, fbW, fbH);
                 glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
                 renderer.render(state, winW > 0 ? float(fbW) / winW : 1.0f, winH > 0 ? float(fbH) / winH : 1.0f, fbH);
                 glViewport(0, 0, fbW, fbH);
-                window.renderGui();
+                ImVec2 sceneMin, sceneMax;
+                sceneRect(state, sceneMin, sceneMax);
+                window.renderGui(sceneMin, sceneMax);
                 window.swapBuffers();
             });
             if (closeRequested) app::requestQuit(state);
