@@ -109,17 +109,23 @@ double quinticHermite(double x, double m0, double m1, double c0, double c1) {
 }
 
 // 5-point Gauss-Legendre integral of |C'| over [lo, hi], for partial pieces during inversion
-// (at most half an accepted piece, where it is as accurate as the 7-point rule on the whole).
-double gauss5(const HermiteSegment& c, double lo, double hi) {
+// (at most half an accepted piece, where it is as accurate as the 7-point rule on the whole),
+// together with the speed at the Newton iterate `at`.
+struct PartialIntegral {
+    double integral;  // integral of |C'| over [lo, hi]
+    double speed;     // |C'(at)|
+};
+PartialIntegral gauss5(const HermiteSegment& c, double lo, double hi, double at) {
     constexpr double x1 = 0.538469310105683091036314420700, x2 = 0.906179845938663992797626878299;
     constexpr double w0 = 0.568888888888888888888888888889, w1 = 0.478628670499366468041291514836,
                      w2 = 0.236926885056189087514264040720;
     const double half = 0.5 * (hi - lo);
     const double mid = 0.5 * (hi + lo);
-    const double u[5] = {mid - half * x1, mid + half * x1, mid - half * x2, mid + half * x2, mid};
-    double f[5];
+    // The five nodes and `at` in one batch of six speeds (three vector square roots).
+    const double u[6] = {mid - half * x1, mid + half * x1, mid - half * x2, mid + half * x2, mid, at};
+    double f[6];
     c.speeds(u, f);
-    return (w0 * f[4] + w1 * (f[0] + f[1]) + w2 * (f[2] + f[3])) * half;
+    return {(w0 * f[4] + w1 * (f[0] + f[1]) + w2 * (f[2] + f[3])) * half, f[5]};
 }
 
 // Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 (clamped to [0, 3]).
@@ -338,12 +344,11 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
     const double tolerance = 1e-12 * length_;
     for (int iter = 0; iter < 100; ++iter) {
         // The partial integral from the nearer end of the piece.
-        const double su = (u - e0.u) <= (e1.u - u) ? e0.s + gauss5(curve, e0.u, u)
-                                                   : e1.s - gauss5(curve, u, e1.u);
+        const bool fromStart = (u - e0.u) <= (e1.u - u);
+        const PartialIntegral partial = fromStart ? gauss5(curve, e0.u, u, u) : gauss5(curve, u, e1.u, u);
+        const double su = fromStart ? e0.s + partial.integral : e1.s - partial.integral;
         const double f = su - distance;
-        const glm::dvec3 d1 = curve.derivative(u);
-        const double speed2 = glm::dot(d1, d1);
-        const double speed = std::sqrt(speed2);
+        const double speed = partial.speed;
         // |C''| bounds |s''| = |C'.C''| / |C'| and stays meaningful where |C'| -> 0 (cusps).
         const double bend = glm::length(curve.secondDerivative(u));
         if (std::abs(f) <= tolerance) {
