@@ -107,7 +107,6 @@ FrameTrack::FrameTrack(const ViewCurve& view, const glm::dvec3& entryRight) {
 }
 
 glm::dvec3 FrameTrack::rightAt(double u, const glm::dvec3& forward) const {
-    if (zones_.empty()) return signAfter_ * levelRight(forward);  // almost every segment
     for (const Zone& z : zones_) {
         if (u < z.enter) return z.signBefore * levelRight(forward);
         if (u <= z.exit) {
