@@ -78,10 +78,8 @@ void setAccuracyCounters(benchmark::State& state, const Accuracy& a) {
     state.SetLabel(campath_bench::accuracyLabel(a));
 }
 
-void BM_Evaluate(benchmark::State& state, ArcLengthMethod method, int samples) {
-    const EvaluateFixture& fx = evaluateFixture(method, samples);
-    const CameraPath& path = fx.path;
-    const double* times = fx.times.data();
+// The timed loop of BM_Evaluate and BM_EvaluateSmallPath: evaluate at times[] (kTimeCount of them), cycled.
+void evaluateCycling(benchmark::State& state, const CameraPath& path, const double* times) {
     std::size_t j = 0;
     for (auto _ : state) {
         campath::CameraPose pose = path.evaluate(times[j]);
@@ -89,6 +87,11 @@ void BM_Evaluate(benchmark::State& state, ArcLengthMethod method, int samples) {
         j = (j + 1) & (kTimeCount - 1);
     }
     state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Evaluate(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const EvaluateFixture& fx = evaluateFixture(method, samples);
+    evaluateCycling(state, fx.path, fx.times.data());
     setAccuracyCounters(state, fx.accuracy);
 }
 
@@ -111,13 +114,7 @@ void BM_EvaluateSmallPath(benchmark::State& state, ArcLengthMethod method, int s
     const Document doc = campath_bench::randomDocument(10, kPathSeed, campath_bench::settingsFor(method, samples));
     const CameraPath path(doc);
     const std::vector<double> times = campath_bench::randomTimes(path.duration(), kTimeCount, kPathSeed + 1);
-    std::size_t j = 0;
-    for (auto _ : state) {
-        campath::CameraPose pose = path.evaluate(times[j]);
-        benchmark::DoNotOptimize(pose);
-        j = (j + 1) & (kTimeCount - 1);
-    }
-    state.SetItemsProcessed(state.iterations());
+    evaluateCycling(state, path, times.data());
 }
 
 void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples) {
