@@ -211,12 +211,22 @@ CameraPose CameraPath::evaluate(double t) const {
     pose.segment = at.segment;
     pose.u = u;
     pose.position = s.curve.position(u);
-    const glm::dvec3 forward = s.view.at(u);
-    pose.lookAt = pose.position + ((1.0 - u) * k0.lookDistance + u * k1.lookDistance) * forward;
     pose.fov = (1.0 - u) * k0.fov + u * k1.fov;
     pose.roll = (1.0 - u) * k0.roll + u * k1.roll;
     pose.speed = s.ramp.speedAt(at.tau);
-    pose.frame = frameFromUnitRight(forward, at.sign * s.frames.rightAt(u, forward), pose.roll);
+    glm::dvec3 forward;
+    if (s.view.isSlerp() && s.frames.isLevel()) {
+        // The usual segment: one great-circle arc, a level frame. Both sines and cosines (view
+        // angle, roll) in one two-lane pass; the same values as the general branch.
+        SinCos view, roll;
+        sinCosPair(u * s.view.arc().angle(), pose.roll * (std::numbers::pi / 180.0), view, roll);
+        forward = s.view.arc().at(u, view);
+        pose.frame = frameFromUnitRight(forward, (at.sign * s.frames.levelSign()) * levelRight(forward), roll);
+    } else {
+        forward = s.view.at(u);
+        pose.frame = frameFromUnitRight(forward, at.sign * s.frames.rightAt(u, forward), pose.roll);
+    }
+    pose.lookAt = pose.position + ((1.0 - u) * k0.lookDistance + u * k1.lookDistance) * forward;
     return pose;
 }
 

@@ -42,13 +42,6 @@ bool inVerticalZone(const glm::dvec3& d) {
     return d.x * d.x + d.z * d.z < kVerticalZoneSine * kVerticalZoneSine;
 }
 
-glm::dvec3 levelRight(const glm::dvec3& d) {
-    const double len = std::sqrt(d.x * d.x + d.z * d.z);
-    if (!(len > 0.0)) return glm::dvec3(1.0, 0.0, 0.0);
-    const double inv = 1.0 / len;
-    return glm::dvec3(-d.z * inv, 0.0, d.x * inv);
-}
-
 FrameTrack::FrameTrack(const ViewCurve& view, const glm::dvec3& entryRight) {
     if (view.staysAwayFromVertical(kVerticalZoneSine)) {
         exitRight_ = levelRight(view.at(1.0));

@@ -56,8 +56,7 @@ GreatCircleArc::GreatCircleArc(const glm::dvec3& from, const glm::dvec3& to) : f
 glm::dvec3 GreatCircleArc::at(double u) const {
     if (u >= 1.0) return to_;
     if (angle_ == 0.0 || u <= 0.0) return from_;
-    const SinCos sc = sinCos(u * angle_);
-    return sc.cos * from_ + sc.sin * perp_;
+    return at(u, sinCos(u * angle_));
 }
 
 glm::dvec3 GreatCircleArc::rotate(const glm::dvec3& v, double u) const {

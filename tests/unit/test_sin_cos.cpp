@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -59,4 +61,28 @@ TEST_CASE("sinCos: exact values, quadrant boundaries, the library fallback and N
     const campath::SinCos nan = campath::sinCos(std::numeric_limits<double>::quiet_NaN());
     CHECK(std::isnan(nan.sin));
     CHECK(std::isnan(nan.cos));
+}
+
+TEST_CASE("sinCosPair: bit for bit sinCos of each lane, the fallback when either lane is out of range") {
+    std::mt19937_64 rng(2026);
+    std::uniform_real_distribution<double> angle(-10.0, 10.0);
+    const auto same = [](const campath::SinCos& x, const campath::SinCos& y) {
+        return std::memcmp(&x, &y, sizeof x) == 0;
+    };
+    std::vector<double> cases;
+    for (int i = 0; i < 100000; ++i) cases.push_back(angle(rng));
+    for (int k = -8; k <= 8; ++k)  // quadrant boundaries, signed zeros, the fast range's end
+        for (double offset : {-1e-13, 0.0, 1e-13}) cases.push_back(k * 0.78539816339744830962 + offset);
+    cases.insert(cases.end(), {0.0, -0.0, campath::kSinCosFastRange, -campath::kSinCosFastRange, 2e5, 1e300,
+                               std::numeric_limits<double>::quiet_NaN()});
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const double a = cases[i], b = cases[(i * 7919 + 13) % cases.size()];
+        campath::SinCos pa, pb;
+        campath::sinCosPair(a, b, pa, pb);
+        const campath::SinCos ea = campath::sinCos(a), eb = campath::sinCos(b);
+        if (std::isnan(a) ? !(std::isnan(pa.sin) && std::isnan(pa.cos)) : !same(pa, ea)) ++mismatches;
+        if (std::isnan(b) ? !(std::isnan(pb.sin) && std::isnan(pb.cos)) : !same(pb, eb)) ++mismatches;
+    }
+    CHECK(mismatches == 0);
 }

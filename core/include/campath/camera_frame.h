@@ -1,6 +1,8 @@
 #pragma once
 #include <glm/vec3.hpp>
 
+#include "campath/sin_cos.h"
+
 namespace campath {
 
 // An orthonormal right-handed camera frame: the camera looks along `forward`, `up` is the top of
@@ -19,5 +21,17 @@ CameraFrame makeFrame(const glm::dvec3& forward, const glm::dvec3& right, double
 
 // makeFrame for a `right` that is already unit and perpendicular to forward (no projection).
 CameraFrame frameFromUnitRight(const glm::dvec3& forward, const glm::dvec3& right, double rollDegrees);
+
+// frameFromUnitRight with the roll given as roll = sinCos(rollDegrees * pi / 180), inline.
+inline CameraFrame frameFromUnitRight(const glm::dvec3& forward, const glm::dvec3& right, const SinCos& roll) {
+    // up = cross(right, forward); right-hand rotation about forward: up turns towards right.
+    const glm::dvec3 up(right.y * forward.z - right.z * forward.y, right.z * forward.x - right.x * forward.z,
+                        right.x * forward.y - right.y * forward.x);
+    CameraFrame frame;
+    frame.forward = forward;
+    frame.right = right * roll.cos - up * roll.sin;
+    frame.up = up * roll.cos + right * roll.sin;
+    return frame;
+}
 
 }  // namespace campath

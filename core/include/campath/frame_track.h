@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -16,7 +17,12 @@ bool inVerticalZone(const glm::dvec3& d);
 
 // The unit level right vector normalize(cross(d, world up)) for unit d; for d exactly vertical
 // (undefined) world +X.
-glm::dvec3 levelRight(const glm::dvec3& d);
+inline glm::dvec3 levelRight(const glm::dvec3& d) {
+    const double len = std::sqrt(d.x * d.x + d.z * d.z);
+    if (!(len > 0.0)) return glm::dvec3(1.0, 0.0, 0.0);
+    const double inv = 1.0 / len;
+    return glm::dvec3(-d.z * inv, 0.0, d.x * inv);
+}
 
 // The camera's right vector (before roll) along one segment, relative to the sign the segment
 // starts with. Outside the vertical zone it is the level right vector times a sign (+1, or -1
@@ -40,6 +46,10 @@ public:
     bool flips() const { return flips_; }
     // Number of zone passes (0 for almost every segment).
     std::size_t zoneCount() const { return zones_.size(); }
+    // True when the segment never enters the zone: rightAt(u, forward) is then
+    // levelSign() * levelRight(forward) for every u.
+    bool isLevel() const { return zones_.empty(); }
+    double levelSign() const { return signAfter_; }
 
 private:
     struct Zone {

@@ -2,6 +2,7 @@
 #include <glm/vec3.hpp>
 
 #include "campath/path_settings.h"
+#include "campath/sin_cos.h"
 
 namespace campath {
 
@@ -19,6 +20,13 @@ public:
 
     // Unit direction at u in [0, 1]; u == 1 returns `to` exactly.
     glm::dvec3 at(double u) const;
+    // at(u) from ofUAngle = sinCos(u * angle()), computed by the caller (sinCosPair with another
+    // angle): the same result, inline.
+    glm::dvec3 at(double u, const SinCos& ofUAngle) const {
+        if (u >= 1.0) return to_;
+        if (angle_ == 0.0 || u <= 0.0) return from_;
+        return ofUAngle.cos * from_ + ofUAngle.sin * perp_;
+    }
     // Rotate `v` by the rotation that carries `from` to at(u) about the arc's axis.
     glm::dvec3 rotate(const glm::dvec3& v, double u) const;
     // Angle between from and to, in radians, in [0, pi].
@@ -55,6 +63,10 @@ public:
 
     // Unit view direction at u in [0, 1].
     glm::dvec3 at(double u) const;
+    // True for Slerp: at(u) is arc().at(u).
+    bool isSlerp() const { return mode_ == ViewInterpolation::Slerp; }
+    // The great-circle arc D_i -> D_{i+1}.
+    const GreatCircleArc& arc() const { return startToEnd_; }
     // Carry vector v from the segment start to u: the arc's own rotation for Slerp, the minimal
     // rotation from D_i to `directionAtU` for Smooth.
     glm::dvec3 transport(const glm::dvec3& v, double u, const glm::dvec3& directionAtU) const;
