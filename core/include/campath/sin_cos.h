@@ -36,20 +36,15 @@ inline T sinCosReduced(T x, T& s, T& c) {
     const T k = shifted - kRound;
     const T r = ((x - k * kPiOver2Hi) - k * kPiOver2Mid) - k * kPiOver2Lo;
     const T z = r * r;
-    // sin r = r (1 - z/3! + z^2/5! - ...), cos r = 1 - z/2! + z^2/4! - ..., Horner in z.
-    s = r + r * z *
-                (-1.0 / 6.0 +
-                 z * (1.0 / 120.0 +
-                      z * (-1.0 / 5040.0 +
-                           z * (1.0 / 362880.0 +
-                                z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0)))))));
-    c = 1.0 - 0.5 * z +
-        z * z *
-            (1.0 / 24.0 +
-             z * (-1.0 / 720.0 +
-                  z * (1.0 / 40320.0 +
-                       z * (-1.0 / 3628800.0 +
-                            z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0)))))));
+    // sin r = r (1 - z/3! + z^2/5! - ...), cos r = 1 - z/2! + z^2/4! - ..., by Estrin's scheme in
+    // z (pairs of terms in parallel, then z^2 and z^4): a shorter dependency chain than Horner's.
+    const T z2 = z * z, z4 = z2 * z2;
+    const T sinTail = ((-1.0 / 6.0 + z * (1.0 / 120.0)) + z2 * (-1.0 / 5040.0 + z * (1.0 / 362880.0))) +
+                      z4 * ((-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)) + z2 * (-1.0 / 1307674368000.0));
+    const T cosTail = ((1.0 / 24.0 + z * (-1.0 / 720.0)) + z2 * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))) +
+                      z4 * ((1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)) + z2 * (1.0 / 20922789888000.0));
+    s = r + (r * z) * sinTail;
+    c = (1.0 - 0.5 * z) + z2 * cosTail;
     return shifted;
 }
 
