@@ -128,10 +128,8 @@ PartialIntegral gauss5(const HermiteSegment& c, double lo, double hi, double at)
     return {(w0 * f[4] + w1 * (f[0] + f[1]) + w2 * (f[2] + f[3])) * half, f[5]};
 }
 
-// Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 (clamped to [0, 3]).
+// Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 in [0, 3].
 double monotoneCubic(double x, double m0, double m1) {
-    m0 = std::clamp(m0, 0.0, 3.0);
-    m1 = std::clamp(m1, 0.0, 3.0);
     const double x2 = x * x;
     const double x3 = x2 * x;
     return (-2.0 * x3 + 3.0 * x2) + (x3 - 2.0 * x2 + x) * m0 + (x3 - x2) * m1;
@@ -224,6 +222,7 @@ ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& 
 void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& settings) {
     method_ = settings.arcLength;
     entries_.clear();  // keeps its memory for the new entries
+    guesses_.clear();
     length_ = 0.0;
     if (curve.isPoint()) {
         entries_.push_back({0.0, 0.0, 0.0, 0.0});
@@ -285,6 +284,37 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
         }
     }
     length_ = s;
+    bakeGuesses();
+}
+
+void ArcLengthTable::bakeGuesses() {
+    guesses_.resize(entries_.size() - 1);
+    for (std::size_t k = 0; k + 1 < entries_.size(); ++k) {
+        const Entry& e0 = entries_[k];
+        const Entry& e1 = entries_[k + 1];
+        const double h = e1.u - e0.u;
+        const double ds = e1.s - e0.s;
+        Guess& g = guesses_[k];
+        if (!(ds > 0.0 && h > 0.0)) {  // a piece of zero length: never searched into
+            g = {0.0, 1.0, 1.0, 0.0, 0.0, true};
+            continue;
+        }
+        g.inverseDs = 1.0 / ds;
+        // From the end slopes du/ds = 1/|C'| and curvatures d2u/ds2 (normalised to the piece):
+        // a quintic Hermite, error O(h^6); near a cusp (an end speed ~0) a monotone cubic.
+        const double mean = ds / h;
+        g.cubic = !(e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean);
+        if (!g.cubic) {
+            g.m0 = mean / e0.speed;
+            g.m1 = mean / e1.speed;
+            g.c0 = e0.bend * ds * ds / h;
+            g.c1 = e1.bend * ds * ds / h;
+        } else {
+            g.m0 = std::clamp(e0.speed > 0.0 ? mean / e0.speed : 3.0, 0.0, 3.0);
+            g.m1 = std::clamp(e1.speed > 0.0 ? mean / e1.speed : 3.0, 0.0, 3.0);
+            g.c0 = g.c1 = 0.0;
+        }
+    }
 }
 
 double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {
@@ -320,20 +350,10 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
         return e0.u + (e1.u - e0.u) * ((distance - e0.s) / (e1.s - e0.s));
 
     const double h = e1.u - e0.u;
-    const double ds = e1.s - e0.s;
-    const double x = (distance - e0.s) / ds;
-    // Initial guess from the end slopes du/ds = 1/|C'| and curvatures d2u/ds2 (normalised to the
-    // piece): a quintic Hermite, error O(h^6); near a cusp (an end speed ~0) a monotone cubic.
-    const double mean = ds / h;
-    double u;
-    if (e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean) {
-        const double g = quinticHermite(x, mean / e0.speed, mean / e1.speed, e0.bend * ds * ds / h, e1.bend * ds * ds / h);
-        u = e0.u + h * std::clamp(g, 0.0, 1.0);
-    } else {
-        const double m0 = e0.speed > 0.0 ? mean / e0.speed : 3.0;
-        const double m1 = e1.speed > 0.0 ? mean / e1.speed : 3.0;
-        u = e0.u + h * monotoneCubic(x, m0, m1);
-    }
+    const Guess& guess = guesses_[static_cast<std::size_t>(&e0 - entries_.data())];
+    const double x = (distance - e0.s) * guess.inverseDs;
+    double u = e0.u + h * (guess.cubic ? monotoneCubic(x, guess.m0, guess.m1)
+                                       : std::clamp(quinticHermite(x, guess.m0, guess.m1, guess.c0, guess.c1), 0.0, 1.0));
 
     // Safeguarded Newton on f(u) = s(u) - distance, bracket [lo, hi] with f(lo) < 0 < f(hi).
     // Each step's own size predicts the next error (quadratic convergence), so the usual case

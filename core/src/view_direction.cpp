@@ -96,9 +96,7 @@ ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm
     if (mode_ != ViewInterpolation::Smooth) return;
     const glm::dvec3 x = normalizedOr(start + (end - before) / 6.0, start);
     const glm::dvec3 y = normalizedOr(end - (after - start) / 6.0, end);
-    legs_[0] = GreatCircleArc(start, x);
-    legs_[1] = GreatCircleArc(x, y);
-    legs_[2] = GreatCircleArc(y, end);
+    legs_ = {GreatCircleArc(start, x), GreatCircleArc(x, y), GreatCircleArc(y, end)};
 }
 
 glm::dvec3 ViewCurve::at(double u) const {

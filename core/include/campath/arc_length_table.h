@@ -58,7 +58,20 @@ private:
     // An Accurate breakpoint at u with arc length s.
     static Entry accurateEntry(const HermiteSegment& curve, double u, double s);
 
+    // Accurate: the inverse's initial guess for the piece [entries_[k], entries_[k + 1]], in the
+    // piece's normalised coordinates x = (s - s_k) / (s_k+1 - s_k), u = u_k + h g(x), baked so that
+    // evaluation needs no division: g is the quintic Hermite with end slopes m0, m1 and second
+    // derivatives c0, c1, or (cubic, near a cusp) the monotone cubic with slopes m0, m1.
+    struct Guess {
+        double inverseDs;  // 1 / (s_k+1 - s_k)
+        double m0, m1, c0, c1;
+        bool cubic;
+    };
+    // Fill guesses_ from entries_ (Accurate).
+    void bakeGuesses();
+
     std::vector<Entry> entries_;
+    std::vector<Guess> guesses_;  // one per piece (Accurate only)
     double length_ = 0.0;
     ArcLengthMethod method_ = ArcLengthMethod::Accurate;
 };

@@ -1,4 +1,6 @@
 #pragma once
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 #include "campath/path_settings.h"
@@ -81,7 +83,9 @@ public:
 private:
     ViewInterpolation mode_ = ViewInterpolation::Slerp;
     GreatCircleArc startToEnd_;          // D_i -> D_{i+1}
-    GreatCircleArc legs_[3];             // Smooth: D_i -> X_i, X_i -> Y_i, Y_i -> D_{i+1}
+    // Smooth only (empty for Slerp, which keeps a baked segment small): D_i -> X_i, X_i -> Y_i,
+    // Y_i -> D_{i+1}.
+    std::vector<GreatCircleArc> legs_;
     glm::dvec3 start_{0.0, 0.0, -1.0};
 };
 
