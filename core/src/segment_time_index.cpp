@@ -16,11 +16,11 @@ typedef long long Mask2 __attribute__((vector_size(16)));
 void SegmentTimeIndex::rebuildGroup(std::size_t l, std::size_t g) {
     Group& group = levels_[l].groups[g];
     double sum = 0.0;
-    unsigned parity = 0, bits = 0;
+    std::uint64_t parity = 0, bits = 0;
     for (std::size_t j = 0; j < kFanout; ++j) {
         const std::size_t child = g * kFanout + j;
         double value = 0.0;
-        unsigned flip = 0;
+        std::uint64_t flip = 0;
         if (l == 0) {
             if (child < durations_.size()) {
                 value = durations_[child];
@@ -35,7 +35,7 @@ void SegmentTimeIndex::rebuildGroup(std::size_t l, std::size_t g) {
         group.prefix[j] = sum;
         bits |= parity << j;
     }
-    levels_[l].flips[g] = static_cast<std::uint8_t>(bits);
+    levels_[l].flips[g] = bits;
 }
 
 void SegmentTimeIndex::assign(const std::vector<double>& durations, const std::vector<std::uint8_t>& flips) {
@@ -47,7 +47,7 @@ void SegmentTimeIndex::assign(const std::vector<double>& durations, const std::v
     std::size_t children = durations_.size();
     do {
         const std::size_t groups = (children + kFanout - 1) / kFanout;
-        levels_.push_back(Level{std::vector<Group>(groups), std::vector<std::uint8_t>(groups, 0)});
+        levels_.push_back(Level{std::vector<Group>(groups), std::vector<std::uint64_t>(groups, 0)});
         for (std::size_t g = 0; g < groups; ++g) rebuildGroup(levels_.size() - 1, g);
         children = groups;
     } while (children > 1);
@@ -81,7 +81,7 @@ bool SegmentTimeIndex::flipsBefore(std::size_t i) const {
     assert(i <= durations_.size());
     if (levels_.empty()) return false;
     if (i >= durations_.size()) return (levels_.back().flips[0] >> (kFanout - 1)) & 1u;
-    unsigned parity = 0;
+    std::uint64_t parity = 0;
     for (std::size_t l = levels_.size(); l-- > 0;) {
         const std::size_t child = (i >> (kFanoutBits * l)) & (kFanout - 1);
         const std::size_t g = i >> (kFanoutBits * (l + 1));
@@ -94,7 +94,7 @@ SegmentTimeIndex::Location SegmentTimeIndex::find(double t) const {
     const std::size_t n = durations_.size();
     if (n == 0 || !(t < total())) return {n, total(), n > 0 && ((levels_.back().flips[0] >> (kFanout - 1)) & 1u)};
     double acc = 0.0;
-    unsigned parity = 0;
+    std::uint64_t parity = 0;
     std::size_t g = 0;
     for (std::size_t l = levels_.size(); l-- > 0;) {
         const Group& group = levels_[l].groups[g];

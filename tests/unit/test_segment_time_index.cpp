@@ -9,7 +9,7 @@ using campath::SegmentTimeIndex;
 TEST_CASE("segment time index: start times, flips, find and updates agree with plain prefix sums") {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> dur(0.0, 3.0);
-    for (std::size_t n : {1u, 2u, 3u, 5u, 8u, 9u, 13u, 64u, 65u, 100u, 1000u, 5000u}) {
+    for (std::size_t n : {1u, 2u, 3u, 5u, 8u, 9u, 13u, 31u, 32u, 33u, 64u, 65u, 100u, 1000u, 1025u, 5000u, 33000u}) {
         std::vector<double> d(n);
         std::vector<std::uint8_t> f(n);
         for (std::size_t i = 0; i < n; ++i) {
