@@ -253,6 +253,7 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
     // Accurate: adaptive Gauss-Kronrod, depth-first so the pieces come out in order of u.
     // Absolute tolerance for the whole segment: relative to its size, but never below the
     // rounding noise of |C'| (far from the origin a tiny segment's C' is mostly noise).
+    jerk_ = curve.thirdDerivativeNorm();
     const double scale = curve.controlPolygonLength();
     const double tolerance = std::max(kRelativeTolerance * scale, 1e-14 * curve.derivativeBound());
     entries_.reserve(kInitialPieces + 2);
@@ -355,9 +356,9 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
     double u = e0.u + h * (guess.cubic ? monotoneCubic(x, guess.m0, guess.m1)
                                        : std::clamp(quinticHermite(x, guess.m0, guess.m1, guess.c0, guess.c1), 0.0, 1.0));
 
-    // Safeguarded Newton on f(u) = s(u) - distance, bracket [lo, hi] with f(lo) < 0 < f(hi).
-    // Each step's own size predicts the next error (quadratic convergence), so the usual case
-    // needs a single partial integral.
+    // Safeguarded Chebyshev iteration (Newton plus its second-order term) on f(u) = s(u) - distance,
+    // bracket [lo, hi] with f(lo) < 0 < f(hi). The cube of the step bounds the error after it
+    // (cubic convergence), so the usual case needs a single partial integral.
     double lo = e0.u, hi = e1.u;
     // Far inside the contract's 1e-9 L: the error must also be smooth in distance, or 1 kHz finite
     // differences of positions show it as speed error (1e-10 L measured 1e-5 relative there).
@@ -369,27 +370,32 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
         const double su = fromStart ? e0.s + partial.integral : e1.s - partial.integral;
         const double f = su - distance;
         const double speed = partial.speed;
-        // |C''| bounds |s''| = |C'.C''| / |C'| and stays meaningful where |C'| -> 0 (cusps).
-        const double bend = glm::length(curve.secondDerivative(u));
+        // s'' = C'.C'' / |C'|; |C''| bounds it and stays meaningful where |C'| -> 0 (cusps).
+        const glm::dvec3 d1 = curve.derivative(u), d2 = curve.secondDerivative(u);
+        const double bend2 = glm::dot(d2, d2);
+        double next = u, errorBound = 0.0;
+        if (speed > 0.0) {
+            const double inverseSpeed = 1.0 / speed;
+            const double step = f * inverseSpeed;
+            const double s2 = glm::dot(d1, d2) * inverseSpeed;
+            next = u - step - 0.5 * s2 * step * step * inverseSpeed;
+            // |error after the step| <= (s''^2 / (2 s') + |s'''| / 6) |step|^3 with |s''| <= |C''|
+            // and |s'''| <= |C''|^2 / |C'| + |d3C/du3|, doubled for the terms of higher order
+            // (the step is small wherever the bound can pass).
+            const double absStep = std::abs(step);
+            errorBound = 2.0 * ((2.0 / 3.0) * bend2 * inverseSpeed + jerk_ * (1.0 / 6.0)) * absStep * absStep * absStep;
+        }
         if (std::abs(f) <= tolerance) {
-            // One last Newton step squares the remaining error, unless |C'| ~ 0 makes it
-            // unreliable (its second-order term would exceed the tolerance): then u stands.
-            if (speed > 0.0) {
-                const double step = f / speed;
-                if (0.5 * bend * step * step <= tolerance) u = std::clamp(u - step, lo, hi);
-            }
+            // u is within the tolerance: one more step shrinks the remaining error, unless |C'| ~ 0
+            // makes it unreliable (its bound exceeds the tolerance): then u stands.
+            if (speed > 0.0 && errorBound <= tolerance) u = std::clamp(next, lo, hi);
             break;
         }
         if (f < 0.0) lo = u; else hi = u;
-        if (speed > 0.0) {
-            const double step = f / speed;
-            const double next = u - step;
-            if (next > lo && next < hi) {
-                // Error after this step <= |s''| step^2 / 2 <= |C''| step^2 / 2.
-                u = next;
-                if (0.5 * bend * step * step <= tolerance) break;
-                continue;
-            }
+        if (speed > 0.0 && next > lo && next < hi) {
+            u = next;
+            if (errorBound <= tolerance) break;
+            continue;
         }
         u = 0.5 * (lo + hi);
         if (hi - lo <= 1e-15) break;

@@ -10,9 +10,10 @@ namespace campath {
 // Arc length s(u) of one Hermite segment and its inverse u(s), by one of the methods:
 //  Accurate: adaptive Gauss-Kronrod (7/15) on pieces of u, each piece's error estimate below
 //            1e-13 of the segment's control-polygon length; the inverse is a quintic Hermite
-//            guess (from ds/du and d2s/du2 at the breakpoints) refined by safeguarded Newton
-//            steps on a 5-point Gauss-Legendre integral from the nearer breakpoint.
-//            Robust where |C'| -> 0 (cusps, zero tangents): Newton falls back to bisection.
+//            guess (from ds/du and d2s/du2 at the breakpoints) refined by safeguarded Chebyshev
+//            steps (Newton plus the second-order term) on a 5-point Gauss-Legendre integral from
+//            the nearer breakpoint.
+//            Robust where |C'| -> 0 (cusps, zero tangents): the iteration falls back to bisection.
 //  Table:    the thesis' method: N equal u-steps, chord lengths summed, the nearest entry returned
 //            (no interpolation). Its length is the chord sum.
 //  TableLerp: the same table, linear interpolation between entries (Cinemachine's distance table).
@@ -73,6 +74,7 @@ private:
     std::vector<Entry> entries_;
     std::vector<Guess> guesses_;  // one per piece (Accurate only)
     double length_ = 0.0;
+    double jerk_ = 0.0;  // |d3C/du3| (constant along a cubic), for the inverse's error bound
     ArcLengthMethod method_ = ArcLengthMethod::Accurate;
 };
 

@@ -39,6 +39,8 @@ public:
     }
     // Second derivative d2C/du2 at u.
     glm::dvec3 secondDerivative(double u) const { return 2.0 * a3_ * u + b2_; }
+    // |d3C/du3|, the same for every u (6 |a| of the power form).
+    double thirdDerivativeNorm() const { return 2.0 * std::sqrt(a3_.x * a3_.x + a3_.y * a3_.y + a3_.z * a3_.z); }
 
     const glm::dvec3& start() const { return p0_; }
     const glm::dvec3& end() const { return p1_; }
