@@ -179,6 +179,7 @@ CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
     place.segment = where.segment;
     place.sign = where.flipsBefore ? -1.0 : 1.0;
     const BakedSegment& s = segments_[where.segment];
+    if (withParameter) s.arc.prefetch();
     if (!(s.duration > 0.0)) return place;
     place.tau = std::clamp((t - where.start) * s.inverseDuration, 0.0, 1.0);
     if (withParameter) place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));

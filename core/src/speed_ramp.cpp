@@ -28,28 +28,26 @@ SpeedRamp::SpeedRamp(double va, double vb, double easeFraction, SpeedProfile pro
     a_ = va == 0.0 ? 0.0 : alpha;
     b_ = vb == 0.0 ? 1.0 : 1.0 - alpha;
     mean_ = va_ * a_ + (va_ + vb_) * (b_ - a_) * 0.5 + vb_ * (1.0 - b_);
+    inverseWidth_ = b_ > a_ ? 1.0 / (b_ - a_) : 0.0;
 }
 
+// Both below are branch-free in tau (clamps and selects): tau is random when scrubbing, and a
+// mispredicted branch per phase cost more than the arithmetic.
 double SpeedRamp::speedAt(double tau) const {
     tau = std::clamp(tau, 0.0, 1.0);
-    if (tau < a_) return va_;
-    if (tau > b_) return vb_;
-    const double width = b_ - a_;
-    if (width <= 0.0) return tau < a_ ? va_ : vb_;
-    return va_ + (vb_ - va_) * rampShape(profile_, (tau - a_) / width);
+    if (!(b_ > a_)) return tau < a_ ? va_ : vb_;  // no ramp: a jump at a == b
+    const double x = std::clamp((tau - a_) * inverseWidth_, 0.0, 1.0);
+    return va_ + (vb_ - va_) * rampShape(profile_, x);
 }
 
 double SpeedRamp::distanceAt(double tau) const {
     tau = std::clamp(tau, 0.0, 1.0);
-    if (tau <= a_) return va_ * tau;
+    const double before = std::min(tau, a_);             // time at va before the ramp
+    const double within = std::clamp(tau, a_, b_) - a_;  // time on the ramp
+    const double after = std::max(tau - b_, 0.0);        // time at vb after it
     const double width = b_ - a_;
-    const double atRampStart = va_ * a_;
-    if (tau <= b_ && width > 0.0) {
-        const double x = (tau - a_) / width;
-        return atRampStart + va_ * (tau - a_) + (vb_ - va_) * width * rampShapeIntegral(profile_, x);
-    }
-    const double atRampEnd = atRampStart + (va_ + vb_) * width * 0.5;
-    return atRampEnd + vb_ * (tau - b_);
+    return va_ * before + (va_ * within + (vb_ - va_) * width * rampShapeIntegral(profile_, within * inverseWidth_)) +
+           vb_ * after;
 }
 
 }  // namespace campath

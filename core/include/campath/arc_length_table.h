@@ -42,11 +42,23 @@ public:
     // Arc length from u = 0 to `u` (clamped to [0, 1]), by the same method.
     double distanceAt(const HermiteSegment& curve, double u) const;
 
+    // Ask the cache for the table's memory ahead of parameterAt() (a hint, no effect on results):
+    // the binary search's probes would otherwise wait for one cache miss after another.
+    void prefetch() const {
+        const char* entries = reinterpret_cast<const char*>(entries_.data());
+        const std::size_t entryBytes = entries_.size() * sizeof(Entry);
+        for (std::size_t b = 0; b < entryBytes && b < kPrefetchBytes; b += 64) __builtin_prefetch(entries + b);
+        const char* guesses = reinterpret_cast<const char*>(guesses_.data());
+        const std::size_t guessBytes = guesses_.size() * sizeof(Guess);
+        for (std::size_t b = 0; b < guessBytes && b < kPrefetchBytes; b += 64) __builtin_prefetch(guesses + b);
+    }
+
     ArcLengthMethod method() const { return method_; }
     // Number of stored breakpoints (memory use is 32 bytes each).
     std::size_t entryCount() const { return entries_.size(); }
 
 private:
+    static constexpr std::size_t kPrefetchBytes = 1024;  // per array
     // Midpoint / Variance: depth-first adaptive subdivision into chords.
     void buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings);
 

@@ -27,6 +27,7 @@ private:
     double va_ = 0.0, vb_ = 0.0, a_ = 0.0, b_ = 1.0;
     SpeedProfile profile_ = SpeedProfile::Linear;
     double mean_ = 0.0;
+    double inverseWidth_ = 1.0;  // 1 / (b - a), 0 when a == b
 };
 
 }  // namespace campath
