@@ -44,7 +44,7 @@ double SpeedRamp::distanceAt(double tau) const {
     tau = std::clamp(tau, 0.0, 1.0);
     const double before = std::min(tau, a_);             // time at va before the ramp
     const double within = std::clamp(tau, a_, b_) - a_;  // time on the ramp
-    const double after = std::max(tau - b_, 0.0);        // time at vb after it
+    const double after = std::clamp(tau, b_, 1.0) - b_;   // time at vb after it
     const double width = b_ - a_;
     return va_ * before + (va_ * within + (vb_ - va_) * width * rampShapeIntegral(profile_, within * inverseWidth_)) +
            vb_ * after;

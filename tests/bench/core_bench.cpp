@@ -117,6 +117,42 @@ void BM_EvaluateSmallPath(benchmark::State& state, ArcLengthMethod method, int s
     evaluateCycling(state, path, times.data());
 }
 
+void BM_TmpSmallPos(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const Document doc = campath_bench::randomDocument(10, kPathSeed, campath_bench::settingsFor(method, samples));
+    const CameraPath path(doc);
+    const std::vector<double> times = campath_bench::randomTimes(path.duration(), kTimeCount, kPathSeed + 1);
+    std::size_t j = 0;
+    for (auto _ : state) {
+        glm::dvec3 p = path.positionAt(times[j]);
+        benchmark::DoNotOptimize(p);
+        j = (j + 1) & (kTimeCount - 1);
+    }
+}
+void BM_TmpSmallSpeed(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const Document doc = campath_bench::randomDocument(10, kPathSeed, campath_bench::settingsFor(method, samples));
+    const CameraPath path(doc);
+    const std::vector<double> times = campath_bench::randomTimes(path.duration(), kTimeCount, kPathSeed + 1);
+    std::size_t j = 0;
+    for (auto _ : state) {
+        double p = path.speedAt(times[j]);
+        benchmark::DoNotOptimize(p);
+        j = (j + 1) & (kTimeCount - 1);
+    }
+}
+void BM_TmpBigSpeed(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const EvaluateFixture& fx = evaluateFixture(method, samples);
+    std::size_t j = 0;
+    for (auto _ : state) {
+        double p = fx.path.speedAt(fx.times[j]);
+        benchmark::DoNotOptimize(p);
+        j = (j + 1) & (kTimeCount - 1);
+    }
+}
+BENCHMARK_CAPTURE(BM_TmpSmallPos, accurate, ArcLengthMethod::Accurate, 10);
+BENCHMARK_CAPTURE(BM_TmpSmallPos, table10, ArcLengthMethod::Table, 10);
+BENCHMARK_CAPTURE(BM_TmpSmallSpeed, accurate, ArcLengthMethod::Accurate, 10);
+BENCHMARK_CAPTURE(BM_TmpBigSpeed, accurate, ArcLengthMethod::Accurate, 10);
+
 void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples) {
     const EvaluateFixture& fx = evaluateFixture(method, samples);
     const CameraPath& path = fx.path;
