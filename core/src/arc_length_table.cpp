@@ -167,13 +167,37 @@ double chordVariance(const HermiteSegment& c, double lo, double hi, const glm::d
 
 }  // namespace
 
-ArcLengthTable::Entry ArcLengthTable::accurateEntry(const HermiteSegment& curve, double u, double s) {
+ArcLengthTable::Breakpoint ArcLengthTable::accurateBreakpoint(const HermiteSegment& curve, double u, double s) {
     const glm::dvec3 d1 = curve.derivative(u);
     const double speed2 = glm::dot(d1, d1);
     const double speed = std::sqrt(speed2);
     // d2u/ds2 = -s''/s'^3 with s'' = (C'.C'')/|C'|; meaningless (and unused) near a cusp.
     const double bend = speed2 > 0.0 ? -glm::dot(d1, curve.secondDerivative(u)) / (speed2 * speed2) : 0.0;
     return {u, s, speed, std::isfinite(bend) ? bend : 0.0};
+}
+
+void ArcLengthTable::appendAccurate(const Breakpoint& e0, const Breakpoint& e1) {
+    entries_.push_back({e1.u, e1.s});
+    const double h = e1.u - e0.u;
+    const double ds = e1.s - e0.s;
+    Guess g{0.0, 1.0, 1.0, 0.0, 0.0, true};
+    if (ds > 0.0 && h > 0.0) {  // else a piece of zero length: never searched into
+        g.inverseDs = 1.0 / ds;
+        // From the end slopes du/ds = 1/|C'| and curvatures d2u/ds2 (normalised to the piece):
+        // a quintic Hermite, error O(h^6); near a cusp (an end speed ~0) a monotone cubic.
+        const double mean = ds / h;
+        g.cubic = !(e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean);
+        if (!g.cubic) {
+            g.m0 = mean / e0.speed;
+            g.m1 = mean / e1.speed;
+            g.c0 = e0.bend * ds * ds / h;
+            g.c1 = e1.bend * ds * ds / h;
+        } else {
+            g.m0 = std::clamp(e0.speed > 0.0 ? mean / e0.speed : 3.0, 0.0, 3.0);
+            g.m1 = std::clamp(e1.speed > 0.0 ? mean / e1.speed : 3.0, 0.0, 3.0);
+        }
+    }
+    guesses_.push_back(g);
 }
 
 ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
@@ -195,7 +219,7 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
     std::array<Piece, kMaxChordDepth + 2> stack{};
     int top = 0;
     stack[top++] = {0.0, 1.0, curve.position(0.0), curve.position(1.0), 0};
-    entries_.push_back({0.0, 0.0, 0.0, 0.0});
+    entries_.push_back({0.0, 0.0});
     double s = 0.0;
     while (top > 0) {
         const Piece p = stack[--top];
@@ -212,7 +236,7 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
             continue;
         }
         s += glm::length(p.b - p.a);
-        entries_.push_back({p.hi, s, 0.0, 0.0});
+        entries_.push_back({p.hi, s});
     }
     length_ = s;
 }
@@ -225,8 +249,8 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
     guesses_.clear();
     length_ = 0.0;
     if (curve.isPoint()) {
-        entries_.push_back({0.0, 0.0, 0.0, 0.0});
-        entries_.push_back({1.0, 0.0, 0.0, 0.0});
+        entries_.push_back({0.0, 0.0});
+        entries_.push_back({1.0, 0.0});
         return;
     }
     if (method_ == ArcLengthMethod::Midpoint || method_ == ArcLengthMethod::Variance) {
@@ -238,13 +262,13 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
         entries_.reserve(static_cast<std::size_t>(n) + 1);
         glm::dvec3 prev = curve.position(0.0);
         double s = 0.0;
-        entries_.push_back({0.0, 0.0, 0.0, 0.0});
+        entries_.push_back({0.0, 0.0});
         for (int k = 1; k <= n; ++k) {
             const double u = k == n ? 1.0 : static_cast<double>(k) / n;
             const glm::dvec3 p = curve.position(u);
             s += glm::length(p - prev);
             prev = p;
-            entries_.push_back({u, s, 0.0, 0.0});
+            entries_.push_back({u, s});
         }
         length_ = s;
         return;
@@ -257,7 +281,9 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
     const double scale = curve.controlPolygonLength();
     const double tolerance = std::max(kRelativeTolerance * scale, 1e-14 * curve.derivativeBound());
     entries_.reserve(kInitialPieces + 2);
-    entries_.push_back(accurateEntry(curve, 0.0, 0.0));
+    guesses_.reserve(kInitialPieces + 1);
+    Breakpoint last = accurateBreakpoint(curve, 0.0, 0.0);
+    entries_.push_back({0.0, 0.0});
     double s = 0.0;
     struct Piece {
         double lo, hi;
@@ -276,7 +302,9 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
             const double allowed = tolerance * (piece.hi - piece.lo);
             if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || entries_.size() >= kMaxPieces) {
                 s += q.kronrod;
-                entries_.push_back(accurateEntry(curve, piece.hi, s));
+                const Breakpoint next = accurateBreakpoint(curve, piece.hi, s);
+                appendAccurate(last, next);
+                last = next;
                 continue;
             }
             const double mid = 0.5 * (piece.lo + piece.hi);
@@ -285,37 +313,6 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
         }
     }
     length_ = s;
-    bakeGuesses();
-}
-
-void ArcLengthTable::bakeGuesses() {
-    guesses_.resize(entries_.size() - 1);
-    for (std::size_t k = 0; k + 1 < entries_.size(); ++k) {
-        const Entry& e0 = entries_[k];
-        const Entry& e1 = entries_[k + 1];
-        const double h = e1.u - e0.u;
-        const double ds = e1.s - e0.s;
-        Guess& g = guesses_[k];
-        if (!(ds > 0.0 && h > 0.0)) {  // a piece of zero length: never searched into
-            g = {0.0, 1.0, 1.0, 0.0, 0.0, true};
-            continue;
-        }
-        g.inverseDs = 1.0 / ds;
-        // From the end slopes du/ds = 1/|C'| and curvatures d2u/ds2 (normalised to the piece):
-        // a quintic Hermite, error O(h^6); near a cusp (an end speed ~0) a monotone cubic.
-        const double mean = ds / h;
-        g.cubic = !(e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean);
-        if (!g.cubic) {
-            g.m0 = mean / e0.speed;
-            g.m1 = mean / e1.speed;
-            g.c0 = e0.bend * ds * ds / h;
-            g.c1 = e1.bend * ds * ds / h;
-        } else {
-            g.m0 = std::clamp(e0.speed > 0.0 ? mean / e0.speed : 3.0, 0.0, 3.0);
-            g.m1 = std::clamp(e1.speed > 0.0 ? mean / e1.speed : 3.0, 0.0, 3.0);
-            g.c0 = g.c1 = 0.0;
-        }
-    }
 }
 
 double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {

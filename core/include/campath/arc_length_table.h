@@ -54,7 +54,7 @@ public:
     }
 
     ArcLengthMethod method() const { return method_; }
-    // Number of stored breakpoints (memory use is 32 bytes each).
+    // Number of stored breakpoints (16 bytes each, plus 48 per piece for Accurate).
     std::size_t entryCount() const { return entries_.size(); }
 
 private:
@@ -63,13 +63,20 @@ private:
     void buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings);
 
     struct Entry {
-        double u;      // breakpoint parameter
-        double s;      // arc length from 0 to u
-        double speed;  // |C'(u)| = ds/du (Accurate only)
-        double bend;   // d2u/ds2 = -(C'.C'') / |C'|^4 (Accurate only; 0 where speed is ~0)
+        double u;  // breakpoint parameter
+        double s;  // arc length from 0 to u
     };
-    // An Accurate breakpoint at u with arc length s.
-    static Entry accurateEntry(const HermiteSegment& curve, double u, double s);
+
+    // An Accurate breakpoint at u with arc length s, and the derivatives its guesses use.
+    struct Breakpoint {
+        double u, s;
+        double speed;  // |C'(u)| = ds/du
+        double bend;   // d2u/ds2 = -(C'.C'') / |C'|^4 (0 where speed is ~0)
+    };
+    static Breakpoint accurateBreakpoint(const HermiteSegment& curve, double u, double s);
+    // Append breakpoint b (after `previous`, the last one appended) and the guess of the piece
+    // between them.
+    void appendAccurate(const Breakpoint& previous, const Breakpoint& b);
 
     // Accurate: the inverse's initial guess for the piece [entries_[k], entries_[k + 1]], in the
     // piece's normalised coordinates x = (s - s_k) / (s_k+1 - s_k), u = u_k + h g(x), baked so that
@@ -80,8 +87,6 @@ private:
         double m0, m1, c0, c1;
         bool cubic;
     };
-    // Fill guesses_ from entries_ (Accurate).
-    void bakeGuesses();
 
     std::vector<Entry> entries_;
     std::vector<Guess> guesses_;  // one per piece (Accurate only)
