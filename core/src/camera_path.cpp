@@ -69,6 +69,7 @@ void CameraPath::bakeSegment(std::size_t i) {
     BakedSegment& s = segments_[i];
     s.curve = HermiteSegment(k0.position, k1.position, k0.tangent, k1.tangent);
     s.arc.assign(s.curve, settings_);
+    tableHints_[i] = s.arc.memoryHint();
     s.ramp = SpeedRamp(k0.velocity, k1.velocity, settings_.easeFraction, settings_.speedProfile);
     const glm::dvec3& before = i == 0 ? k0.direction : keys_[i - 1].direction;
     const glm::dvec3& after = i + 2 < keys_.size() ? keys_[i + 2].direction : k1.direction;
@@ -101,6 +102,7 @@ void CameraPath::rebuild(const Document& document) {
     // (bakeKey, bakeSegment and bakeFrames set every field).
     keys_.resize(n);
     segments_.resize(n > 1 ? n - 1 : 0);
+    tableHints_.resize(segments_.size());
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i);
     std::vector<double> durations(segments_.size());
     std::vector<std::uint8_t> flips(segments_.size());
@@ -179,7 +181,7 @@ CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
     place.segment = where.segment;
     place.sign = where.flipsBefore ? -1.0 : 1.0;
     const BakedSegment& s = segments_[where.segment];
-    if (withParameter) s.arc.prefetch();
+    if (withParameter) ArcLengthTable::prefetch(tableHints_[where.segment]);
     if (!(s.duration > 0.0)) return place;
     place.tau = std::clamp((t - where.start) * s.inverseDuration, 0.0, 1.0);
     if (withParameter) place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));

@@ -1,5 +1,7 @@
 #pragma once
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "campath/hermite_segment.h"
@@ -25,6 +27,8 @@ namespace campath {
 // Midpoint and Variance invert by linear interpolation along the chords, like TableLerp; their
 // length is the chord sum. Adaptive methods stop at depth 24 or 2048 pieces.
 class ArcLengthTable {
+    static constexpr std::size_t kPrefetchBytes = 512;  // per array, for prefetch()
+
 public:
     ArcLengthTable() = default;
     // Measures `curve` with settings.arcLength and its parameters.
@@ -42,15 +46,23 @@ public:
     // Arc length from u = 0 to `u` (clamped to [0, 1]), by the same method.
     double distanceAt(const HermiteSegment& curve, double u) const;
 
-    // Ask the cache for the table's memory ahead of parameterAt() (a hint, no effect on results):
-    // the binary search's probes would otherwise wait for one cache miss after another.
-    void prefetch() const {
-        const char* entries = reinterpret_cast<const char*>(entries_.data());
-        const std::size_t entryBytes = entries_.size() * sizeof(Entry);
-        for (std::size_t b = 0; b < entryBytes && b < kPrefetchBytes; b += 64) __builtin_prefetch(entries + b);
-        const char* guesses = reinterpret_cast<const char*>(guesses_.data());
-        const std::size_t guessBytes = guesses_.size() * sizeof(Guess);
-        for (std::size_t b = 0; b < guessBytes && b < kPrefetchBytes; b += 64) __builtin_prefetch(guesses + b);
+    // Where the table's memory is (for prefetch() by a caller that keeps these apart from the
+    // table: the hint can then be read before the table object itself).
+    struct MemoryHint {
+        const char* entries = nullptr;
+        const char* guesses = nullptr;
+        std::uint32_t entryBytes = 0, guessBytes = 0;
+    };
+    MemoryHint memoryHint() const {
+        return {reinterpret_cast<const char*>(entries_.data()), reinterpret_cast<const char*>(guesses_.data()),
+                static_cast<std::uint32_t>(std::min(entries_.size() * sizeof(Entry), kPrefetchBytes)),
+                static_cast<std::uint32_t>(std::min(guesses_.size() * sizeof(Guess), kPrefetchBytes))};
+    }
+    // Ask the cache for the memory of a table ahead of parameterAt() (a hint, no effect on
+    // results): otherwise each step of the binary search may wait for another cache miss.
+    static void prefetch(const MemoryHint& hint) {
+        for (std::uint32_t b = 0; b < hint.entryBytes; b += 64) __builtin_prefetch(hint.entries + b);
+        for (std::uint32_t b = 0; b < hint.guessBytes; b += 64) __builtin_prefetch(hint.guesses + b);
     }
 
     ArcLengthMethod method() const { return method_; }
@@ -58,7 +70,7 @@ public:
     std::size_t entryCount() const { return entries_.size(); }
 
 private:
-    static constexpr std::size_t kPrefetchBytes = 1024;  // per array
+
     // Midpoint / Variance: depth-first adaptive subdivision into chords.
     void buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings);
 

@@ -127,6 +127,9 @@ private:
     PathSettings settings_;
     std::vector<BakedKey> keys_;
     std::vector<BakedSegment> segments_;
+    // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()
+    // prefetches the table before the segment's own cache lines have arrived.
+    std::vector<ArcLengthTable::MemoryHint> tableHints_;
     SegmentTimeIndex times_;
 };
 
