@@ -1,6 +1,10 @@
 #pragma once
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <glm/vec3.hpp>
 
 namespace campath {
@@ -24,18 +28,28 @@ public:
         const glm::dvec3 d = derivative(u);
         return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
     }
-    // |dC/du| at the N parameters u into out: the same values as speed(), in one fixed-size loop
-    // the compiler unrolls and vectorizes (the quadrature rules call this).
+    // |dC/du| at the N parameters u into out: the same values as speed(), two at a time in vector
+    // registers (SSE2 on x86-64; the compiler's own vectorization of the plain loop spent a third
+    // of its instructions on shuffles). The quadrature rules call this.
     template <int N>
     void speeds(const double (&u)[N], double (&out)[N]) const {
-        const double ax = a3_.x, ay = a3_.y, az = a3_.z, bx = b2_.x, by = b2_.y, bz = b2_.z;
-        const double cx = c_.x, cy = c_.y, cz = c_.z;
-        for (int j = 0; j < N; ++j) {
-            const double x = (ax * u[j] + bx) * u[j] + cx;
-            const double y = (ay * u[j] + by) * u[j] + cy;
-            const double z = (az * u[j] + bz) * u[j] + cz;
-            out[j] = std::sqrt(x * x + y * y + z * z);
+        int j = 0;
+#if defined(__SSE2__)
+        typedef double Double2 __attribute__((vector_size(16)));
+        const Double2 ax = {a3_.x, a3_.x}, ay = {a3_.y, a3_.y}, az = {a3_.z, a3_.z};
+        const Double2 bx = {b2_.x, b2_.x}, by = {b2_.y, b2_.y}, bz = {b2_.z, b2_.z};
+        const Double2 cx = {c_.x, c_.x}, cy = {c_.y, c_.y}, cz = {c_.z, c_.z};
+        for (; j + 2 <= N; j += 2) {
+            const Double2 v = {u[j], u[j + 1]};
+            const Double2 x = (ax * v + bx) * v + cx;
+            const Double2 y = (ay * v + by) * v + cy;
+            const Double2 z = (az * v + bz) * v + cz;
+            const Double2 r = static_cast<Double2>(_mm_sqrt_pd(static_cast<__m128d>(x * x + y * y + z * z)));
+            out[j] = r[0];
+            out[j + 1] = r[1];
         }
+#endif
+        for (; j < N; ++j) out[j] = speed(u[j]);
     }
     // Second derivative d2C/du2 at u.
     glm::dvec3 secondDerivative(double u) const { return 2.0 * a3_ * u + b2_; }
