@@ -12,6 +12,8 @@
 //                            evaluate(t), random t, on a 10-key path whose tables stay in the L1
 //                            cache: the arithmetic alone, without BM_Evaluate's cache misses.
 //   BM_PositionAt/<method>   the same as BM_Evaluate for positionAt(t).
+//   BM_SpeedAt/accurate      the same for speedAt(t): the segment lookup and the speed ramp only
+//                            (no arc-length inverse, no view): the floor under BM_Evaluate.
 //   BM_Rebuild/<method>/n    CameraPath::rebuild of n keys. Target <= 1 ms for n = 1,000.
 //   BM_EditKeyframe/<method>/n
 //                            change key k of an n-key Document (k random over the path; position,
@@ -117,42 +119,6 @@ void BM_EvaluateSmallPath(benchmark::State& state, ArcLengthMethod method, int s
     evaluateCycling(state, path, times.data());
 }
 
-void BM_TmpSmallPos(benchmark::State& state, ArcLengthMethod method, int samples) {
-    const Document doc = campath_bench::randomDocument(10, kPathSeed, campath_bench::settingsFor(method, samples));
-    const CameraPath path(doc);
-    const std::vector<double> times = campath_bench::randomTimes(path.duration(), kTimeCount, kPathSeed + 1);
-    std::size_t j = 0;
-    for (auto _ : state) {
-        glm::dvec3 p = path.positionAt(times[j]);
-        benchmark::DoNotOptimize(p);
-        j = (j + 1) & (kTimeCount - 1);
-    }
-}
-void BM_TmpSmallSpeed(benchmark::State& state, ArcLengthMethod method, int samples) {
-    const Document doc = campath_bench::randomDocument(10, kPathSeed, campath_bench::settingsFor(method, samples));
-    const CameraPath path(doc);
-    const std::vector<double> times = campath_bench::randomTimes(path.duration(), kTimeCount, kPathSeed + 1);
-    std::size_t j = 0;
-    for (auto _ : state) {
-        double p = path.speedAt(times[j]);
-        benchmark::DoNotOptimize(p);
-        j = (j + 1) & (kTimeCount - 1);
-    }
-}
-void BM_TmpBigSpeed(benchmark::State& state, ArcLengthMethod method, int samples) {
-    const EvaluateFixture& fx = evaluateFixture(method, samples);
-    std::size_t j = 0;
-    for (auto _ : state) {
-        double p = fx.path.speedAt(fx.times[j]);
-        benchmark::DoNotOptimize(p);
-        j = (j + 1) & (kTimeCount - 1);
-    }
-}
-BENCHMARK_CAPTURE(BM_TmpSmallPos, accurate, ArcLengthMethod::Accurate, 10);
-BENCHMARK_CAPTURE(BM_TmpSmallPos, table10, ArcLengthMethod::Table, 10);
-BENCHMARK_CAPTURE(BM_TmpSmallSpeed, accurate, ArcLengthMethod::Accurate, 10);
-BENCHMARK_CAPTURE(BM_TmpBigSpeed, accurate, ArcLengthMethod::Accurate, 10);
-
 void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples) {
     const EvaluateFixture& fx = evaluateFixture(method, samples);
     const CameraPath& path = fx.path;
@@ -165,6 +131,19 @@ void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples)
     }
     state.SetItemsProcessed(state.iterations());
     setAccuracyCounters(state, fx.accuracy);
+}
+
+void BM_SpeedAt(benchmark::State& state, ArcLengthMethod method, int samples) {
+    const EvaluateFixture& fx = evaluateFixture(method, samples);
+    const CameraPath& path = fx.path;
+    const double* times = fx.times.data();
+    std::size_t j = 0;
+    for (auto _ : state) {
+        double v = path.speedAt(times[j]);
+        benchmark::DoNotOptimize(v);
+        j = (j + 1) & (kTimeCount - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
 }
 
 void BM_Rebuild(benchmark::State& state, ArcLengthMethod method, int samples) {
@@ -261,6 +240,7 @@ BENCHMARK_CAPTURE(BM_EvaluatePlayback, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_EvaluatePlayback, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_EvaluateSmallPath, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_EvaluateSmallPath, table10, ArcLengthMethod::Table, 10);
+BENCHMARK_CAPTURE(BM_SpeedAt, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, accurate, ArcLengthMethod::Accurate, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, table10, ArcLengthMethod::Table, 10);
 BENCHMARK_CAPTURE(BM_PositionAt, table100, ArcLengthMethod::Table, 100);
