@@ -115,7 +115,7 @@ struct PartialIntegral {
     double integral;  // integral of |C'| over [lo, hi]
     double speed;     // |C'(at)|
 };
-PartialIntegral gauss5(const HermiteSegment& c, double lo, double hi, double at) {
+[[gnu::always_inline]] inline PartialIntegral gauss5(const HermiteSegment& c, double lo, double hi, double at) {
     constexpr double x1 = 0.538469310105683091036314420700, x2 = 0.906179845938663992797626878299;
     constexpr double w0 = 0.568888888888888888888888888889, w1 = 0.478628670499366468041291514836,
                      w2 = 0.236926885056189087514264040720;
