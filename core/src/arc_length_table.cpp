@@ -97,17 +97,6 @@ double gauss7(const HermiteSegment& c, double lo, double hi) {
     return sum * half;
 }
 
-// Quintic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 and second derivatives c0, c1.
-double quinticHermite(double x, double m0, double m1, double c0, double c1) {
-    const double x2 = x * x, x3 = x2 * x, x4 = x3 * x, x5 = x4 * x;
-    const double h1 = x - 6.0 * x3 + 8.0 * x4 - 3.0 * x5;
-    const double h2 = 0.5 * (x2 - 3.0 * x3 + 3.0 * x4 - x5);
-    const double h3 = 0.5 * (x3 - 2.0 * x4 + x5);
-    const double h4 = -4.0 * x3 + 7.0 * x4 - 3.0 * x5;
-    const double h5 = 10.0 * x3 - 15.0 * x4 + 6.0 * x5;
-    return h5 + m0 * h1 + m1 * h4 + c0 * h2 + c1 * h3;
-}
-
 // 5-point Gauss-Legendre integral of |C'| over [lo, hi], for partial pieces during inversion
 // (at most half an accepted piece, where it is as accurate as the 7-point rule on the whole),
 // together with the speed at the Newton iterate `at`.
@@ -126,13 +115,6 @@ struct PartialIntegral {
     double f[6];
     c.speeds(u, f);
     return {(w0 * f[4] + w1 * (f[0] + f[1]) + w2 * (f[2] + f[3])) * half, f[5]};
-}
-
-// Monotone cubic Hermite on [0, 1] from 0 to 1 with end slopes m0, m1 in [0, 3].
-double monotoneCubic(double x, double m0, double m1) {
-    const double x2 = x * x;
-    const double x3 = x2 * x;
-    return (-2.0 * x3 + 3.0 * x2) + (x3 - 2.0 * x2 + x) * m0 + (x3 - x2) * m1;
 }
 
 // Adaptive-chord limits.
@@ -180,21 +162,30 @@ void ArcLengthTable::appendAccurate(const Breakpoint& e0, const Breakpoint& e1) 
     entries_.push_back({e1.u, e1.s});
     const double h = e1.u - e0.u;
     const double ds = e1.s - e0.s;
-    Guess g{0.0, 1.0, 1.0, 0.0, 0.0, true};
+    Guess g{0.0, {1.0, 0.0, 0.0, 0.0, 0.0}};  // u linear in s
     if (ds > 0.0 && h > 0.0) {  // else a piece of zero length: never searched into
         g.inverseDs = 1.0 / ds;
-        // From the end slopes du/ds = 1/|C'| and curvatures d2u/ds2 (normalised to the piece):
-        // a quintic Hermite, error O(h^6); near a cusp (an end speed ~0) a monotone cubic.
+        // End slopes du/ds = 1/|C'| and curvatures d2u/ds2, normalised to the piece.
         const double mean = ds / h;
-        g.cubic = !(e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean);
-        if (!g.cubic) {
-            g.m0 = mean / e0.speed;
-            g.m1 = mean / e1.speed;
-            g.c0 = e0.bend * ds * ds / h;
-            g.c1 = e1.bend * ds * ds / h;
+        if (e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean) {
+            // Quintic Hermite h5 + m0 h1 + m1 h4 + c0 h2 + c1 h3 from 0 to 1 (error O(h^6)):
+            // h1 = x - 6x^3 + 8x^4 - 3x^5, h2 = (x^2 - 3x^3 + 3x^4 - x^5) / 2, h3 = (x^3 - 2x^4 + x^5) / 2,
+            // h4 = -4x^3 + 7x^4 - 3x^5, h5 = 10x^3 - 15x^4 + 6x^5.
+            const double m0 = mean / e0.speed, m1 = mean / e1.speed;
+            const double c0 = e0.bend * ds * ds / h, c1 = e1.bend * ds * ds / h;
+            g.q[0] = m0;
+            g.q[1] = 0.5 * c0;
+            g.q[2] = 10.0 - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;
+            g.q[3] = -15.0 + 8.0 * m0 + 7.0 * m1 + 1.5 * c0 - c1;
+            g.q[4] = 6.0 - 3.0 * m0 - 3.0 * m1 - 0.5 * c0 + 0.5 * c1;
         } else {
-            g.m0 = std::clamp(e0.speed > 0.0 ? mean / e0.speed : 3.0, 0.0, 3.0);
-            g.m1 = std::clamp(e1.speed > 0.0 ? mean / e1.speed : 3.0, 0.0, 3.0);
+            // Near a cusp: the monotone cubic (3x^2 - 2x^3) + m0 (x^3 - 2x^2 + x) + m1 (x^3 - x^2)
+            // with slopes clamped to [0, 3].
+            const double m0 = std::clamp(e0.speed > 0.0 ? mean / e0.speed : 3.0, 0.0, 3.0);
+            const double m1 = std::clamp(e1.speed > 0.0 ? mean / e1.speed : 3.0, 0.0, 3.0);
+            g.q[0] = m0;
+            g.q[1] = 3.0 - 2.0 * m0 - m1;
+            g.q[2] = -2.0 + m0 + m1;
         }
     }
     guesses_.push_back(g);
@@ -350,8 +341,10 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
     const double h = e1.u - e0.u;
     const Guess& guess = guesses_[static_cast<std::size_t>(&e0 - entries_.data())];
     const double x = (distance - e0.s) * guess.inverseDs;
-    double u = e0.u + h * (guess.cubic ? monotoneCubic(x, guess.m0, guess.m1)
-                                       : std::clamp(quinticHermite(x, guess.m0, guess.m1, guess.c0, guess.c1), 0.0, 1.0));
+    // Estrin's scheme, x ((q1 + q2 x) + x^2 ((q3 + q4 x) + x^2 q5)): few dependent steps.
+    const double x2 = x * x;
+    const double g = x * ((guess.q[0] + guess.q[1] * x) + x2 * ((guess.q[2] + guess.q[3] * x) + x2 * guess.q[4]));
+    double u = e0.u + h * std::clamp(g, 0.0, 1.0);
 
     // Safeguarded Chebyshev iteration (Newton plus its second-order term) on f(u) = s(u) - distance,
     // bracket [lo, hi] with f(lo) < 0 < f(hi). The cube of the step bounds the error after it

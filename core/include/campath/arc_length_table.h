@@ -91,13 +91,13 @@ private:
     void appendAccurate(const Breakpoint& previous, const Breakpoint& b);
 
     // Accurate: the inverse's initial guess for the piece [entries_[k], entries_[k + 1]], in the
-    // piece's normalised coordinates x = (s - s_k) / (s_k+1 - s_k), u = u_k + h g(x), baked so that
-    // evaluation needs no division: g is the quintic Hermite with end slopes m0, m1 and second
-    // derivatives c0, c1, or (cubic, near a cusp) the monotone cubic with slopes m0, m1.
+    // piece's normalised coordinates x = (s - s_k) / (s_k+1 - s_k), u = u_k + h clamp(g(x), 0, 1),
+    // g(x) = q1 x + q2 x^2 + ... + q5 x^5: the quintic Hermite with the end slopes and second
+    // derivatives of u(s), or near a cusp (an end speed ~0) a monotone cubic (q4 = q5 = 0). Baked
+    // in power form so that evaluation needs no division and a short chain of multiplications.
     struct Guess {
         double inverseDs;  // 1 / (s_k+1 - s_k)
-        double m0, m1, c0, c1;
-        bool cubic;
+        double q[5];       // q1 .. q5
     };
 
     std::vector<Entry> entries_;
