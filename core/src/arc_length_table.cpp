@@ -326,12 +326,17 @@ double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {
 double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance) const {
     if (!(distance > 0.0) || length_ == 0.0) return 0.0;
     if (distance >= length_) return 1.0;
-    // First entry with s > distance; the piece is [it - 1, it].
-    const auto it = std::upper_bound(entries_.begin(), entries_.end(), distance,
-                                     [](double d, const Entry& e) { return d < e.s; });
-    assert(it != entries_.begin() && it != entries_.end());
-    const Entry& e0 = *(it - 1);
-    const Entry& e1 = *it;
+    // The piece [e0, e1]: e0 the last entry with s <= distance (entries_[0].s == 0 < distance <
+    // length_ == entries_.back().s), by a branch-free binary search.
+    const Entry* base = entries_.data();
+    for (std::size_t len = entries_.size(); len > 1;) {
+        const std::size_t half = len / 2;
+        base = base[half].s <= distance ? base + half : base;
+        len -= half;
+    }
+    assert(base + 1 < entries_.data() + entries_.size());
+    const Entry& e0 = base[0];
+    const Entry& e1 = base[1];
 
     if (method_ == ArcLengthMethod::Table)  // nearest entry, as in the thesis
         return (distance - e0.s) <= (e1.s - distance) ? e0.u : e1.u;
