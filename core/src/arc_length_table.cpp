@@ -155,7 +155,7 @@ ArcLengthTable::Breakpoint ArcLengthTable::accurateBreakpoint(const HermiteSegme
     const double speed = std::sqrt(speed2);
     // d2u/ds2 = -s''/s'^3 with s'' = (C'.C'')/|C'|; meaningless (and unused) near a cusp.
     const double bend = speed2 > 0.0 ? -glm::dot(d1, curve.secondDerivative(u)) / (speed2 * speed2) : 0.0;
-    return {u, s, speed, std::isfinite(bend) ? bend : 0.0};
+    return {u, s, speed, speed > 0.0 ? 1.0 / speed : 0.0, std::isfinite(bend) ? bend : 0.0};
 }
 
 void ArcLengthTable::appendAccurate(const Breakpoint& e0, const Breakpoint& e1) {
@@ -165,14 +165,16 @@ void ArcLengthTable::appendAccurate(const Breakpoint& e0, const Breakpoint& e1) 
     Guess g{0.0, {1.0, 0.0, 0.0, 0.0, 0.0}};  // u linear in s
     if (ds > 0.0 && h > 0.0) {  // else a piece of zero length: never searched into
         g.inverseDs = 1.0 / ds;
-        // End slopes du/ds = 1/|C'| and curvatures d2u/ds2, normalised to the piece.
-        const double mean = ds / h;
+        // End slopes du/ds = 1/|C'| and curvatures d2u/ds2, normalised to the piece (each
+        // breakpoint's 1/|C'| is computed once, for both pieces that share it).
+        const double inverseH = 1.0 / h;
+        const double mean = ds * inverseH;
         if (e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean) {
             // Quintic Hermite h5 + m0 h1 + m1 h4 + c0 h2 + c1 h3 from 0 to 1 (error O(h^6)):
             // h1 = x - 6x^3 + 8x^4 - 3x^5, h2 = (x^2 - 3x^3 + 3x^4 - x^5) / 2, h3 = (x^3 - 2x^4 + x^5) / 2,
             // h4 = -4x^3 + 7x^4 - 3x^5, h5 = 10x^3 - 15x^4 + 6x^5.
-            const double m0 = mean / e0.speed, m1 = mean / e1.speed;
-            const double c0 = e0.bend * ds * ds / h, c1 = e1.bend * ds * ds / h;
+            const double m0 = mean * e0.inverseSpeed, m1 = mean * e1.inverseSpeed;
+            const double c0 = e0.bend * ds * ds * inverseH, c1 = e1.bend * ds * ds * inverseH;
             g.q[0] = m0;
             g.q[1] = 0.5 * c0;
             g.q[2] = 10.0 - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;

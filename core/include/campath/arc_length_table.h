@@ -82,7 +82,8 @@ private:
     // An Accurate breakpoint at u with arc length s, and the derivatives its guesses use.
     struct Breakpoint {
         double u, s;
-        double speed;  // |C'(u)| = ds/du
+        double speed;         // |C'(u)| = ds/du
+        double inverseSpeed;  // 1 / speed (0 where speed is 0)
         double bend;   // d2u/ds2 = -(C'.C'') / |C'|^4 (0 where speed is ~0)
     };
     static Breakpoint accurateBreakpoint(const HermiteSegment& curve, double u, double s);
