@@ -123,3 +123,37 @@ TEST_CASE("camera path property: level outside the vertical zone, upside down on
     }
     MESSAGE(wentOver << " of 60 random paths ended upside down after passing through the vertical zone");
 }
+
+TEST_CASE("camera path: the level Slerp fast path gives the frame of slerp, level right vector and roll") {
+    // evaluate() computes level Slerp segments with its own inline code (sinCosPair for the view
+    // angle and the roll): compare with the general functions, slerp() and makeFrame().
+    std::mt19937_64 rng(2027);
+    std::uniform_real_distribution<double> yaw(-3.14159, 3.14159), pitch(-1.0, 1.0), pos(-20, 20), roll(-40, 40);
+    int compared = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        std::vector<campath::Keyframe> keys;
+        for (int i = 0; i < 6; ++i) {
+            const double y = yaw(rng), p = pitch(rng);
+            const glm::dvec3 at(pos(rng), 5 + 0.2 * pos(rng), pos(rng));
+            campath::Keyframe k = testing::key(at, at + 5.0 * glm::dvec3(std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)), 2, 3);
+            k.roll = roll(rng);
+            keys.push_back(k);
+        }
+        const campath::CameraPath path(testing::documentOf(keys));
+        for (int k = 0; k <= 500; ++k) {
+            const campath::CameraPose pose = path.evaluate(path.duration() * k / 500);
+            const auto direction = [&](std::size_t i) { return glm::normalize(keys[i].lookAt - keys[i].position); };
+            const glm::dvec3 forward = campath::slerp(direction(pose.segment), direction(pose.segment + 1), pose.u);
+            CHECK(glm::length(pose.frame.forward - forward) < 1e-14);
+            if (campath::inVerticalZone(forward)) continue;
+            // The level right vector up to the sign (negative after the view went over the top).
+            const double sign = glm::dot(pose.frame.right, campath::levelRight(forward)) +
+                                            glm::dot(pose.frame.up, glm::cross(campath::levelRight(forward), forward)) >= 0.0 ? 1.0 : -1.0;
+            const CameraFrame expected = makeFrame(forward, sign * campath::levelRight(forward), pose.roll);
+            CHECK(glm::length(pose.frame.right - expected.right) < 1e-13);
+            CHECK(glm::length(pose.frame.up - expected.up) < 1e-13);
+            ++compared;
+        }
+    }
+    CHECK(compared > 5000);
+}
