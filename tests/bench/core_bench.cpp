@@ -80,15 +80,20 @@ void setAccuracyCounters(benchmark::State& state, const Accuracy& a) {
     state.SetLabel(campath_bench::accuracyLabel(a));
 }
 
-// The timed loop of BM_Evaluate and BM_EvaluateSmallPath: evaluate at times[] (kTimeCount of them), cycled.
-void evaluateCycling(benchmark::State& state, const CameraPath& path, const double* times) {
+// The timed loop of the random-t benchmarks: sample(t) at times[] (kTimeCount of them), cycled.
+template <class Sample>
+void sampleCycling(benchmark::State& state, const double* times, Sample sample) {
     std::size_t j = 0;
     for (auto _ : state) {
-        campath::CameraPose pose = path.evaluate(times[j]);
-        benchmark::DoNotOptimize(pose);
+        auto result = sample(times[j]);
+        benchmark::DoNotOptimize(result);
         j = (j + 1) & (kTimeCount - 1);
     }
     state.SetItemsProcessed(state.iterations());
+}
+
+void evaluateCycling(benchmark::State& state, const CameraPath& path, const double* times) {
+    sampleCycling(state, times, [&](double t) { return path.evaluate(t); });
 }
 
 void BM_Evaluate(benchmark::State& state, ArcLengthMethod method, int samples) {
@@ -121,29 +126,13 @@ void BM_EvaluateSmallPath(benchmark::State& state, ArcLengthMethod method, int s
 
 void BM_PositionAt(benchmark::State& state, ArcLengthMethod method, int samples) {
     const EvaluateFixture& fx = evaluateFixture(method, samples);
-    const CameraPath& path = fx.path;
-    const double* times = fx.times.data();
-    std::size_t j = 0;
-    for (auto _ : state) {
-        glm::dvec3 p = path.positionAt(times[j]);
-        benchmark::DoNotOptimize(p);
-        j = (j + 1) & (kTimeCount - 1);
-    }
-    state.SetItemsProcessed(state.iterations());
+    sampleCycling(state, fx.times.data(), [&](double t) { return fx.path.positionAt(t); });
     setAccuracyCounters(state, fx.accuracy);
 }
 
 void BM_SpeedAt(benchmark::State& state, ArcLengthMethod method, int samples) {
     const EvaluateFixture& fx = evaluateFixture(method, samples);
-    const CameraPath& path = fx.path;
-    const double* times = fx.times.data();
-    std::size_t j = 0;
-    for (auto _ : state) {
-        double v = path.speedAt(times[j]);
-        benchmark::DoNotOptimize(v);
-        j = (j + 1) & (kTimeCount - 1);
-    }
-    state.SetItemsProcessed(state.iterations());
+    sampleCycling(state, fx.times.data(), [&](double t) { return fx.path.speedAt(t); });
 }
 
 void BM_Rebuild(benchmark::State& state, ArcLengthMethod method, int samples) {

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <glm/geometric.hpp>
@@ -24,6 +25,19 @@ void checkOrthonormal(const CameraFrame& f) {
     CHECK(std::abs(glm::dot(f.up, f.forward)) < 1e-12);
     CHECK(std::abs(glm::dot(f.up, f.right)) < 1e-12);
     CHECK(glm::dot(glm::cross(f.forward, f.up), f.right) == doctest::Approx(1.0).epsilon(1e-12));
+}
+
+// n keys at random places around height 5, each looking 5 units away in a random direction of
+// pitch within +-maxPitch (radians); velocity 2, tangent length 3, no roll.
+std::vector<campath::Keyframe> randomLookingKeys(std::mt19937_64& rng, int n, double maxPitch) {
+    std::uniform_real_distribution<double> yaw(-3.14159, 3.14159), pitch(-maxPitch, maxPitch), pos(-20, 20);
+    std::vector<campath::Keyframe> keys;
+    for (int i = 0; i < n; ++i) {
+        const double y = yaw(rng), p = pitch(rng);
+        const glm::dvec3 at(pos(rng), 5 + 0.2 * pos(rng), pos(rng));
+        keys.push_back(testing::key(at, at + 5.0 * glm::dvec3(std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)), 2, 3));
+    }
+    return keys;
 }
 }  // namespace
 
@@ -93,15 +107,9 @@ TEST_CASE("camera path: a horizontal pan keeps the horizon level") {
 
 TEST_CASE("camera path property: level outside the vertical zone, upside down only after passing through it, never a jump") {
     std::mt19937_64 rng(458);
-    std::uniform_real_distribution<double> yaw(-3.14159, 3.14159), pitch(-1.35, 1.35), pos(-20, 20);
     int wentOver = 0;
     for (int trial = 0; trial < 60; ++trial) {
-        std::vector<campath::Keyframe> keys;
-        for (int i = 0; i < 8; ++i) {
-            const double y = yaw(rng), p = pitch(rng);
-            const glm::dvec3 at(pos(rng), 5 + 0.2 * pos(rng), pos(rng));
-            keys.push_back(testing::key(at, at + 5.0 * glm::dvec3(std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)), 2, 3));
-        }
+        const std::vector<campath::Keyframe> keys = randomLookingKeys(rng, 8, 1.35);
         campath::PathSettings s;
         s.viewInterpolation = trial % 2 ? campath::ViewInterpolation::Smooth : campath::ViewInterpolation::Slerp;
         const campath::CameraPath path(testing::documentOf(keys, s));
@@ -128,17 +136,11 @@ TEST_CASE("camera path: the level Slerp fast path gives the frame of slerp, leve
     // evaluate() computes level Slerp segments with its own inline code (sinCosPair for the view
     // angle and the roll): compare with the general functions, slerp() and makeFrame().
     std::mt19937_64 rng(2027);
-    std::uniform_real_distribution<double> yaw(-3.14159, 3.14159), pitch(-1.0, 1.0), pos(-20, 20), roll(-40, 40);
+    std::uniform_real_distribution<double> roll(-40, 40);
     int compared = 0;
     for (int trial = 0; trial < 20; ++trial) {
-        std::vector<campath::Keyframe> keys;
-        for (int i = 0; i < 6; ++i) {
-            const double y = yaw(rng), p = pitch(rng);
-            const glm::dvec3 at(pos(rng), 5 + 0.2 * pos(rng), pos(rng));
-            campath::Keyframe k = testing::key(at, at + 5.0 * glm::dvec3(std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)), 2, 3);
-            k.roll = roll(rng);
-            keys.push_back(k);
-        }
+        std::vector<campath::Keyframe> keys = randomLookingKeys(rng, 6, 1.0);
+        for (campath::Keyframe& k : keys) k.roll = roll(rng);
         const campath::CameraPath path(testing::documentOf(keys));
         for (int k = 0; k <= 500; ++k) {
             const campath::CameraPose pose = path.evaluate(path.duration() * k / 500);
