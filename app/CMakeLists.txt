@@ -1,60 +1,84 @@
-# camera-editor: one executable. Headless commands (cli.cpp) need no display; the editor needs GL.
-# The editor's GUI-free parts live in camera_editor_model so tests can link them without a window.
-add_library(camera_editor_model STATIC
-  autosave.cpp
-  background_job.cpp
-  diagnostic_text.cpp
-  editor_config.cpp
-  editor_options.cpp
-  fly_camera.cpp
-  frame_stats.cpp
-  keyframe_capture.cpp
-  playback.cpp
-  recovery.cpp
-  test_scene.cpp
-  undo_history.cpp
-  document_edits.cpp
-  view_framing.cpp
-)
-target_include_directories(camera_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# camera-editor: one executable built from one library per layer. Each library links only what
+# its folder really uses, so an include that reaches up a layer fails to link:
+#   model   editor state, document edits, undo, autosave, config      campath, export-free, no GL/ImGui
+#   gfx     GL programs, scene, path and viewport renderers           model + GL loader
+#   render  the offscreen flythrough, the ffmpeg pipe                 gfx + GLFW (hidden window)
+#   ui      panels, dialogs, window, shortcuts (Dear ImGui)           model, gfx, render, export
+#   cli     headless commands (info, sample, export, render)          campath, export, render
+#   main.cpp  init, loop, shutdown
 find_package(Threads REQUIRED)
-target_link_libraries(camera_editor_model PUBLIC camera::core Threads::Threads)
-target_compile_options(camera_editor_model PRIVATE -Wall -Wextra)
+set(CAMERA_EDITOR_WARNINGS -Wall -Wextra)
 
-add_executable(camera-editor
-  main.cpp
-  cli.cpp
-  command_line.cpp
-  editor_frame.cpp
-  editor_window.cpp
-  export_dialog.cpp
-  file_actions.cpp
-  file_browser.cpp
-  gl_program.cpp
-  gui_renderer.cpp
-  keyframe_sheet_panel.cpp
-  main_menu.cpp
-  panel_layout.cpp
-  path_renderer.cpp
-  recovery_prompt.cpp
-  render_dialog.cpp
-  scene_renderer.cpp
-  screenshot.cpp
-  shortcuts.cpp
-  status_bar.cpp
-  toolbar_panel.cpp
-  velocity_panel.cpp
-  viewport_panel.cpp
-  viewport_renderer.cpp
-  widget_edit.cpp
+add_library(editor_model STATIC
+  model/autosave.cpp
+  model/background_job.cpp
+  model/demo_scene.cpp
+  model/diagnostic_text.cpp
+  model/document_edits.cpp
+  model/editor_config.cpp
+  model/editor_options.cpp
+  model/fly_camera.cpp
+  model/frame_stats.cpp
+  model/keyframe_capture.cpp
+  model/playback.cpp
+  model/recovery.cpp
+  model/undo_history.cpp
+  model/view_framing.cpp
 )
-target_link_libraries(camera-editor PRIVATE camera_editor_model camera::core imgui::imgui stb::stb)
-target_compile_options(camera-editor PRIVATE -Wall -Wextra)
+target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(editor_model PUBLIC campath::campath Threads::Threads)
+target_compile_options(editor_model PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
-# `camera-editor export`: glTF (tinygltf), nerfstudio camera_path.json and CSV.
-target_sources(camera-editor PRIVATE export_command.cpp gltf_export.cpp)
-target_link_libraries(camera-editor PRIVATE TinyGLTF::TinyGLTF)
+add_library(editor_gfx STATIC
+  gfx/gl_program.cpp
+  gfx/path_renderer.cpp
+  gfx/scene_renderer.cpp
+  gfx/screenshot.cpp
+  gfx/viewport_renderer.cpp
+)
+target_link_libraries(editor_gfx PUBLIC editor_model gl::loader PRIVATE stb::stb)
+target_compile_options(editor_gfx PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
-# `camera-editor render`: the flythrough drawn offscreen (a framebuffer object in a hidden window)
-# to numbered PNGs, or piped to ffmpeg for a video.
-target_sources(camera-editor PRIVATE render_command.cpp offscreen_renderer.cpp)
+add_library(editor_render STATIC
+  render/ffmpeg_pipe.cpp
+  render/flythrough.cpp
+  render/offscreen_renderer.cpp
+)
+target_link_libraries(editor_render PUBLIC editor_gfx glfw PRIVATE stb::stb)
+target_compile_options(editor_render PRIVATE ${CAMERA_EDITOR_WARNINGS})
+
+add_library(editor_ui STATIC
+  ui/editor_frame.cpp
+  ui/editor_window.cpp
+  ui/gui_renderer.cpp
+  ui/shortcuts.cpp
+  ui/dialogs/export_dialog.cpp
+  ui/dialogs/file_actions.cpp
+  ui/dialogs/file_browser.cpp
+  ui/dialogs/recovery_prompt.cpp
+  ui/dialogs/render_dialog.cpp
+  ui/panels/keyframe_sheet_panel.cpp
+  ui/panels/main_menu.cpp
+  ui/panels/panel_layout.cpp
+  ui/panels/status_bar.cpp
+  ui/panels/toolbar_panel.cpp
+  ui/panels/velocity_panel.cpp
+  ui/panels/viewport_panel.cpp
+  ui/panels/widget_edit.cpp
+)
+target_link_libraries(editor_ui PUBLIC editor_model editor_gfx editor_render campath::export imgui::imgui)
+target_compile_options(editor_ui PRIVATE ${CAMERA_EDITOR_WARNINGS})
+
+add_library(editor_cli STATIC
+  cli/cli.cpp
+  cli/command_line.cpp
+  cli/export_command.cpp
+  cli/render_command.cpp
+)
+target_include_directories(editor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(editor_cli PUBLIC campath::campath campath::export editor_render glfw)
+target_compile_options(editor_cli PRIVATE ${CAMERA_EDITOR_WARNINGS})
+
+add_executable(camera-editor main.cpp)
+target_link_libraries(camera-editor PRIVATE editor_ui editor_cli editor_gfx editor_model stb::stb)
+target_compile_options(camera-editor PRIVATE ${CAMERA_EDITOR_WARNINGS})

@@ -11,20 +11,20 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "autosave.h"
-#include "cli.h"
-#include "document_edits.h"
-#include "editor_frame.h"
-#include "editor_options.h"
-#include "editor_state.h"
-#include "editor_window.h"
-#include "file_actions.h"
-#include "frame_stats.h"
-#include "panel_layout.h"
-#include "render_dialog.h"
-#include "screenshot.h"
-#include "view_framing.h"
-#include "viewport_renderer.h"
+#include "model/autosave.h"
+#include "cli/cli.h"
+#include "model/document_edits.h"
+#include "ui/editor_frame.h"
+#include "model/editor_options.h"
+#include "model/editor_state.h"
+#include "ui/editor_window.h"
+#include "ui/dialogs/file_actions.h"
+#include "model/frame_stats.h"
+#include "ui/panels/panel_layout.h"
+#include "ui/dialogs/render_dialog.h"
+#include "gfx/screenshot.h"
+#include "model/view_framing.h"
+#include "gfx/viewport_renderer.h"
 
 namespace {
 

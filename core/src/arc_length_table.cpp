@@ -1,4 +1,4 @@
-#include "campath/arc_length_table.h"
+#include "campath/detail/arc_length_table.h"
 
 #include <algorithm>
 #include <array>

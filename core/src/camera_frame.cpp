@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "campath/sin_cos.h"
+#include "campath/detail/sin_cos.h"
 
 namespace campath {
 

@@ -15,27 +15,47 @@ std::optional<std::size_t> estimatedFrameCount(const CameraPath& path, double fp
     return static_cast<std::size_t>(n);
 }
 
-std::vector<double> frameTimes(const CameraPath& path, double fps) {
-    std::vector<double> times;
-    if (path.keyframeCount() == 0) return times;
-    if (const auto n = estimatedFrameCount(path, fps)) times.reserve(*n);
+bool forEachFrameTime(const CameraPath& path, double fps, const FrameTimeVisitor& visit) {
+    if (path.keyframeCount() == 0) return true;
     const double duration = path.duration();
-    // The same arithmetic as `sample` (app/cli.cpp): t = k / fps, not an accumulated sum.
-    for (long long k = 0;; ++k) {
+    // t = k / fps, not an accumulated sum: the same bits whatever the chunk a caller starts at.
+    double last = -1.0;
+    std::size_t k = 0;
+    for (;; ++k) {
         const double t = static_cast<double>(k) / fps;
         if (t > duration) break;
-        times.push_back(t);
+        if (!visit(k, t)) return false;
+        last = t;
     }
-    if (times.empty() || times.back() != duration) times.push_back(duration);
+    if (last != duration) return visit(k, duration);
+    return true;
+}
+
+std::vector<double> frameTimes(const CameraPath& path, double fps) {
+    std::vector<double> times;
+    if (const auto n = estimatedFrameCount(path, fps)) times.reserve(*n);
+    forEachFrameTime(path, fps, [&](std::size_t, double t) {
+        times.push_back(t);
+        return true;
+    });
     return times;
 }
 
-std::vector<FrameSample> sampleFrames(const CameraPath& path, double fps) {
+std::optional<std::vector<FrameSample>> sampleFrames(const CameraPath& path, double fps,
+                                                     const SampleProgress& progress) {
     const std::vector<double> times = frameTimes(path, fps);
     std::vector<FrameSample> frames;
     frames.reserve(times.size());
-    for (const double t : times) frames.push_back({t, path.evaluate(t)});
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (progress && i % 256 == 0 && !progress(i, times.size())) return std::nullopt;
+        frames.push_back({times[i], path.evaluate(times[i])});
+    }
+    if (progress && !progress(times.size(), times.size())) return std::nullopt;
     return frames;
+}
+
+std::vector<FrameSample> sampleFrames(const CameraPath& path, double fps) {
+    return *sampleFrames(path, fps, SampleProgress{});
 }
 
 glm::dmat4 cameraToWorld(const CameraFrame& frame, const glm::dvec3& position) {

@@ -1,10 +1,10 @@
-#include "campath/frame_track.h"
+#include "campath/detail/frame_track.h"
 
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "campath/sin_cos.h"
+#include "campath/detail/sin_cos.h"
 
 namespace campath {
 namespace {

@@ -1,4 +1,4 @@
-#include "campath/hermite_segment.h"
+#include "campath/detail/hermite_segment.h"
 
 #include <cmath>
 

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campath/atomic_file.h"
 #include "campath/document_validation.h"
 
 namespace campath {
@@ -334,59 +335,10 @@ std::string serializeScene(const Document& document) {
 }
 
 SaveResult saveSceneFile(const std::string& path, const Document& document) {
-    const std::string text = serializeScene(document);
-    const std::size_t slash = path.find_last_of('/');
-    const std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-    const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    std::string tmp = folder + "/." + base + ".tmp-XXXXXX";
-    const auto fail = [&](const std::string& step) {
-        return SaveResult{false, path + ": " + step + ": " + std::strerror(errno)};
-    };
-    const int fd = ::mkstemp(tmp.data());
-    if (fd < 0) return fail("cannot create a temporary file in " + folder);
-    std::size_t written = 0;
-    while (written < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            const SaveResult r = fail("write failed");
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            return r;
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
-        const SaveResult r = fail("fsync failed");
-        ::close(fd);
-        ::unlink(tmp.c_str());
-        return r;
-    }
-    ::close(fd);
-    // Keep the previous version as PATH.bak (a hard link: `path` itself is never absent).
-    const std::string backup = path + ".bak";
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0) {
-        ::unlink(backup.c_str());
-        if (::link(path.c_str(), backup.c_str()) != 0) {
-            // Filesystems without hard links: copy instead.
-            std::ifstream src(path, std::ios::binary);
-            std::ofstream dst(backup, std::ios::binary | std::ios::trunc);
-            dst << src.rdbuf();
-        }
-    }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        const SaveResult r = fail("rename failed");
-        ::unlink(tmp.c_str());
-        return r;
-    }
-    // Make the rename itself durable.
-    const int dirFd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-    if (dirFd >= 0) {
-        ::fsync(dirFd);
-        ::close(dirFd);
-    }
-    return {true, ""};
+    AtomicWriteOptions options;
+    options.keepBackup = true;
+    const AtomicWriteResult r = writeFileAtomically(path, serializeScene(document), options);
+    return {r.ok, r.message};
 }
 
 }  // namespace campath

@@ -1,4 +1,4 @@
-#include "campath/segment_time_index.h"
+#include "campath/detail/segment_time_index.h"
 
 #include <algorithm>
 #include <cassert>

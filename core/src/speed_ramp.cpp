@@ -1,4 +1,4 @@
-#include "campath/speed_ramp.h"
+#include "campath/detail/speed_ramp.h"
 
 #include <algorithm>
 #include <cmath>

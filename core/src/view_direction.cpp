@@ -1,4 +1,4 @@
-#include "campath/view_direction.h"
+#include "campath/detail/view_direction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "campath/sin_cos.h"
+#include "campath/detail/sin_cos.h"
 
 namespace campath {
 namespace {

@@ -5,7 +5,7 @@
 find_package(benchmark REQUIRED)
 
 add_library(campath_bench_support STATIC bench_support.cpp)
-target_link_libraries(campath_bench_support PUBLIC camera::core)
+target_link_libraries(campath_bench_support PUBLIC campath::campath)
 target_compile_options(campath_bench_support PRIVATE -Wall -Wextra)
 
 add_executable(core_bench core_bench.cpp)

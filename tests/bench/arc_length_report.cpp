@@ -43,11 +43,11 @@
 #include <glm/geometric.hpp>
 
 #include "bench_support.h"
-#include "campath/arc_length_table.h"
+#include "campath/detail/arc_length_table.h"
 #include "campath/camera_path.h"
-#include "campath/hermite_segment.h"
+#include "campath/detail/hermite_segment.h"
 #include "campath/scene_file.h"
-#include "campath/speed_ramp.h"
+#include "campath/detail/speed_ramp.h"
 
 #ifndef CAMPATH_DEMO_FILE
 #define CAMPATH_DEMO_FILE "assets/demo.json"

@@ -1,5 +1,6 @@
 # Export (glTF, nerfstudio, CSV) through the real binary, read back with independent readers
 # (tinygltf's loader, nlohmann json, a CSV parser), and the glTF checked by the Khronos validator.
+find_package(TinyGLTF REQUIRED)  # the independent glTF reader of the tests
 find_program(NODE_EXECUTABLE node)
 if(NOT NODE_EXECUTABLE)
   set(NODE_EXECUTABLE "")
@@ -8,8 +9,7 @@ set(VALIDATOR_DIR ${PROJECT_SOURCE_DIR}/tests/validator)
 
 function(export_test_executable name)
   add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app)
-  target_link_libraries(${name} PRIVATE camera::core doctest::doctest TinyGLTF::TinyGLTF)
+  target_link_libraries(${name} PRIVATE campath::export doctest::doctest TinyGLTF::TinyGLTF)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     CAMERA_EDITOR_BINARY="$<TARGET_FILE:camera-editor>"
@@ -19,7 +19,7 @@ function(export_test_executable name)
   add_dependencies(${name} camera-editor)
 endfunction()
 
-export_test_executable(export_tests export_tests.cpp frame_sampling_tests.cpp ${PROJECT_SOURCE_DIR}/app/gltf_export.cpp)
+export_test_executable(export_tests export_tests.cpp frame_sampling_tests.cpp)
 doctest_discover_tests(export_tests TEST_PREFIX "export: ")
 
 # The validator: the npm package gltf-validator, installed into tests/validator/node_modules

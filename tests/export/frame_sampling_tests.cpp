@@ -10,11 +10,11 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "campath/camera_path.h"
-#include "campath/csv_export.h"
+#include "campath/export/csv_export.h"
 #include "campath/frame_sampling.h"
-#include "campath/nerfstudio_export.h"
+#include "campath/export/nerfstudio_export.h"
 #include "campath/scene_file.h"
-#include "gltf_export.h"
+#include "campath/export/gltf_export.h"
 
 namespace {
 
@@ -138,15 +138,15 @@ TEST_CASE("gltf bytes: a last frame within float precision of the previous one r
     std::vector<campath::FrameSample> frames;
     for (const double t : {0.0, 1.0, 1.0 + 1e-9}) frames.push_back({t, path.evaluate(t)});
     frames.back().pose.position = glm::dvec3(7.0, 8.0, 9.0);  // marks the frame that must survive
-    const std::string text = app::gltfBytes(frames, app::GltfCameraSettings{}, false);
+    const std::string text = campath::gltfBytes(frames, campath::GltfCameraSettings{}, false);
     const nlohmann::json j = nlohmann::json::parse(text);
     REQUIRE(j["accessors"].size() >= 3);
     CHECK(j["accessors"][0]["count"] == 2);
     CHECK(j["accessors"][0]["max"][0] == 1.0);
-    const std::string glb = app::gltfBytes(frames, app::GltfCameraSettings{}, true);
+    const std::string glb = campath::gltfBytes(frames, campath::GltfCameraSettings{}, true);
     CHECK(glb.compare(0, 4, "glTF") == 0);
     CHECK(glb.size() % 4 == 0);
-    CHECK(app::isGlbPath("a/b.GLB"));
-    CHECK_FALSE(app::isGlbPath("a/b.gltf"));
-    CHECK_FALSE(app::isGlbPath("-"));
+    CHECK(campath::isGlbPath("a/b.GLB"));
+    CHECK_FALSE(campath::isGlbPath("a/b.gltf"));
+    CHECK_FALSE(campath::isGlbPath("-"));
 }

@@ -4,7 +4,7 @@
 #     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
 # Only the fuzz target's link adds -fsanitize=fuzzer (instrumenting core alone fails to link).
 add_executable(fuzz_scene fuzz_scene.cpp)
-target_link_libraries(fuzz_scene PRIVATE camera::core)
+target_link_libraries(fuzz_scene PRIVATE campath::campath)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
 
 set(CAMERA_EDITOR_FUZZ_SECONDS 60 CACHE STRING "How long the CTest fuzz run lasts (seconds)")

@@ -26,10 +26,8 @@ render_test(screenshot "a rendered frame equals the editor's look-through screen
 render_test(usage "bad usage, odd video size, missing ffmpeg, no keyframes" FALSE)
 
 # renderPath as the editor's File > Render calls it (progress, Cancel, the caller's context).
-add_executable(render_api_tests render_api_tests.cpp
-  ${PROJECT_SOURCE_DIR}/app/render_command.cpp ${PROJECT_SOURCE_DIR}/app/command_line.cpp ${PROJECT_SOURCE_DIR}/app/offscreen_renderer.cpp
-  ${PROJECT_SOURCE_DIR}/app/scene_renderer.cpp ${PROJECT_SOURCE_DIR}/app/gl_program.cpp)
-target_link_libraries(render_api_tests PRIVATE camera_editor_model camera::core imgui::imgui stb::stb doctest::doctest)
+add_executable(render_api_tests render_api_tests.cpp)
+target_link_libraries(render_api_tests PRIVATE editor_render doctest::doctest)
 target_compile_definitions(render_api_tests PRIVATE RENDER_SCENE="${RENDER_SCENE}"
                                                    RENDER_WORK="${CMAKE_CURRENT_BINARY_DIR}/api")
 target_compile_options(render_api_tests PRIVATE -Wall -Wextra)

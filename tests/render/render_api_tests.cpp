@@ -10,7 +10,8 @@
 
 #include "campath/frame_sampling.h"
 #include "campath/scene_file.h"
-#include "render_command.h"
+#include "render/ffmpeg_pipe.h"
+#include "render/flythrough.h"
 
 namespace fs = std::filesystem;
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <glm/vec3.hpp>
 
-#include "campath/sin_cos.h"
+#include "campath/detail/sin_cos.h"
 
 namespace campath {
 

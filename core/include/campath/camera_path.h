@@ -4,15 +4,15 @@
 
 #include <glm/vec3.hpp>
 
-#include "campath/arc_length_table.h"
+#include "campath/detail/arc_length_table.h"
 #include "campath/camera_frame.h"
 #include "campath/diagnostic.h"
-#include "campath/frame_track.h"
+#include "campath/detail/frame_track.h"
 #include "campath/document.h"
-#include "campath/hermite_segment.h"
-#include "campath/segment_time_index.h"
-#include "campath/speed_ramp.h"
-#include "campath/view_direction.h"
+#include "campath/detail/hermite_segment.h"
+#include "campath/detail/segment_time_index.h"
+#include "campath/detail/speed_ramp.h"
+#include "campath/detail/view_direction.h"
 
 namespace campath {
 

@@ -41,8 +41,8 @@ struct SaveResult {
     bool ok = false;
     std::string message;
 };
-// Write atomically: a temporary file in the same folder, fsync, then rename over `path` (the
-// previous file is first kept as PATH.bak). Never leaves a half-written file at `path`.
+// Write with writeFileAtomically (campath/atomic_file.h): through a symlink to its target, the
+// file's mode kept, the previous version kept as PATH.bak. Never leaves a half-written file.
 SaveResult saveSceneFile(const std::string& path, const Document& document);
 
 }  // namespace campath

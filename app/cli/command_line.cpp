@@ -1,0 +1,48 @@
+#include "cli/command_line.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "campath/scene_file.h"
+
+namespace app {
+
+std::optional<campath::CameraPath> loadPathForCommand(const std::string& file) {
+    const campath::LoadResult loaded = campath::loadSceneFile(file);
+    for (const campath::Diagnostic& d : loaded.diagnostics)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
+    if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics)) {
+        std::cerr << "error: " << e->text() << "\n";
+        return std::nullopt;
+    }
+    campath::CameraPath path(*loaded.document);
+    const campath::Diagnostics baked = path.diagnostics();
+    for (const campath::Diagnostic& d : baked)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
+    if (const campath::Diagnostic* e = campath::firstError(baked)) {
+        std::cerr << "error: " << file << ": " << e->text() << "\n";
+        return std::nullopt;
+    }
+    return path;
+}
+
+std::optional<double> parsePositiveNumber(const std::string& text) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) return std::nullopt;
+    return v;
+}
+
+std::optional<int> parseImageSide(const std::string& text, int max) {
+    if (text.empty() || text.size() > 6) return std::nullopt;
+    for (const char ch : text)
+        if (ch < '0' || ch > '9') return std::nullopt;
+    const int v = std::atoi(text.c_str());
+    if (v < 1 || v > max) return std::nullopt;
+    return v;
+}
+
+}  // namespace app

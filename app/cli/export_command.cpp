@@ -1,0 +1,103 @@
+#include "cli/export_command.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "campath/export/export_path.h"
+#include "cli/command_line.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxImageSide = campath::kMaxExportImageSide;
+
+constexpr const char* kExportHelp =
+    "usage: camera-editor export FILE --format gltf|nerfstudio|csv --fps N [--size WxH] -o OUT\n"
+    "Bakes the camera path of scene FILE at N frames per second (t = k/N while t <= duration, then\n"
+    "t = duration: the frames of `sample`) and writes OUT:\n"
+    "  gltf        glTF 2.0: OUT.glb binary, else .gltf JSON with an embedded buffer. One camera\n"
+    "              node, one animation (translation, rotation; yfov via KHR_animation_pointer\n"
+    "              when the fov changes), aspect ratio from --size.\n"
+    "  nerfstudio  camera_path.json for ns-render camera-path and the nerfstudio viewer.\n"
+    "  csv         time,px,py,pz,lx,ly,lz,fx,fy,fz,ux,uy,uz,fov (position, look-at, forward, up,\n"
+    "              vertical fov in degrees), 17 significant digits.\n"
+    "Options: --fps N (> 0, may be fractional), --size WxH (default 1920x1080), -o OUT (- for\n"
+    "stdout). Exit 0 on success, 1 on bad input, 2 on bad usage.\n";
+
+int usageError(const std::string& message) {
+    std::cerr << "camera-editor: " << message << "\n" << kExportHelp;
+    return 2;
+}
+
+}  // namespace
+
+const char* exportHelp() { return kExportHelp; }
+
+int runExportCommand(const std::vector<std::string>& args) {
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h") {
+            std::cout << kExportHelp;
+            return 0;
+        }
+    std::string file, out;
+    std::optional<campath::ExportFormat> format;
+    std::optional<double> fps;
+    campath::ExportOptions options;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const bool takesValue = a == "--format" || a == "--fps" || a == "--size" || a == "-o" || a == "--output";
+        if (takesValue && i + 1 >= args.size()) return usageError(a + " needs a value");
+        if (a == "--format") {
+            format = campath::parseExportFormat(args[++i]);
+            if (!format) return usageError("--format must be gltf, nerfstudio or csv, got '" + args[i] + "'");
+        } else if (a == "--fps") {
+            fps = parsePositiveNumber(args[++i]);
+            if (!fps) return usageError("--fps must be a positive number, got '" + args[i] + "'");
+        } else if (a == "--size") {
+            const std::string& v = args[++i];
+            const std::size_t x = v.find_first_of("xX");
+            const auto w = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(0, x), kMaxImageSide);
+            const auto h = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(x + 1), kMaxImageSide);
+            if (!w || !h) return usageError("--size must be WxH with 1 <= W, H <= 65536, got '" + v + "'");
+            options.width = *w;
+            options.height = *h;
+        } else if (a == "-o" || a == "--output") {
+            out = args[++i];
+            if (out.empty()) return usageError("-o needs a file name");
+        } else if (file.empty() && !a.empty() && a[0] != '-') {
+            file = a;
+        } else {
+            return usageError("unexpected argument '" + a + "'");
+        }
+    }
+    if (file.empty()) return usageError("export needs a FILE");
+    if (!format) return usageError("export needs --format gltf|nerfstudio|csv");
+    if (!fps) return usageError("export needs --fps N");
+    if (out.empty()) return usageError("export needs -o OUT");
+    options.format = *format;
+    options.fps = *fps;
+
+    const auto path = loadPathForCommand(file);
+    if (!path) return 1;
+    if (path->keyframeCount() == 0) std::cerr << "warning: " << file << ": no keyframes, no frames\n";
+    const campath::ExportResult result = campath::exportPath(*path, options, out);
+    if (!result.ok) {
+        std::cerr << "error: " << result.message << "\n";
+        return 1;
+    }
+    if (out != "-") std::cerr << "exported " << result.frames << " frames to " << out << "\n";
+    return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,96 @@
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "campath/camera_path.h"
+#include "campath/document.h"
+#include "model/path_change.h"
+#include "model/view_toggles.h"
+
+namespace app {
+
+// Colours of the path overlay (linear RGB in [0, 1]); kPathColour is exact in screenshots (no
+// lighting, no blending) so tests can look for it.
+inline constexpr float kPathColour[3] = {1.0f, 0.55f, 0.0f};
+inline constexpr float kKeyColour[3] = {0.55f, 0.85f, 1.0f};
+inline constexpr float kCurrentKeyColour[3] = {1.0f, 0.92f, 0.1f};
+inline constexpr float kLookAtColour[3] = {0.80f, 0.80f, 0.88f};
+inline constexpr float kTangentColour[3] = {0.2f, 1.0f, 0.45f};
+inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};
+
+// Curve samples per segment stored for the path polyline. Each frame draws only as many of them as
+// the segment needs on screen (one line per kPathPixelsPerLine pixels of its projected length) and
+// skips segments out of view: software GL pays about a microsecond per line.
+inline constexpr int kPathSamplesPerSegment = 16;
+inline constexpr float kPathPixelsPerLine = 10.0f;
+// Keyframes whose glyph would be smaller than kMinGlyphPixels on screen are drawn as a dot; at most
+// one glyph is drawn per kGlyphCellPixels square of the screen and one dot per kDotCellPixels.
+// Paths of up to kAllGlyphsUpTo keys always draw every glyph in view.
+inline constexpr float kMinGlyphPixels = 14.0f;
+inline constexpr std::size_t kAllGlyphsUpTo = 150;
+inline constexpr int kGlyphCellPixels = 32;
+inline constexpr int kDotCellPixels = 5;
+// Paths with more keys than this draw look-at lines only for the keys near the current one
+// (kLookAtWindow on each side): a thousand lines to the same point are only clutter.
+inline constexpr std::size_t kAllLookAtLinesUpTo = 200;
+inline constexpr std::size_t kLookAtWindow = 40;
+
+// Draws the camera path overlay: the path as a polyline of CameraPath::curvePoint samples, a
+// frustum glyph per key, look-at lines, the current key's highlight and tangent handles, and the
+// path camera. Geometry lives in GPU buffers rebuilt only where the path changed, so a frame costs
+// a few draw calls whatever the number of keys.
+class PathRenderer {
+public:
+    bool init(std::string& error);
+    void destroy();
+    // Upload what `change` marks (everything, or the segments and glyphs around a key range),
+    // then clear it.
+    void update(const campath::CameraPath& path, const campath::Document& document, PathChange& change);
+    // Draw with depth testing into the bound viewport (its size in pixels), seen from
+    // `eye`. `pathCamera`: the pose to draw as the moving camera (nullopt: none). Glyphs outside the
+    // view, smaller than a few pixels, or around the eye are left out.
+    void draw(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight, const glm::dvec3& eye,
+              const ViewToggles& toggles,
+              const campath::CameraPath& path,
+              const campath::Document& document, const std::optional<campath::CameraPose>& pathCamera);
+
+    // Size of a keyframe glyph (depth of its frustum, scene units).
+    static constexpr double kGlyphDepth = 0.8;
+
+private:
+    void uploadSegments(const campath::CameraPath& path, std::size_t first, std::size_t last);
+    // Choose this frame's polyline vertices (indices into the path buffer) and upload them.
+    GLsizei selectPathLines(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight);
+    // Choose this frame's glyphs (runs of vertices of the glyph buffer).
+    void selectGlyphs(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight, std::size_t current);
+    void uploadKeys(const campath::CameraPath& path, const campath::Document& document, std::size_t first,
+                    std::size_t last);
+    void drawLines(GLuint vao, GLenum mode, GLint first, GLsizei count, const float colour[3], float width) const;
+
+    GLuint program_ = 0;
+    GLint viewProjectionLoc_ = -1, colourLoc_ = -1;
+    GLuint pathVao_ = 0, pathVbo_ = 0, pathIbo_ = 0;
+    GLuint glyphVao_ = 0, glyphVbo_ = 0;
+    GLuint lookVao_ = 0, lookVbo_ = 0;
+    GLuint dynamicVao_ = 0, dynamicVbo_ = 0;
+    std::size_t segmentCount_ = 0;
+    std::size_t keyCount_ = 0;
+    std::vector<float> scratch_;  // reused upload buffer
+    std::vector<glm::vec3> pathPoints_;    // copy of the path buffer, for per-frame level of detail
+    std::vector<GLuint> pathIndices_;      // this frame's polyline (line strips with restarts)
+    std::vector<glm::vec3> keyPositions_;  // for per-frame glyph culling
+    std::vector<GLint> rangeFirst_;        // this frame's glyphs, as runs of glyph-buffer vertices
+    std::vector<GLsizei> rangeCount_;
+    std::vector<GLuint> dotIndices_;       // this frame's dots (keys too small for a glyph)
+    std::vector<unsigned char> glyphCells_, dotCells_;  // screen occupancy of this frame
+    GLuint dotVao_ = 0, dotVbo_ = 0, dotIbo_ = 0;
+    float maxLineWidth_ = 1.0f;
+};
+
+}  // namespace app

@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+
+#include <epoxy/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "model/demo_scene.h"
+
+namespace app {
+
+// Draws the test scene with its own shaders: lit boxes (sun + sky light, contact darkening at the
+// base) and a ground square with a procedural grid, both fading into the sky colour with distance.
+class SceneRenderer {
+public:
+    // Create GL objects for `scene`; needs a current GL 3.3 core context. False with `error` set
+    // on failure.
+    bool init(const DemoScene& scene, std::string& error);
+    void destroy();
+    // Draw into the bound framebuffer and viewport with depth testing; `eye` for the fog.
+    void draw(const glm::mat4& viewProjection, const glm::vec3& eye) const;
+    // Fill the pixels of the bound viewport whose depth is still the cleared 1 (the far plane) with
+    // kSky. Call after everything else that writes depth, instead of clearing to the sky colour.
+    void drawSky() const;
+
+    // Colour of the sky (clear colour), linear RGB.
+    static constexpr float kSky[3] = {0.62f, 0.71f, 0.80f};
+
+private:
+    GLuint boxProgram_ = 0, groundProgram_ = 0, skyProgram_ = 0;
+    GLuint boxVao_ = 0, boxVbo_ = 0, groundVao_ = 0, groundVbo_ = 0;
+    GLuint skyVao_ = 0;  // empty vertex array of drawSky
+    GLsizei boxVertices_ = 0;
+    float groundHalfSize_ = 30.0f;
+};
+
+}  // namespace app

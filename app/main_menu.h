@@ -1,9 +1,0 @@
-#pragma once
-#include "editor_state.h"
-
-namespace app {
-
-// The main menu bar (File, Edit, View, Playback, Help). Returns its height in pixels.
-float drawMainMenu(EditorState& state);
-
-}  // namespace app

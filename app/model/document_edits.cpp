@@ -1,0 +1,121 @@
+#include "model/document_edits.h"
+
+#include <cstdio>
+#include <utility>
+
+#include "model/keyframe_capture.h"
+#include "model/demo_scene.h"
+
+namespace app {
+namespace {
+
+void refreshDiagnostics(EditorState& s) {
+    s.diagnostics = s.path.diagnostics();
+    s.keyProblems.assign(s.document.keyframes.size(), KeyProblem::None);
+    for (const campath::Diagnostic& d : s.diagnostics) {
+        std::size_t i = 0;
+        if (std::sscanf(d.place.c_str(), "segments[%zu]", &i) != 1) continue;
+        const KeyProblem p = d.severity == campath::Diagnostic::Severity::Error ? KeyProblem::Error : KeyProblem::Warning;
+        for (std::size_t k : {i, i + 1})
+            if (k < s.keyProblems.size() && s.keyProblems[k] < p) s.keyProblems[k] = p;
+    }
+}
+
+}  // namespace
+
+void replaceDocument(EditorState& s, campath::Document document, const std::string& filePath) {
+    s.document = std::move(document);
+    s.filePath = filePath;
+    s.history.clear();
+    s.savedRevision = s.history.revision();
+    s.editBefore.reset();
+    s.editChanged = false;
+    s.handleDrag = {};
+    s.playback.time = 0.0;
+    s.playback.playing = false;
+    rebuildPath(s);
+}
+
+void rebuildPath(EditorState& s) {
+    s.path.rebuild(s.document);
+    ++s.pathRevision;
+    refreshDiagnostics(s);
+    s.pathChange.markAll();
+}
+
+void applyEdit(EditorState& s, const std::function<void(campath::Document&)>& edit) {
+    const campath::Document before = s.document;
+    edit(s.document);
+    if (s.document == before) return;
+    s.history.record(before);
+    rebuildPath(s);
+}
+
+void beginWidgetEdit(EditorState& s) {
+    s.editBefore = s.document;
+    s.editChanged = false;
+}
+
+void endWidgetEdit(EditorState& s) {
+    if (s.editBefore && s.editChanged && !(*s.editBefore == s.document)) s.history.record(*s.editBefore);
+    s.editBefore.reset();
+    s.editChanged = false;
+}
+
+void setKeyframe(EditorState& s, std::size_t index, const campath::Keyframe& key) {
+    if (index >= s.document.keyframes.size() || s.document.keyframes[index] == key) return;
+    s.document.keyframes.set(index, key);
+    if (s.path.keyframeCount() == s.document.keyframes.size() && s.path.settings() == s.document.settings) {
+        s.path.updateKeyframe(s.document, index);
+        s.pathChange.markKey(index);
+    } else {
+        s.path.rebuild(s.document);
+        s.pathChange.markAll();
+    }
+    ++s.pathRevision;
+    refreshDiagnostics(s);
+    if (s.editBefore) s.editChanged = true;
+}
+
+std::optional<double> focusDistance(const EditorState& s) {
+    return castRay(s.scene, s.camera.position, cameraForward(s.camera));
+}
+
+void insertKeyframeFromView(EditorState& s) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    const campath::Keyframe* current = keys.empty() ? nullptr : &keys[keys.current()];
+    const campath::Keyframe k = captureKeyframe(s.camera.position, cameraForward(s.camera), focusDistance(s), current);
+    applyEdit(s, [&](campath::Document& d) { d.keyframes.insert(k); });
+}
+
+void updateKeyframeFromView(EditorState& s) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (keys.empty()) return;
+    const std::size_t i = keys.current();
+    const campath::Keyframe captured =
+        captureKeyframe(s.camera.position, cameraForward(s.camera), focusDistance(s), &keys[i]);
+    campath::Keyframe k = keys[i];
+    k.position = captured.position;
+    k.lookAt = captured.lookAt;
+    const campath::Document before = s.document;
+    setKeyframe(s, i, k);
+    if (!(before == s.document)) s.history.record(before);
+}
+
+bool undoEdit(EditorState& s) {
+    if (s.editBefore) endWidgetEdit(s);
+    if (!s.history.undo(s.document)) return false;
+    rebuildPath(s);
+    return true;
+}
+
+bool redoEdit(EditorState& s) {
+    if (s.editBefore) endWidgetEdit(s);
+    if (!s.history.redo(s.document)) return false;
+    rebuildPath(s);
+    return true;
+}
+
+void selectKeyframe(EditorState& s, std::size_t index) { s.document.keyframes.setCurrent(index); }
+
+}  // namespace app

@@ -1,0 +1,108 @@
+#include "model/editor_config.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace app {
+namespace {
+
+const char* kFileName = "editor.ini";
+
+bool parseFloat(const std::string& s, float& out) {
+    char* end = nullptr;
+    const float v = std::strtof(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0' || !(v == v)) return false;
+    out = v;
+    return true;
+}
+
+bool parseInt(const std::string& s, int& out) {
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (end == s.c_str() || *end != '\0' || v < 0 || v > 100000) return false;
+    out = static_cast<int>(v);
+    return true;
+}
+
+}  // namespace
+
+std::string configFolder() {
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+        return (std::filesystem::path(xdg) / "camera-editor").string();
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return (std::filesystem::path(home) / ".config" / "camera-editor").string();
+    return {};
+}
+
+std::string formatConfig(const EditorConfig& c) {
+    std::ostringstream out;
+    out << "# camera-editor settings, rewritten on exit\n";
+    out << "windowWidth=" << c.windowWidth << "\n";
+    out << "windowHeight=" << c.windowHeight << "\n";
+    out << "sheetWidth=" << c.sheetWidth << "\n";
+    out << "velocityHeight=" << c.velocityHeight << "\n";
+    out << "sliderStripWidth=" << c.sliderStripWidth << "\n";
+    for (const std::string& r : c.recentFiles) out << "recent=" << r << "\n";
+    return out.str();
+}
+
+EditorConfig parseConfig(const std::string& text) {
+    EditorConfig c;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        const auto eq = line.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+        int i = 0;
+        float f = 0.0f;
+        if (key == "windowWidth" && parseInt(value, i)) c.windowWidth = std::max(i, 320);
+        else if (key == "windowHeight" && parseInt(value, i)) c.windowHeight = std::max(i, 240);
+        else if (key == "sheetWidth" && parseFloat(value, f)) c.sheetWidth = f;
+        else if (key == "velocityHeight" && parseFloat(value, f)) c.velocityHeight = f;
+        else if (key == "sliderStripWidth" && parseFloat(value, f)) c.sliderStripWidth = f;
+        else if (key == "recent" && !value.empty() && c.recentFiles.size() < kMaxRecentFiles)
+            c.recentFiles.push_back(value);
+    }
+    return c;
+}
+
+EditorConfig loadConfig() {
+    const std::string folder = configFolder();
+    if (folder.empty()) return {};
+    std::ifstream in(std::filesystem::path(folder) / kFileName);
+    if (!in) return {};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseConfig(text.str());
+}
+
+bool saveConfig(const EditorConfig& config) {
+    const std::string folder = configFolder();
+    if (folder.empty()) return false;
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    const std::filesystem::path file = std::filesystem::path(folder) / kFileName;
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::trunc);
+        if (!out) return false;
+        out << formatConfig(config);
+        if (!out) return false;
+    }
+    std::filesystem::rename(tmp, file, ec);
+    return !ec;
+}
+
+void rememberRecentFile(EditorConfig& config, const std::string& path) {
+    auto& r = config.recentFiles;
+    r.erase(std::remove(r.begin(), r.end(), path), r.end());
+    r.insert(r.begin(), path);
+    if (r.size() > kMaxRecentFiles) r.resize(kMaxRecentFiles);
+}
+
+}  // namespace app

@@ -1,0 +1,57 @@
+#include "model/editor_options.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace app {
+namespace {
+
+bool parseCount(const std::string& s, int& out) {
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || v < 1 || v > 1000000) return false;
+    out = static_cast<int>(v);
+    return true;
+}
+
+}  // namespace
+
+std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& args, std::string& error) {
+    EditorOptions o;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const bool hasValue = i + 1 < args.size();
+        if (a == "--screenshot") {
+            if (!hasValue) return error = "--screenshot needs an output file", std::nullopt;
+            o.screenshotPath = args[++i];
+        } else if (a == "--frames") {
+            if (!hasValue || !parseCount(args[++i], o.frames)) return error = "--frames needs a count >= 1", std::nullopt;
+        } else if (a == "--bench-frames") {
+            if (!hasValue || !parseCount(args[++i], o.benchFrames))
+                return error = "--bench-frames needs a count >= 1", std::nullopt;
+        } else if (a == "--overview") {
+            o.overview = true;
+        } else if (a == "--look-through") {
+            o.lookThrough = true;
+        } else if (a == "--time") {
+            char* end = nullptr;
+            if (hasValue) o.time = std::strtod(args[++i].c_str(), &end);
+            if (!hasValue || end == args[i].c_str() || *end != '\0' || !std::isfinite(o.time) || o.time < 0.0)
+                return error = "--time needs seconds >= 0", std::nullopt;
+        } else if (a == "--autosave-seconds") {
+            char* end = nullptr;
+            if (hasValue) o.autosaveSeconds = std::strtod(args[++i].c_str(), &end);
+            if (!hasValue || end == args[i].c_str() || *end != '\0' || !(o.autosaveSeconds > 0.0 && o.autosaveSeconds <= 86400.0))
+                return error = "--autosave-seconds needs seconds in (0, 86400]", std::nullopt;
+        } else if (!a.empty() && a[0] == '-') {
+            return error = "unknown option " + a, std::nullopt;
+        } else if (o.file.empty()) {
+            o.file = a;
+        } else {
+            return error = "only one FILE can be opened", std::nullopt;
+        }
+    }
+    return o;
+}
+
+}  // namespace app

@@ -1,0 +1,133 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campath/camera_path.h"
+#include "campath/diagnostic.h"
+#include "campath/document.h"
+#include "model/autosave.h"
+#include "model/editor_config.h"
+#include "ui/dialogs/export_dialog.h"
+#include "ui/dialogs/file_browser.h"
+#include "model/fly_camera.h"
+#include "model/path_change.h"
+#include "model/playback.h"
+#include "ui/dialogs/render_dialog.h"
+#include "model/demo_scene.h"
+#include "model/undo_history.h"
+#include "model/view_toggles.h"
+#include "model/viewport_frame.h"
+
+namespace app {
+
+// One key press as GLFW reported it (queued so quick press+release pairs are never lost).
+struct KeyPress {
+    int key = 0;   // GLFW_KEY_*
+    int mods = 0;  // GLFW_MOD_* bits
+};
+
+// Worst diagnostic of the segments next to a key (shown at the key in the viewport and sheet).
+enum class KeyProblem : unsigned char { None, Warning, Error };
+
+// What to do once the user has answered the "unsaved changes" question.
+enum class PendingAction { None, NewDocument, OpenFile, Quit };
+
+// Files, prompts and modals of the editor.
+struct FileUi {
+    FileBrowser browser;
+    // An action waiting for Save / Discard / Cancel, and the file it would open.
+    PendingAction pending = PendingAction::None;
+    std::string pendingPath;
+    bool askUnsaved = false;  // open the prompt this frame
+    // A failed load or save: the message shown in a modal (empty: none).
+    std::string errorTitle;
+    std::string errorMessage;
+    bool showError = false;   // open the modal this frame
+};
+
+// A drag of a tangent handle in the viewport (the handle end and the key being changed).
+struct HandleDrag {
+    bool active = false;
+    std::size_t key = 0;
+    double sign = 1.0;  // +1: the outgoing handle end, -1: the incoming one
+};
+
+// Samples of the velocity plot's curves, taken again only when the path or the number of samples
+// changes (1000 keys: about a quarter millisecond per frame otherwise).
+struct VelocityPlotSamples {
+    std::uint64_t pathRevision = ~std::uint64_t{0};  // EditorState::pathRevision they were taken at
+    std::vector<double> keyTimes;   // time of each key (seconds)
+    std::vector<double> speeds;     // v(t) at t = duration * j / (size - 1) (scene units per second)
+    std::vector<double> distances;  // s(t) at the same times by the trapezoid rule (scene units)
+};
+
+// The velocity panel: the velocity range its sliders and plot show (kept while a drag lasts so
+// the scale does not move under the mouse), and the key whose plot point is being dragged.
+struct VelocityView {
+    double maxVelocity = 10.0;  // top of the sliders and the plot (scene units per second, > 0)
+    bool dragging = false;
+    std::size_t dragKey = 0;
+    bool scrubbing = false;     // dragging the playhead in the plot
+    bool showDistance = true;   // also plot s(t), normalised to the path length
+    VelocityPlotSamples samples;
+};
+
+// Orbit of the free camera around a pivot (middle drag or Alt+left drag).
+struct OrbitDrag {
+    bool active = false;
+    glm::dvec3 pivot{0.0};
+};
+
+// All state of the editor, owned by main() and passed to every panel.
+struct EditorState {
+    // --- the document and what is baked from it
+    campath::Document document;
+    campath::CameraPath path;
+    // Problems of the baked path (errors and warnings), refreshed on every edit.
+    campath::Diagnostics diagnostics;
+    // Per key: the worst diagnostic of the segments before and after it (same size as the list).
+    std::vector<KeyProblem> keyProblems;
+    // Geometry the renderer must upload again.
+    PathChange pathChange;
+    // Counts the changes of `path` (each rebuild or key update), for caches of values taken from it.
+    std::uint64_t pathRevision = 0;
+    UndoHistory history;
+    // Snapshot taken when a widget edit (a drag, typing) began, pushed to the history when it ends.
+    std::optional<campath::Document> editBefore;
+    bool editChanged = false;
+    // Revision of the document when it was last saved or opened.
+    std::uint64_t savedRevision = 0;
+    // File of the document; empty for an untitled document.
+    std::string filePath;
+
+    // --- view
+    DemoScene scene = makeDemoScene();
+    FlyCamera camera;
+    ViewToggles view;
+    Playback playback;
+    ViewportFrame viewport;
+    OrbitDrag orbit;
+    HandleDrag handleDrag;
+    VelocityView velocityView;
+
+    // --- shell
+    EditorConfig config;
+    FileUi files;
+    Autosave autosave;          // recovery copies of unsaved changes
+    ExportDialog exportDialog;  // File > Export
+    RenderDialog renderDialog;  // File > Render
+    std::vector<KeyPress> keyPresses;  // this frame's key presses, cleared after handling
+    bool showShortcuts = false;
+    std::string statusMessage;  // the last action's result, shown in the status bar
+    bool quit = false;          // the main loop ends after this frame
+    bool automated = false;     // screenshot/benchmark run: no prompts, no config writes
+};
+
+// True when the document differs from the file (or is untitled and edited).
+inline bool hasUnsavedChanges(const EditorState& s) {
+    return s.history.revision() != s.savedRevision || (s.editBefore && s.editChanged);
+}
+
+}  // namespace app

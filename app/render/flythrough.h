@@ -1,0 +1,61 @@
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "campath/camera_path.h"
+
+namespace app {
+
+struct RenderOptions {
+    double fps = 30.0;   // frames per second, finite and > 0
+    int width = 1280;    // frame size in pixels, 1..kMaxRenderSize (even for video)
+    int height = 720;
+};
+
+// Largest frame side accepted (the GL implementation may allow less; renderPath then fails).
+inline constexpr int kMaxRenderSize = 16384;
+
+struct RenderResult {
+    bool ok = false;
+    bool cancelled = false;
+    std::size_t frames = 0;       // frames rendered and written
+    double renderSeconds = 0.0;   // GL draw + glFinish + read-back, all frames
+    double encodeSeconds = 0.0;   // waiting for the PNG encoder threads, or piping to ffmpeg and its finish
+    double totalSeconds = 0.0;    // wall time of the whole render (on success)
+    std::string message;          // on failure: one line naming the file and what went wrong
+};
+
+// Called after each frame with (frames done, frames in all, estimated seconds left); return false
+// to cancel. It runs on the calling thread with the caller's GL context current again (the
+// renderer's own context is made current only while a frame is drawn), so an editor can draw a
+// progress bar with Cancel from it.
+using RenderProgress = std::function<bool(std::size_t done, std::size_t total, double secondsLeft)>;
+
+// True when `out` names a video file (ends with .mp4, .mkv or .mov, any case) rather than a folder.
+bool isVideoOutput(const std::string& out);
+
+// Renders the flythrough of the test scene (makeDemoScene, drawn by SceneRenderer exactly as the
+// editor's viewport draws it when looking through the path camera, without the path overlay) at
+// options.fps: frame k shows the camera at the k-th time of campath::frameTimes -- t = k / fps,
+// plus a last frame at the path's end -- the poses `camera-editor sample` prints.
+//
+// `out` is either a folder (created if missing) that receives frame_000000.png, frame_000001.png,
+// ... (RGB, top row first; each written to a temporary name and renamed; frame_NNNNNN.png files
+// numbered right after the last frame, left by an earlier longer render, are removed; PNGs are
+// encoded on one thread per core while the next frames are drawn), or a video
+// file (isVideoOutput) encoded by ffmpeg from raw RGBA frames piped to it: H.264 (libx264) when
+// ffmpeg has it, else MPEG-4 Part 2, yuv420p, so width and height must be even. The video is
+// written to a temporary file next to `out` and renamed at the end: a failed or cancelled render
+// leaves no partial video (PNG frames already written stay).
+//
+// Drawing happens offscreen in a framebuffer object of a hidden GLFW window (GL 3.3 core), so it
+// works under Xvfb. Preconditions: GLFW is initialised (glfwInit) and this is the thread that
+// initialised it (the main thread). The caller's current GL context (if any) is current again when
+// renderPath returns and while `progress` runs. SIGPIPE is ignored while frames are piped.
+RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& options, const std::string& out,
+                        const RenderProgress& progress = {});
+
+
+}  // namespace app

@@ -1,0 +1,122 @@
+#include "render/offscreen_renderer.h"
+
+#include <algorithm>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "model/fly_camera.h"
+
+namespace app {
+
+glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspect) {
+    // As updateViewportCamera (viewport_panel.cpp) with lookThroughPathCamera on.
+    return projectionMatrix(pose.fov, aspect) * viewMatrix(pose.position, pose.frame.forward, pose.frame.up);
+}
+
+bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std::string& error) {
+    close();
+    caller_ = glfwGetCurrentContext();
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_FOCUSED, GLFW_FALSE);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    window_ = glfwCreateWindow(16, 16, "camera-editor render", nullptr, nullptr);
+    glfwDefaultWindowHints();
+    if (!window_) {
+        error = "cannot create a hidden window with OpenGL 3.3 core (is there a display? try xvfb-run)";
+        return false;
+    }
+    makeCurrent();
+    GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+    const int maxW = std::min(maxRenderbuffer, maxViewport[0]), maxH = std::min(maxRenderbuffer, maxViewport[1]);
+    if (width < 1 || height < 1 || width > maxW || height > maxH) {
+        error = "this OpenGL renders at most " + std::to_string(maxW) + "x" + std::to_string(maxH) + " pixels, asked for " +
+                std::to_string(width) + "x" + std::to_string(height);
+        close();
+        return false;
+    }
+    width_ = width;
+    height_ = height;
+    glGenFramebuffers(1, &fbo_);
+    glGenRenderbuffers(1, &colour_);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE || glGetError() != GL_NO_ERROR) {
+        error = "cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
+                " framebuffer (out of memory?)";
+        close();
+        return false;
+    }
+    if (!scene_.init(scene, error)) {
+        error = "OpenGL setup failed: " + error;
+        close();
+        return false;
+    }
+    sceneReady_ = true;
+    restoreCaller();
+    return true;
+}
+
+void OffscreenRenderer::close() {
+    if (!window_) return;
+    makeCurrent();
+    if (sceneReady_) scene_.destroy();
+    sceneReady_ = false;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (fbo_) glDeleteFramebuffers(1, &fbo_);
+    if (colour_) glDeleteRenderbuffers(1, &colour_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    fbo_ = colour_ = depth_ = 0;
+    glfwMakeContextCurrent(nullptr);
+    glfwDestroyWindow(window_);
+    window_ = nullptr;
+    glfwMakeContextCurrent(caller_);
+    caller_ = nullptr;
+    width_ = height_ = 0;
+}
+
+void OffscreenRenderer::makeCurrent() {
+    if (glfwGetCurrentContext() != window_) glfwMakeContextCurrent(window_);
+}
+
+void OffscreenRenderer::restoreCaller() {
+    if (caller_ && glfwGetCurrentContext() != caller_) glfwMakeContextCurrent(caller_);
+}
+
+void OffscreenRenderer::draw(const campath::CameraPose& pose) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_SCISSOR_TEST);
+    // The same pixels as ViewportRenderer::render before its path overlay: its sky pass fills with
+    // kSky what this clear leaves showing.
+    glClearColor(SceneRenderer::kSky[0], SceneRenderer::kSky[1], SceneRenderer::kSky[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_BLEND);
+    const double aspect = static_cast<double>(static_cast<float>(width_)) / static_cast<float>(height_);
+    scene_.draw(pathCameraViewProjection(pose, aspect), glm::vec3(pose.position));
+    glDisable(GL_DEPTH_TEST);
+    glFinish();
+}
+
+void OffscreenRenderer::read(GLenum format, std::vector<unsigned char>& pixels) const {
+    const std::size_t channels = format == GL_RGBA ? 4 : 3;
+    pixels.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * channels);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, format, GL_UNSIGNED_BYTE, pixels.data());
+}
+
+}  // namespace app

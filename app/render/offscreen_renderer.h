@@ -1,0 +1,59 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/mat4x4.hpp>
+
+#include "campath/camera_path.h"
+#include "gfx/scene_renderer.h"
+#include "model/demo_scene.h"
+
+struct GLFWwindow;
+
+namespace app {
+
+// World-to-clip matrix of the path camera at `pose` for a viewport of aspect width / height: the
+// same view (eye at the position, looking along frame.forward with frame.up) and projection
+// (pose.fov, kNearPlane, kFarPlane) as the editor's viewport when it looks through the path camera.
+glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspect);
+
+// Draws the test scene into a framebuffer object of a fixed size and reads the pixels back. The GL
+// 3.3 core context belongs to a hidden GLFW window (GLFW_VISIBLE false, never shown), so this works
+// under Xvfb and next to the editor's own window. Needs GLFW initialised, on its thread.
+class OffscreenRenderer {
+public:
+    OffscreenRenderer() = default;
+    OffscreenRenderer(const OffscreenRenderer&) = delete;
+    OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+    ~OffscreenRenderer() { close(); }
+
+    // Create the context, the width x height colour (RGBA8) and depth (24-bit) buffers and the
+    // scene's GL objects. Leaves the caller's context current. False with `error` set on failure.
+    bool open(const DemoScene& scene, int width, int height, std::string& error);
+    void close();
+
+    // Make the renderer's context current (before draw/read) or the caller's again (after).
+    void makeCurrent();
+    void restoreCaller();
+
+    // Clear to the sky and draw the scene seen by the path camera at `pose`, then wait for GL.
+    // Needs makeCurrent().
+    void draw(const campath::CameraPose& pose);
+    // Read the frame as tightly packed rows, bottom row first (GL order): 4 bytes per pixel for
+    // GL_RGBA, 3 for GL_RGB. Needs makeCurrent().
+    void read(GLenum format, std::vector<unsigned char>& pixels) const;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    GLFWwindow* window_ = nullptr;
+    GLFWwindow* caller_ = nullptr;
+    SceneRenderer scene_;
+    bool sceneReady_ = false;
+    GLuint fbo_ = 0, colour_ = 0, depth_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace app

@@ -1,0 +1,207 @@
+#include "ui/dialogs/render_dialog.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "campath/frame_sampling.h"
+#include "model/editor_state.h"
+#include "render/flythrough.h"
+
+namespace app {
+namespace fs = std::filesystem;
+namespace {
+
+const char* kPopup = "Render##render";
+
+// A folder for the PNG frames next to the document (or in the working folder when untitled).
+std::string defaultOutput(const EditorState& s) {
+    std::error_code ec;
+    const fs::path doc = s.filePath.empty() ? fs::current_path(ec) / "untitled.json" : fs::path(s.filePath);
+    return (doc.parent_path() / (doc.stem().string() + "_frames")).string();
+}
+
+// Check the settings; false with d.error set when they cannot work. On success the render starts
+// from runPendingRender after this frame (renderPath must not run inside an ImGui frame).
+bool validate(EditorState& s) {
+    RenderDialog& d = s.renderDialog;
+    d.error.clear();
+    d.note.clear();
+    std::error_code ec;
+    if (s.document.keyframes.empty()) return d.error = "the document has no keyframes", false;
+    if (d.outPath.empty()) return d.error = "choose an output folder (PNG frames) or a .mp4 file", false;
+    const fs::path out = fs::absolute(d.outPath, ec).lexically_normal();
+    if (!s.filePath.empty() && fs::equivalent(out, s.filePath, ec))
+        return d.error = "the output would overwrite the scene file " + s.filePath, false;
+    if (isVideoOutput(out.string())) {
+        if (fs::is_directory(out, ec)) return d.error = out.string() + " is a folder: choose a file name", false;
+        if (!fs::is_directory(out.parent_path(), ec))
+            return d.error = "the folder " + out.parent_path().string() + " does not exist", false;
+        if (d.width % 2 != 0 || d.height % 2 != 0)
+            return d.error = "a video needs an even width and height: try " + std::to_string(d.width + d.width % 2) +
+                             "x" + std::to_string(d.height + d.height % 2),
+                   false;
+    } else if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+        return d.error = out.string() + " is a file: choose a folder for PNG frames, or a .mp4 name", false;
+    }
+    d.runningPath = out.string();
+    return true;
+}
+
+void drawSettings(EditorState& s) {
+    RenderDialog& d = s.renderDialog;
+    const float labelWidth = ImGui::GetFontSize() * 9.0f;
+    ImGui::PushItemWidth(ImGui::GetFontSize() * 22.0f);
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Frame rate");
+    ImGui::SameLine(labelWidth);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    ImGui::InputDouble("fps##rfps", &d.fps, 1.0, 10.0, "%.3f");
+    d.fps = std::clamp(d.fps, 0.001, 1000.0);
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Image size");
+    ImGui::SameLine(labelWidth);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+    int size[2] = {d.width, d.height};
+    if (ImGui::InputInt2("pixels##rsize", size)) {
+        d.width = std::clamp(size[0], 1, kMaxRenderSize);
+        d.height = std::clamp(size[1], 1, kMaxRenderSize);
+    }
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Output");
+    ImGui::SameLine(labelWidth);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 22.0f);
+    ImGui::InputText("##rout", &d.outPath);
+    ImGui::SameLine();
+    if (ImGui::Button("Browse...")) openFileBrowser(d.browser, FileBrowser::Purpose::Output, d.outPath);
+    ImGui::PopItemWidth();
+
+    const bool video = isVideoOutput(d.outPath);
+    ImGui::TextDisabled("%s", video ? "a video encoded by ffmpeg (even width and height)"
+                                    : "a folder of frame_000000.png, ... (or name a .mp4 file for a video)");
+    const std::size_t frames = campath::estimatedFrameCount(s.path, d.fps).value_or(0);
+    ImGui::TextDisabled("%zu keyframes, %.2f s: about %zu frames", s.document.keyframes.size(), s.path.duration(),
+                        frames);
+}
+
+void drawProgress(EditorState& s, bool keys) {
+    RenderDialog& d = s.renderDialog;
+    ImGui::Text("Rendering frame %zu of %zu, ~%.0fs left", std::min(d.done + 1, std::max<std::size_t>(d.total, 1)),
+                d.total, std::ceil(std::max(0.0, d.secondsLeft)));
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "%zu / %zu", d.done, d.total);
+    const float fraction = d.total > 0 ? float(double(d.done) / double(d.total)) : 0.0f;
+    ImGui::ProgressBar(fraction, ImVec2(ImGui::GetFontSize() * 31.0f, 0), overlay);
+    ImGui::TextDisabled("%s", d.runningPath.c_str());
+    if (ImGui::Button(d.cancel ? "Cancelling..." : "Cancel", ImVec2(110, 0)) ||
+        (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
+        d.cancel = true;
+}
+
+}  // namespace
+
+void requestRender(EditorState& s) {
+    RenderDialog& d = s.renderDialog;
+    d.requestOpen = true;
+    d.error.clear();
+    d.note.clear();
+    if (d.outPath.empty()) d.outPath = defaultOutput(s);
+}
+
+void drawRenderDialog(EditorState& s) {
+    RenderDialog& d = s.renderDialog;
+    if (d.requestOpen || (d.running && !ImGui::IsPopupOpen(kPopup))) {
+        if (!ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) || d.requestOpen) ImGui::OpenPopup(kPopup);
+        d.requestOpen = false;
+    }
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+
+    const std::string name = s.filePath.empty() ? "the untitled document" : fs::path(s.filePath).filename().string();
+    ImGui::Text("Render the flythrough of %s", name.c_str());
+    ImGui::Separator();
+    if (d.closeAfter) {
+        d.closeAfter = false;
+        ImGui::CloseCurrentPopup();
+    }
+    const bool keys = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+    const bool busy = d.running || d.startRequested;
+    ImGui::BeginDisabled(busy);
+    drawSettings(s);
+    ImGui::EndDisabled();
+    ImGui::Spacing();
+
+    if (d.running) {
+        drawProgress(s, keys);
+    } else if (d.startRequested) {
+        ImGui::TextDisabled("Starting...");
+    } else {
+        if (!d.error.empty()) {
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+            ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", d.error.c_str());
+            ImGui::PopTextWrapPos();
+        }
+        if (!d.note.empty()) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "%s", d.note.c_str());
+        const bool typing = ImGui::GetIO().WantTextInput;
+        if (ImGui::Button("Render", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)))
+            d.startRequested = validate(s);
+        ImGui::SameLine();
+        if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
+            ImGui::CloseCurrentPopup();
+    }
+
+    if (!busy)
+        if (const FileBrowserResult browsed = drawFileBrowser(d.browser); browsed.chosen) d.outPath = *browsed.chosen;
+    ImGui::EndPopup();
+}
+
+void runPendingRender(EditorState& s, const std::function<void()>& drawFrame) {
+    RenderDialog& d = s.renderDialog;
+    if (!d.startRequested) return;
+    d.startRequested = false;
+    d.running = true;
+    d.cancel = false;
+    d.done = 0;
+    d.total = campath::estimatedFrameCount(s.path, d.fps).value_or(0);
+    d.secondsLeft = 0.0;
+    drawFrame();  // show the progress modal before the first (slowest) frame
+
+    // renderPath works on its own copy of the baked path; the modal blocks edits meanwhile anyway.
+    const campath::CameraPath path = s.path;
+    RenderOptions options;
+    options.fps = d.fps;
+    options.width = d.width;
+    options.height = d.height;
+    const std::string target = d.runningPath;
+    const RenderResult r = renderPath(path, options, target, [&](std::size_t done, std::size_t total, double left) {
+        d.done = done;
+        d.total = total;
+        d.secondsLeft = left;
+        drawFrame();
+        return !d.cancel;
+    });
+    d.running = false;
+    if (r.ok) {
+        s.statusMessage = "Rendered " + std::to_string(r.frames) + " frames to " + target;
+        d.closeAfter = true;
+    } else if (r.cancelled) {
+        d.note = isVideoOutput(target) ? "Render cancelled; no video was written."
+                                       : "Render cancelled after " + std::to_string(r.frames) +
+                                             " frames (the frames written stay).";
+    } else {
+        d.error = "Could not render: " + r.message;
+    }
+}
+
+}  // namespace app

@@ -1,0 +1,162 @@
+#include "ui/editor_window.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "model/editor_state.h"
+#include "ui/panels/panel_layout.h"
+
+namespace app {
+namespace {
+
+const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr float kFontSize = 15.0f;
+
+void setStyle() {
+    ImGui::StyleColorsDark();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.WindowRounding = 0.0f;
+    // Square corners and no anti-aliased fills: far fewer triangles for software GL (llvmpipe).
+    style.FrameRounding = 0.0f;
+    style.GrabRounding = 0.0f;
+    style.ChildRounding = 0.0f;
+    style.PopupRounding = 0.0f;
+    style.ScrollbarRounding = 0.0f;
+    style.TabRounding = 0.0f;
+    style.AntiAliasedFill = false;
+    style.WindowBorderSize = 1.0f;
+    style.ItemSpacing = ImVec2(6, 5);
+    usePanelBackgroundByClear();
+}
+
+}  // namespace
+
+void EditorWindow::keyCallback(GLFWwindow* window, int key, int, int action, int mods) {
+    auto* self = static_cast<EditorWindow*>(glfwGetWindowUserPointer(window));
+    if (!self) return;
+    self->lastInput_ = glfwGetTime();
+    const bool repeatable = key == GLFW_KEY_PAGE_UP || key == GLFW_KEY_PAGE_DOWN || key == GLFW_KEY_Z || key == GLFW_KEY_Y;
+    if (action == GLFW_PRESS || (action == GLFW_REPEAT && repeatable)) self->state_->keyPresses.push_back({key, mods});
+    if (action == GLFW_PRESS) self->pressedThisPoll_.push_back(key);
+    if (action == GLFW_RELEASE && std::find(self->pressedThisPoll_.begin(), self->pressedThisPoll_.end(), key) !=
+                                      self->pressedThisPoll_.end())
+        self->releaseNextPoll_.push_back(key);
+}
+
+void EditorWindow::inputCallback(GLFWwindow* window) {
+    if (auto* self = static_cast<EditorWindow*>(glfwGetWindowUserPointer(window))) self->lastInput_ = glfwGetTime();
+}
+
+bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, std::string& error) {
+    state_ = &state;
+    if (!glfwInit()) {
+        error = "cannot start GLFW (is there a display? try xvfb-run)";
+        return false;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    window_ = glfwCreateWindow(width, height, "camera-editor", nullptr, nullptr);
+    if (!window_) {
+        error = "cannot create a window with OpenGL 3.3 core";
+        glfwTerminate();
+        return false;
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(vsync ? 1 : 0);
+    glfwSetWindowUserPointer(window_, this);
+    // Installed before ImGui's backend, which chains to them.
+    glfwSetKeyCallback(window_, keyCallback);
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { inputCallback(w); });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { inputCallback(w); });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { inputCallback(w); });
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is ours (editor_config), not ImGui's
+    std::error_code ec;
+    if (std::filesystem::exists(kFont, ec)) io.Fonts->AddFontFromFileTTF(kFont, kFontSize);
+    setStyle();
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    imgui_ = true;
+    lastInput_ = glfwGetTime();
+    return true;
+}
+
+void EditorWindow::close() {
+    if (imgui_) {
+        guiRenderer_.destroy();
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        imgui_ = false;
+    }
+    if (window_) {
+        glfwDestroyWindow(window_);
+        window_ = nullptr;
+        glfwTerminate();
+    }
+}
+
+void EditorWindow::pollEvents(bool idle) {
+    ImGuiIO& io = ImGui::GetIO();
+    for (int key : releaseNextPoll_)
+        if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = false;
+    releaseNextPoll_.clear();
+    pressedThisPoll_.clear();
+    if (idle) glfwWaitEventsTimeout(0.25);
+    else glfwPollEvents();
+    for (int key : releaseNextPoll_)  // pressed and released within this poll: down for one frame
+        if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = true;
+}
+
+void EditorWindow::beginFrame() {
+    ImGui_ImplOpenGL3_NewFrame();
+    if (!fontFilterSet_) {
+        // Nearest filtering of the font atlas: text is drawn pixel-aligned, so it looks the same,
+        // and software GL (llvmpipe) samples it several times faster for every GUI pixel.
+        const GLuint texture = static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+        if (texture) {
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glBindTexture(GL_TEXTURE_2D, 0);
+            fontFilterSet_ = true;
+        }
+    }
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+}
+
+void EditorWindow::renderGui(ImVec2 sceneMin, ImVec2 sceneMax) {
+    guiRenderer_.render(ImGui::GetDrawData(), sceneMin, sceneMax);
+}
+
+void EditorWindow::swapBuffers() { glfwSwapBuffers(window_); }
+
+void EditorWindow::setTitle(const std::string& title) {
+    if (title == title_) return;
+    title_ = title;
+    glfwSetWindowTitle(window_, title.c_str());
+}
+
+void EditorWindow::windowSize(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
+void EditorWindow::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+
+bool EditorWindow::takeCloseRequest() {
+    if (!glfwWindowShouldClose(window_)) return false;
+    glfwSetWindowShouldClose(window_, GLFW_FALSE);
+    return true;
+}
+
+}  // namespace app

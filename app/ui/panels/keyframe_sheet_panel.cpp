@@ -1,0 +1,156 @@
+#include "ui/panels/keyframe_sheet_panel.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "campath/path_settings.h"
+#include "campath/tangents.h"
+#include "model/document_edits.h"
+#include "ui/panels/widget_edit.h"
+
+namespace app {
+namespace {
+
+// Range limits of the editable fields.
+constexpr double kCoordinateLimit = 1e5;
+constexpr double kVelocityLimit = 1e4;
+constexpr double kTangentLimit = 1e4;
+
+bool dragVector(const char* label, glm::dvec3& v) {
+    const double lo = -kCoordinateLimit, hi = kCoordinateLimit;
+    return ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 3, 0.05f, &lo, &hi, "%.3f",
+                              ImGuiSliderFlags_AlwaysClamp);
+}
+
+bool dragNumber(const char* label, double& v, float speed, double lo, double hi, const char* format) {
+    return ImGui::DragScalar(label, ImGuiDataType_Double, &v, speed, &lo, &hi, format, ImGuiSliderFlags_AlwaysClamp);
+}
+
+void navigationRow(EditorState& s) {
+    campath::KeyframeList& keys = s.document.keyframes;
+    const bool has = !keys.empty();
+    ImGui::BeginDisabled(!has || keys.current() == 0);
+    if (ImGui::Button("|<")) keys.first();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("First keyframe (Home)");
+    ImGui::SameLine();
+    if (ImGui::Button("<")) keys.previous();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Previous keyframe (Page Up)");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!has || keys.current() + 1 >= keys.size());
+    if (ImGui::Button(">")) keys.next();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Next keyframe (Page Down)");
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) keys.last();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Last keyframe (End)");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Insert empty")) applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Insert an all-zero keyframe after the current one (Insert)");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!has);
+    if (ImGui::Button("Delete")) applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the current keyframe (Delete)");
+    ImGui::EndDisabled();
+}
+
+void keyFields(EditorState& s) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    const std::size_t i = keys.current();
+    campath::Keyframe k = keys[i];
+    const auto apply = [&] { setKeyframe(s, i, k); };
+    ImGui::PushItemWidth(-90);
+    applyWidgetEdit(s, dragVector("position", k.position), apply);
+    applyWidgetEdit(s, dragVector("look at", k.lookAt), apply);
+    applyWidgetEdit(s, dragNumber("velocity", k.velocity, 0.02f, 0.0, kVelocityLimit, "%.3f u/s"), apply);
+    applyWidgetEdit(s, dragNumber("tangent length", k.tangentLength, 0.05f, 0.0, kTangentLimit, "%.3f"), apply);
+    applyWidgetEdit(s, dragNumber("fov", k.fov, 0.2f, 1.0, 179.0, "%.1f deg"), apply);
+    applyWidgetEdit(s, dragNumber("roll", k.roll, 0.5f, -3600.0, 3600.0, "%.1f deg"), apply);
+    ImGui::PopItemWidth();
+    ImGui::TextDisabled("look distance %.3f", campath::lookDistance(keys[i]));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("From view (Ctrl+U)")) updateKeyframeFromView(s);
+}
+
+void segmentLine(const EditorState& s, const char* label, std::size_t segment) {
+    if (segment >= s.path.segmentCount()) {
+        ImGui::TextDisabled("%s: none", label);
+        return;
+    }
+    const campath::SegmentInfo info = s.path.segment(segment);
+    ImGui::Text("%s: length %.3f, duration %.3f s", label, info.length, info.duration);
+    if (info.neverArrives) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "  both velocities 0: the camera never arrives");
+    if (info.ambiguousTurn)
+        ImGui::TextColored(ImVec4(1, 0.75f, 0.25f, 1), "  view turns %.1f deg: ambiguous direction", info.viewTurnDegrees);
+}
+
+template <typename Enum, std::size_t N>
+void enumCombo(EditorState& s, const char* label, Enum campath::PathSettings::*field, const Enum (&values)[N]) {
+    const Enum current = s.document.settings.*field;
+    if (ImGui::BeginCombo(label, std::string(campath::settingName(current)).c_str())) {
+        for (const Enum v : values) {
+            if (ImGui::Selectable(std::string(campath::settingName(v)).c_str(), v == current) && v != current)
+                applyEdit(s, [&](campath::Document& d) { d.settings.*field = v; });
+        }
+        ImGui::EndCombo();
+    }
+}
+
+void settingsSection(EditorState& s) {
+    campath::PathSettings settings = s.document.settings;
+    ImGui::PushItemWidth(-110);
+    const double lo = 0.0, hi = 0.5;
+    const bool easeChanged = ImGui::DragScalar("ease fraction", ImGuiDataType_Double, &settings.easeFraction, 0.002f,
+                                               &lo, &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    applyWidgetEdit(s, easeChanged, [&] {
+        s.document.settings.easeFraction = settings.easeFraction;
+        rebuildPath(s);
+    });
+    enumCombo(s, "speed profile", &campath::PathSettings::speedProfile,
+              {campath::SpeedProfile::Linear, campath::SpeedProfile::Sine});
+    enumCombo(s, "tangent mode", &campath::PathSettings::tangentMode,
+              {campath::TangentMode::View, campath::TangentMode::CatmullRom});
+    enumCombo(s, "view interp.", &campath::PathSettings::viewInterpolation,
+              {campath::ViewInterpolation::Slerp, campath::ViewInterpolation::Smooth});
+    enumCombo(s, "arc length", &campath::PathSettings::arcLength,
+              {campath::ArcLengthMethod::Accurate, campath::ArcLengthMethod::Table});
+    if (s.document.settings.arcLength == campath::ArcLengthMethod::Table) {
+        const bool changed = ImGui::DragInt("table samples", &settings.arcLengthSamples, 0.5f, 1, 1000, "%d",
+                                            ImGuiSliderFlags_AlwaysClamp);
+        applyWidgetEdit(s, changed, [&] {
+            s.document.settings.arcLengthSamples = settings.arcLengthSamples;
+            rebuildPath(s);
+        });
+    }
+    ImGui::PopItemWidth();
+}
+
+}  // namespace
+
+void drawKeyframeSheetPanel(EditorState& s, const PanelRect& rect) {
+    placeNextWindow(rect);
+    ImGui::Begin("Keyframe", nullptr, kPanelFlags);
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (keys.empty()) ImGui::TextUnformatted("No keyframes");
+    else ImGui::Text("Keyframe %zu of %zu", keys.current() + 1, keys.size());
+    navigationRow(s);
+    ImGui::Separator();
+    if (!keys.empty()) {
+        keyFields(s);
+        ImGui::Separator();
+        const std::size_t i = keys.current();
+        if (i > 0) segmentLine(s, "segment before", i - 1);
+        else ImGui::TextDisabled("segment before: none");
+        segmentLine(s, "segment after", i);
+        ImGui::Text("time at key %.3f s of %.3f s", s.path.keyframeTime(i), s.path.duration());
+    } else {
+        ImGui::TextWrapped("Fly the camera (right mouse + W/A/S/D) and press Ctrl+N to add a keyframe.");
+    }
+    ImGui::Spacing();
+    if (ImGui::CollapsingHeader("Path settings", ImGuiTreeNodeFlags_DefaultOpen)) settingsSection(s);
+    ImGui::End();
+}
+
+}  // namespace app

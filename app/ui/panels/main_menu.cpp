@@ -1,0 +1,98 @@
+#include "ui/panels/main_menu.h"
+
+#include <filesystem>
+#include <string>
+
+#include <imgui.h>
+
+#include "model/document_edits.h"
+#include "ui/dialogs/export_dialog.h"
+#include "ui/dialogs/file_actions.h"
+#include "ui/dialogs/render_dialog.h"
+#include "model/view_framing.h"
+
+namespace app {
+namespace {
+
+void fileMenu(EditorState& s) {
+    if (!ImGui::BeginMenu("File")) return;
+    if (ImGui::MenuItem("New")) requestNewDocument(s);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) requestOpenFile(s, "");
+    if (ImGui::BeginMenu("Open recent", !s.config.recentFiles.empty())) {
+        std::string chosen;
+        for (const std::string& r : s.config.recentFiles)
+            if (ImGui::MenuItem(r.c_str())) chosen = r;
+        ImGui::Separator();
+        if (ImGui::MenuItem("Clear list")) s.config.recentFiles.clear();
+        ImGui::EndMenu();
+        if (!chosen.empty()) requestOpenFile(s, chosen);
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.document.keyframes.empty())) requestExport(s);
+    if (ImGui::MenuItem("Render...", "Ctrl+R", false, !s.document.keyframes.empty())) requestRender(s);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
+    ImGui::EndMenu();
+}
+
+void editMenu(EditorState& s) {
+    if (!ImGui::BeginMenu("Edit")) return;
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.history.canUndo())) undoEdit(s);
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, s.history.canRedo())) redoEdit(s);
+    ImGui::Separator();
+    const bool has = !s.document.keyframes.empty();
+    if (ImGui::MenuItem("Insert keyframe from view", "Ctrl+N")) insertKeyframeFromView(s);
+    if (ImGui::MenuItem("Update keyframe from view", "Ctrl+U", false, has)) updateKeyframeFromView(s);
+    if (ImGui::MenuItem("Insert empty keyframe", "Insert"))
+        applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); });
+    if (ImGui::MenuItem("Delete keyframe", "Delete", false, has))
+        applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    ImGui::EndMenu();
+}
+
+void viewMenu(EditorState& s) {
+    if (!ImGui::BeginMenu("View")) return;
+    ImGui::MenuItem("Keyframes", "G", &s.view.keyframes);
+    ImGui::MenuItem("Look-at lines", "L", &s.view.lookAtLines);
+    ImGui::MenuItem("Path", "P", &s.view.path);
+    ImGui::MenuItem("Tangent handles", "T", &s.view.tangentHandles);
+    ImGui::MenuItem("Path camera", "C", &s.view.pathCamera);
+    ImGui::MenuItem("Look through path camera", "V", &s.view.lookThroughPathCamera);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Frame whole path", "F")) frameWholePath(s);
+    if (ImGui::MenuItem("View from current keyframe", nullptr, false, !s.document.keyframes.empty()))
+        viewFromCurrentKeyframe(s);
+    ImGui::EndMenu();
+}
+
+void playbackMenu(EditorState& s) {
+    if (!ImGui::BeginMenu("Playback")) return;
+    if (ImGui::MenuItem(s.playback.playing ? "Pause" : "Play", "Space")) togglePlay(s.playback, s.path.duration());
+    if (ImGui::MenuItem("Stop", "Backspace")) stopPlayback(s.playback);
+    ImGui::MenuItem("Loop", nullptr, &s.playback.loop);
+    ImGui::EndMenu();
+}
+
+}  // namespace
+
+float drawMainMenu(EditorState& s) {
+    float height = 0.0f;
+    if (ImGui::BeginMainMenuBar()) {
+        fileMenu(s);
+        editMenu(s);
+        viewMenu(s);
+        playbackMenu(s);
+        if (ImGui::BeginMenu("Help")) {
+            if (ImGui::MenuItem("Shortcuts", "F1")) s.showShortcuts = true;
+            ImGui::EndMenu();
+        }
+        height = ImGui::GetWindowSize().y;
+        ImGui::EndMainMenuBar();
+    }
+    return height;
+}
+
+}  // namespace app

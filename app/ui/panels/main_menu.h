@@ -1,0 +1,9 @@
+#pragma once
+#include "model/editor_state.h"
+
+namespace app {
+
+// The main menu bar (File, Edit, View, Playback, Help). Returns its height in pixels.
+float drawMainMenu(EditorState& state);
+
+}  // namespace app

@@ -1,0 +1,274 @@
+#include "ui/panels/viewport_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+#include <imgui.h>
+
+#include "model/document_edits.h"
+#include "gfx/path_renderer.h"
+
+namespace app {
+namespace {
+
+constexpr double kLookDegreesPerPixel = 0.15;
+constexpr double kShiftSpeedFactor = 4.0;
+constexpr float kPickRadius = 14.0f;
+constexpr float kHandleRadius = 6.0f;
+// Labels closer than this (pixels) to the previous one drawn are skipped: dense paths stay
+// readable, and software GL pays for every glyph quad.
+constexpr float kLabelSpacing = 24.0f;
+
+// Screen position (window pixels) of world point p, or false when behind the eye.
+bool project(const ViewportFrame& v, const glm::dvec3& p, ImVec2& out) {
+    const glm::vec4 c = v.viewProjection * glm::vec4(glm::vec3(p), 1.0f);
+    if (c.w <= 1e-4f) return false;
+    const float x = c.x / c.w, y = c.y / c.w;
+    out = ImVec2(v.origin.x + (x * 0.5f + 0.5f) * v.size.x, v.origin.y + (0.5f - y * 0.5f) * v.size.y);
+    return true;
+}
+
+// World-space ray through window pixel `mouse`: unit direction from the eye.
+glm::dvec3 pixelRay(const ViewportFrame& v, ImVec2 mouse) {
+    const double x = (mouse.x - v.origin.x) / v.size.x * 2.0 - 1.0;
+    const double y = 1.0 - (mouse.y - v.origin.y) / v.size.y * 2.0;
+    const double tanHalf = std::tan(v.fovDegrees * 0.5 * 3.14159265358979323846 / 180.0);
+    const double aspect = v.size.x / std::max(1.0f, v.size.y);
+    const glm::dvec3 right = glm::normalize(glm::cross(v.forward, v.up));
+    return glm::normalize(v.forward + right * (x * tanHalf * aspect) + v.up * (y * tanHalf));
+}
+
+float distance2(ImVec2 a, ImVec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
+
+// Parameter s of the point on line P + s*d (d unit) closest to the ray o + t*r (r unit).
+double closestOnLine(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& o, const glm::dvec3& r) {
+    const glm::dvec3 w = p - o;
+    const double b = glm::dot(d, r), dd = glm::dot(d, w), e = glm::dot(r, w);
+    const double denom = 1.0 - b * b;
+    if (denom < 1e-9) return 0.0;
+    return (b * e - dd) / denom;
+}
+
+void handleKeyboardFlight(EditorState& s, double seconds) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || io.KeyCtrl || io.KeySuper || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    glm::dvec3 move(0.0);
+    if (io.KeysDown[GLFW_KEY_W]) move.z += 1;
+    if (io.KeysDown[GLFW_KEY_S]) move.z -= 1;
+    if (io.KeysDown[GLFW_KEY_D]) move.x += 1;
+    if (io.KeysDown[GLFW_KEY_A]) move.x -= 1;
+    if (io.KeysDown[GLFW_KEY_E]) move.y += 1;
+    if (io.KeysDown[GLFW_KEY_Q]) move.y -= 1;
+    if (move == glm::dvec3(0.0)) return;
+    // Long frames (a loaded machine) still move, but never jump more than 0.1 s at once.
+    const double dt = std::min(seconds, 0.1) * (io.KeyShift ? kShiftSpeedFactor : 1.0);
+    flyCamera(s.camera, move, dt);
+}
+
+// Start dragging a tangent handle end under the mouse; true when one was hit.
+bool pickTangentHandle(EditorState& s, ImVec2 mouse) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (!s.view.tangentHandles || keys.empty() || keys.current() >= s.path.keyframeCount()) return false;
+    const std::size_t k = keys.current();
+    const glm::dvec3 t = s.path.keyTangent(k) / 3.0;
+    if (glm::length(t) < 1e-9) return false;
+    for (double sign : {1.0, -1.0}) {
+        ImVec2 sp;
+        if (project(s.viewport, keys[k].position + sign * t, sp) && distance2(sp, mouse) <= 4.0f * kHandleRadius * kHandleRadius) {
+            s.handleDrag = {true, k, sign};
+            beginWidgetEdit(s);
+            return true;
+        }
+    }
+    return false;
+}
+
+void dragTangentHandle(EditorState& s, ImVec2 mouse) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    const std::size_t k = s.handleDrag.key;
+    if (k >= keys.size() || k >= s.path.keyframeCount()) return;
+    const glm::dvec3 t = s.path.keyTangent(k);
+    if (glm::length(t) < 1e-9) return;
+    const glm::dvec3 d = glm::normalize(t) * s.handleDrag.sign;
+    const double along = closestOnLine(keys[k].position, d, s.viewport.eye, pixelRay(s.viewport, mouse));
+    campath::Keyframe key = keys[k];
+    key.tangentLength = std::clamp(3.0 * along, 0.0, 1e4);
+    setKeyframe(s, k, key);
+}
+
+// Select the glyph nearest to the mouse, within kPickRadius pixels.
+void pickKeyframe(EditorState& s, ImVec2 mouse) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    std::size_t best = campath::KeyframeList::npos;
+    float bestDistance = kPickRadius * kPickRadius;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        ImVec2 sp;
+        if (!project(s.viewport, keys[i].position, sp)) continue;
+        const float d = distance2(sp, mouse);
+        if (d <= bestDistance) {
+            best = i;
+            bestDistance = d;
+        }
+    }
+    if (best != campath::KeyframeList::npos) selectKeyframe(s, best);
+}
+
+void handleMouse(EditorState& s, const PanelRect& rect) {
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 mouse = io.MousePos;
+    const bool active = ImGui::IsItemActive();
+    const bool hovered = ImGui::IsItemHovered();
+    if (hovered && io.MouseWheel != 0.0f) scaleFlySpeed(s.camera, io.MouseWheel);
+    if (s.view.lookThroughPathCamera) return;  // the path camera is not steered by hand
+
+    // Orbit: middle drag or Alt + left drag, around the scene point under the cursor at the press.
+    const bool orbitPress = hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) ||
+                                        (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)));
+    if (orbitPress) {
+        const glm::dvec3 ray = pixelRay(s.viewport, mouse);
+        const auto hit = castRay(s.scene, s.camera.position, ray);
+        s.orbit = {true, s.camera.position + ray * (hit ? *hit : 10.0)};
+        // Face the pivot without a jump of the pivot on screen: look at it from where we are.
+        lookAlong(s.camera, s.orbit.pivot - s.camera.position);
+    }
+    if (s.orbit.active) {
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle) && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            s.orbit.active = false;
+        } else {
+            orbitCamera(s.camera, s.orbit.pivot, io.MouseDelta.x * kLookDegreesPerPixel,
+                        -io.MouseDelta.y * kLookDegreesPerPixel);
+        }
+        return;
+    }
+
+    // Look around with the right mouse button held.
+    if (active && ImGui::IsMouseDown(ImGuiMouseButton_Right))
+        turnCamera(s.camera, io.MouseDelta.x * kLookDegreesPerPixel, -io.MouseDelta.y * kLookDegreesPerPixel);
+
+    // Left: drag a tangent handle end, else pick a glyph.
+    if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyAlt) {
+        if (!pickTangentHandle(s, mouse) && s.view.keyframes) pickKeyframe(s, mouse);
+    }
+    if (s.handleDrag.active) {
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) dragTangentHandle(s, mouse);
+        } else {
+            s.handleDrag.active = false;
+            endWidgetEdit(s);
+        }
+    }
+    (void)rect;
+}
+
+ImU32 colourU32(const float c[3], float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha)); }
+
+void drawOverlay(EditorState& s, const PanelRect& rect) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const campath::KeyframeList& keys = s.document.keyframes;
+    const ViewportFrame& v = s.viewport;
+    const ImVec2 lo = rect.pos, hi(rect.pos.x + rect.size.x, rect.pos.y + rect.size.y);
+    if (s.view.keyframes) {
+        // Numbers: skip a label that would sit on the previous one (dense paths stay readable).
+        ImVec2 last(-1e9f, -1e9f);
+        char text[32];
+        // Long paths label every 5th or 10th key (numbers 5, 10, ...), plus the current one.
+        const std::size_t step = keys.size() <= 100 ? 1 : keys.size() <= 400 ? 5 : 10;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            const bool current = i == keys.current();
+            if (!current && (i + 1) % step != 0 && i != 0) continue;
+            ImVec2 sp;
+            if (!project(v, keys[i].position, sp) || sp.x < lo.x || sp.y < lo.y || sp.x > hi.x || sp.y > hi.y) continue;
+            if (!current && distance2(sp, last) < kLabelSpacing * kLabelSpacing) continue;
+            last = sp;
+            const KeyProblem p = i < s.keyProblems.size() ? s.keyProblems[i] : KeyProblem::None;
+            const bool problem = p != KeyProblem::None, error = p == KeyProblem::Error;
+            std::snprintf(text, sizeof text, problem ? "%zu !" : "%zu", i + 1);
+            ImU32 colour = current ? colourU32(kCurrentKeyColour) : IM_COL32(235, 245, 255, 255);
+            if (problem) colour = error ? IM_COL32(255, 80, 70, 255) : IM_COL32(255, 190, 60, 255);
+            if (current) dl->AddText(ImVec2(sp.x + 6, sp.y - 16), IM_COL32(0, 0, 0, 190), text);  // shadow
+            dl->AddText(ImVec2(sp.x + 5, sp.y - 17), colour, text);
+        }
+    }
+    if (s.view.tangentHandles && !keys.empty() && keys.current() < s.path.keyframeCount()) {
+        const std::size_t k = keys.current();
+        const glm::dvec3 t = s.path.keyTangent(k) / 3.0;
+        if (glm::length(t) > 1e-9) {
+            for (double sign : {1.0, -1.0}) {
+                ImVec2 sp;
+                if (!project(v, keys[k].position + sign * t, sp)) continue;
+                const bool dragged = s.handleDrag.active && s.handleDrag.sign == sign;
+                dl->AddCircleFilled(sp, kHandleRadius, dragged ? IM_COL32(255, 255, 255, 255) : colourU32(kTangentColour));
+                dl->AddCircle(sp, kHandleRadius, IM_COL32(0, 0, 0, 200));
+            }
+        }
+    }
+    // HUD.
+    char hud[160];
+    if (s.view.lookThroughPathCamera)
+        std::snprintf(hud, sizeof hud, "Path camera  t = %.2f s", s.playback.time);
+    else
+        std::snprintf(hud, sizeof hud, "Free camera  %.1f units/s  (RMB look, WASD QE, wheel speed)", s.camera.speed);
+    dl->AddText(ImVec2(lo.x + 9, lo.y + 7), IM_COL32(0, 0, 0, 150), hud);
+    dl->AddText(ImVec2(lo.x + 8, lo.y + 6), IM_COL32(255, 255, 255, 230), hud);
+    if (keys.empty()) {
+        const char* hint = "No keyframes yet: fly somewhere and press Ctrl+N to add one.";
+        dl->AddText(ImVec2(lo.x + 8, lo.y + 26), IM_COL32(255, 255, 200, 255), hint);
+    }
+    if (!s.view.lookThroughPathCamera) {  // screen-centre cross: the focus point of Ctrl+N
+        const ImVec2 c(lo.x + rect.size.x * 0.5f, lo.y + rect.size.y * 0.5f);
+        dl->AddLine(ImVec2(c.x - 6, c.y), ImVec2(c.x + 7, c.y), IM_COL32(255, 255, 255, 140));
+        dl->AddLine(ImVec2(c.x, c.y - 6), ImVec2(c.x, c.y + 7), IM_COL32(255, 255, 255, 140));
+    }
+}
+
+}  // namespace
+
+void updateViewportCamera(EditorState& s, const PanelRect& rect) {
+    ViewportFrame& v = s.viewport;
+    v.origin = glm::vec2(rect.pos.x, rect.pos.y);
+    v.size = glm::vec2(std::max(1.0f, rect.size.x), std::max(1.0f, rect.size.y));
+    v.visible = rect.size.x >= 1.0f && rect.size.y >= 1.0f;
+    if (s.view.lookThroughPathCamera && !s.document.keyframes.empty()) {
+        const campath::CameraPose pose = s.path.evaluate(s.playback.time);
+        v.eye = pose.position;
+        v.forward = pose.frame.forward;
+        v.up = pose.frame.up;
+        v.fovDegrees = pose.fov;
+    } else {
+        v.eye = s.camera.position;
+        v.forward = cameraForward(s.camera);
+        v.up = cameraUp(s.camera);
+        v.fovDegrees = s.camera.fovDegrees;
+    }
+    v.view = viewMatrix(v.eye, v.forward, v.up);
+    v.projection = projectionMatrix(v.fovDegrees, static_cast<double>(v.size.x) / v.size.y);
+    v.viewProjection = v.projection * v.view;
+}
+
+void drawViewportPanel(EditorState& s, const PanelRect& rect, double seconds) {
+    placeNextWindow(rect);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::Begin("##viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
+    ImGui::PopStyleVar(2);
+    handleKeyboardFlight(s, seconds);
+    updateViewportCamera(s, rect);
+    if (rect.size.x >= 1.0f && rect.size.y >= 1.0f) {
+        ImGui::InvisibleButton("##view", rect.size,
+                               ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                   ImGuiButtonFlags_MouseButtonMiddle);
+        handleMouse(s, rect);
+        updateViewportCamera(s, rect);  // the mouse may have moved the camera
+        drawOverlay(s, rect);
+    }
+    ImGui::End();
+}
+
+}  // namespace app

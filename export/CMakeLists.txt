@@ -1,0 +1,13 @@
+# campath::export: the format writers (CSV, nerfstudio camera_path.json, glTF 2.0) and the one
+# exportPath they share. GUI-free and GL-free: campath, nlohmann-json and tinygltf only.
+find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: a shared library with a CMake package
+add_library(campath_export STATIC
+  src/csv_export.cpp
+  src/export_path.cpp
+  src/gltf_export.cpp
+  src/nerfstudio_export.cpp
+)
+add_library(campath::export ALIAS campath_export)
+target_include_directories(campath_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(campath_export PUBLIC campath::campath PRIVATE TinyGLTF::TinyGLTF)
+target_compile_options(campath_export PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

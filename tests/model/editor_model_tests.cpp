@@ -1,0 +1,282 @@
+// Unit tests of the editor's GUI-free parts: undo history, edits through document_edits, capture,
+// playback clock, frame statistics, ray casts against the test scene, config text, fly camera.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "model/document_edits.h"
+#include "model/editor_config.h"
+#include "model/editor_options.h"
+#include "model/editor_state.h"
+#include "model/fly_camera.h"
+#include "model/frame_stats.h"
+#include "model/keyframe_capture.h"
+#include "model/playback.h"
+#include "model/demo_scene.h"
+#include "model/undo_history.h"
+
+using campath::Document;
+using campath::Keyframe;
+
+namespace {
+
+Keyframe key(double x, double velocity = 2.0) {
+    Keyframe k;
+    k.position = {x, 2.0, 0.0};
+    k.lookAt = {x + 1.0, 2.0, 0.0};
+    k.velocity = velocity;
+    k.tangentLength = 3.0;
+    return k;
+}
+
+Document documentWith(int n) {
+    std::vector<Keyframe> keys;
+    for (int i = 0; i < n; ++i) keys.push_back(key(4.0 * i));
+    Document d;
+    d.keyframes = campath::KeyframeList(keys);
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("undo history: record, undo, redo restore documents and revisions") {
+    app::UndoHistory h;
+    Document a = documentWith(2), b = documentWith(3);
+    const auto r0 = h.revision();
+    Document live = b;
+    h.record(a);
+    const auto r1 = h.revision();
+    CHECK(r1 != r0);
+    CHECK(h.undo(live));
+    CHECK(live == a);
+    CHECK(h.revision() == r0);
+    CHECK(h.redo(live));
+    CHECK(live == b);
+    CHECK(h.revision() == r1);
+    CHECK_FALSE(h.redo(live));
+}
+
+TEST_CASE("undo history: a new edit drops the redo steps; the limit drops the oldest") {
+    app::UndoHistory h(2);
+    Document live = documentWith(1);
+    for (int i = 2; i <= 4; ++i) {
+        const Document before = live;
+        live = documentWith(i);
+        h.record(before);
+    }
+    CHECK(h.undoCount() == 2);
+    CHECK(h.undo(live));
+    CHECK(h.canRedo());
+    const Document before = live;
+    live = documentWith(9);
+    h.record(before);
+    CHECK_FALSE(h.canRedo());
+}
+
+TEST_CASE("edits: insert from view goes after the current key, undo and redo it, dirty mark follows") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(3), "x.json");
+    CHECK_FALSE(app::hasUnsavedChanges(s));
+    s.camera.position = {100.0, 5.0, 100.0};  // outside the scene: nothing is hit
+    app::lookAlong(s.camera, {0.0, 0.0, -1.0});
+    app::insertKeyframeFromView(s);
+    REQUIRE(s.document.keyframes.size() == 4);
+    CHECK(s.document.keyframes.current() == 1);
+    const Keyframe& k = s.document.keyframes[1];
+    CHECK(k.position == glm::dvec3(100.0, 5.0, 100.0));
+    CHECK(k.velocity == 2.0);
+    CHECK(k.tangentLength == 3.0);
+    CHECK(glm::length(k.lookAt - k.position) == doctest::Approx(1.0));  // current key's look distance
+    CHECK(s.path.keyframeCount() == 4);
+    CHECK(app::hasUnsavedChanges(s));
+    CHECK(app::undoEdit(s));
+    CHECK(s.document.keyframes.size() == 3);
+    CHECK(s.path.keyframeCount() == 3);
+    CHECK_FALSE(app::hasUnsavedChanges(s));
+    CHECK(app::redoEdit(s));
+    CHECK(s.document.keyframes.size() == 4);
+}
+
+TEST_CASE("edits: one widget edit with many changes is one undo step") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(5), "");
+    const Document original = s.document;
+    app::beginWidgetEdit(s);
+    for (int i = 1; i <= 20; ++i) {
+        Keyframe k = s.document.keyframes[2];
+        k.tangentLength = 3.0 + 0.1 * i;
+        app::setKeyframe(s, 2, k);
+    }
+    app::endWidgetEdit(s);
+    CHECK(s.history.undoCount() == 1);
+    CHECK(glm::length(s.path.keyTangent(2)) == doctest::Approx(5.0));
+    CHECK(app::undoEdit(s));
+    CHECK(s.document == original);
+}
+
+TEST_CASE("edits: every change of the baked path counts up pathRevision, selection does not") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(4), "");
+    std::uint64_t revision = s.pathRevision;
+    Keyframe k = s.document.keyframes[1];
+    k.velocity = 3.5;
+    app::setKeyframe(s, 1, k);  // incremental update of the path
+    CHECK(s.pathRevision > revision);
+    revision = s.pathRevision;
+    app::setKeyframe(s, 1, k);  // no change
+    CHECK(s.pathRevision == revision);
+    app::selectKeyframe(s, 2);
+    CHECK(s.pathRevision == revision);
+    app::applyEdit(s, [](Document& d) { d.keyframes.insertEmpty(); });
+    CHECK(s.pathRevision > revision);
+    revision = s.pathRevision;
+    CHECK(app::undoEdit(s));
+    CHECK(s.pathRevision > revision);
+    revision = s.pathRevision;
+    app::replaceDocument(s, documentWith(2), "");
+    CHECK(s.pathRevision > revision);
+}
+
+TEST_CASE("edits: a widget edit without changes records nothing") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(2), "");
+    app::beginWidgetEdit(s);
+    app::endWidgetEdit(s);
+    CHECK(s.history.undoCount() == 0);
+}
+
+TEST_CASE("edits: an empty keyframe keeps the path finite") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(3), "");
+    app::applyEdit(s, [](Document& d) { d.keyframes.insertEmpty(); });
+    REQUIRE(s.document.keyframes.size() == 4);
+    for (int i = 0; i <= 20; ++i) {
+        const campath::CameraPose p = s.path.evaluate(s.path.duration() * i / 20.0);
+        CHECK(std::isfinite(p.position.x));
+        CHECK(std::isfinite(p.frame.forward.y));
+    }
+}
+
+TEST_CASE("capture: focus distance from the hit, else the current key, else the default") {
+    const glm::dvec3 eye(0, 2, 10), fwd(0, 0, -1);
+    Keyframe cur = key(0.0, 7.0);
+    cur.lookAt = cur.position + glm::dvec3(0, 0, 4);
+    Keyframe k = app::captureKeyframe(eye, fwd, 3.0, &cur);
+    CHECK(k.lookAt.z == doctest::Approx(7.0));
+    CHECK(k.velocity == 7.0);
+    k = app::captureKeyframe(eye, fwd, std::nullopt, &cur);
+    CHECK(k.lookAt.z == doctest::Approx(6.0));
+    k = app::captureKeyframe(eye, fwd, std::nullopt, nullptr);
+    CHECK(k.velocity == app::kFirstKeyVelocity);
+    CHECK(k.tangentLength == app::kFirstKeyTangentLength);
+    CHECK(k.lookAt.z == doctest::Approx(10.0 - app::kDefaultLookDistance));
+}
+
+TEST_CASE("scene: rays hit the ground, boxes, and miss the sky") {
+    const app::DemoScene scene = app::makeDemoScene();
+    const auto ground = app::castRay(scene, {20, 10, 20}, {0, -1, 0});
+    REQUIRE(ground);
+    CHECK(*ground == doctest::Approx(10.0));
+    CHECK_FALSE(app::castRay(scene, {-12, 2, 2}, {0, 1, 0}));
+    // The arch's left leg spans x 0.2..1.2 at z in -0.6..0.6.
+    const auto leg = app::castRay(scene, {-10, 1, 0}, {1, 0, 0});
+    REQUIRE(leg);
+    CHECK(*leg <= 10.2 + 1e-9);
+}
+
+TEST_CASE("playback: loops, stops at the end, clamps") {
+    app::Playback p;
+    app::togglePlay(p, 10.0);
+    app::advancePlayback(p, 12.0, 10.0);
+    CHECK(p.time == doctest::Approx(2.0));
+    p.loop = false;
+    app::advancePlayback(p, 20.0, 10.0);
+    CHECK(p.time == 10.0);
+    CHECK_FALSE(p.playing);
+    app::advancePlayback(p, 0.0, 4.0);
+    CHECK(p.time == 4.0);
+    app::stopPlayback(p);
+    CHECK(p.time == 0.0);
+}
+
+TEST_CASE("frame stats: median and 95th percentile") {
+    std::vector<double> ms;
+    for (int i = 1; i <= 100; ++i) ms.push_back(i);
+    const app::FrameStats s = app::summarizeFrameTimes(ms);
+    CHECK(s.medianMs == doctest::Approx(50.5));
+    CHECK(s.p95Ms == 95.0);
+    CHECK(app::summarizeFrameTimes({}).frames == 0);
+}
+
+TEST_CASE("config: text round trip, bad lines ignored") {
+    app::EditorConfig c;
+    c.sheetWidth = 400;
+    c.velocityHeight = 250;
+    app::rememberRecentFile(c, "/a.json");
+    app::rememberRecentFile(c, "/b.json");
+    app::rememberRecentFile(c, "/a.json");
+    const app::EditorConfig back = app::parseConfig(app::formatConfig(c) + "garbage\nsheetWidth=oops\n");
+    CHECK(back.sheetWidth == 400);
+    CHECK(back.velocityHeight == 250);
+    REQUIRE(back.recentFiles.size() == 2);
+    CHECK(back.recentFiles[0] == "/a.json");
+}
+
+TEST_CASE("options: screenshot, frames, bench, file") {
+    std::string error;
+    auto o = app::parseEditorOptions({"--screenshot", "x.png", "--frames", "5", "scene.json"}, error);
+    REQUIRE(o);
+    CHECK(o->screenshotPath == "x.png");
+    CHECK(o->frames == 5);
+    CHECK(o->file == "scene.json");
+    CHECK(o->automated());
+    CHECK_FALSE(app::parseEditorOptions({"--frames", "0"}, error));
+    CHECK_FALSE(app::parseEditorOptions({"a.json", "b.json"}, error));
+}
+
+TEST_CASE("fly camera: forward, orbit keeps the distance") {
+    app::FlyCamera c;
+    app::lookAlong(c, {1, 0, 0});
+    CHECK(app::cameraForward(c).x == doctest::Approx(1.0));
+    c.position = {0, 0, 0};
+    app::flyCamera(c, {0, 0, 1}, 2.0);
+    CHECK(c.position.x == doctest::Approx(2.0 * c.speed));
+    const glm::dvec3 pivot = c.position + app::cameraForward(c) * 5.0;
+    app::orbitCamera(c, pivot, 30.0, 10.0);
+    CHECK(glm::length(pivot - c.position) == doctest::Approx(5.0));
+}
+
+TEST_CASE("edits: dragging a tangent length on a 1000-key path stays fast (incremental re-bake)") {
+    app::EditorState s;
+    std::vector<Keyframe> keys;
+    for (int i = 0; i < 1000; ++i) {
+        Keyframe k = key(0.0);
+        k.position = {14.0 * std::cos(i * 0.157), 2.0 + 0.004 * i, 14.0 * std::sin(i * 0.157)};
+        k.lookAt = {0.0, 2.0, 0.0};
+        keys.push_back(k);
+    }
+    Document d;
+    d.keyframes = campath::KeyframeList(keys);
+    app::replaceDocument(s, d, "");
+    app::beginWidgetEdit(s);
+    const auto start = std::chrono::steady_clock::now();
+    const int steps = 200;  // a drag of 200 frames
+    for (int i = 0; i < steps; ++i) {
+        Keyframe k = s.document.keyframes[500];
+        k.tangentLength = 2.5 + 0.01 * i;
+        app::setKeyframe(s, 500, k);
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / steps;
+    app::endWidgetEdit(s);
+    // Reported, not asserted: speed targets are benchmarks. The drag re-bakes incrementally and
+    // the result equals a full bake.
+    MESSAGE("one tangent-length drag step on 1000 keys: " << ms << " ms");
+    const campath::CameraPath full(s.document);
+    CHECK(full.duration() == doctest::Approx(s.path.duration()).epsilon(1e-12));
+    CHECK(s.history.undoCount() == 1);
+    CHECK(s.pathChange.keys);
+}

@@ -1,0 +1,62 @@
+# GUI tests: the editor's GUI-free model (unit tests), a screenshot of the real window, and the
+# editor driven by real key presses under Xvfb. The window tests start their own Xvfb (xvfb-run),
+# so they pass with or without a DISPLAY.
+
+add_executable(png_check png_check.cpp)
+target_link_libraries(png_check PRIVATE stb::stb)
+add_executable(make_scene make_scene.cpp)
+target_link_libraries(make_scene PRIVATE campath::campath)
+
+# app::GuiRenderer (kept panel pixels) against ImGui's backend, frame by frame (needs a display).
+add_executable(gui_renderer_tests gui_renderer_tests.cpp)
+target_link_libraries(gui_renderer_tests PRIVATE editor_ui doctest::doctest)
+target_compile_options(gui_renderer_tests PRIVATE -Wall -Wextra)
+
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(PYTHON3 python3)
+set(GUI_SCENE ${PROJECT_SOURCE_DIR}/assets/demo.json)
+
+if(XVFB_RUN)
+  add_test(NAME "gui: screenshot shows the scene and the path"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:png_check>
+            ${GUI_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/screenshot.png)
+  set_tests_properties("gui: screenshot shows the scene and the path" PROPERTIES TIMEOUT 180 LABELS gui RUN_SERIAL TRUE)
+  add_test(NAME "gui: bench 1000 keyframes"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>
+            ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties("gui: bench 1000 keyframes" PROPERTIES TIMEOUT 300 LABELS "gui;benchmark" RUN_SERIAL TRUE)
+  add_test(NAME "gui: kept panel pixels equal drawing them, frame by frame"
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:gui_renderer_tests>)
+  set_tests_properties("gui: kept panel pixels equal drawing them, frame by frame" PROPERTIES TIMEOUT 120 LABELS gui RUN_SERIAL TRUE)
+  if(XDOTOOL AND PYTHON3)
+    add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    add_test(NAME "gui: autosave, SIGKILL, restore with Enter, save"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recovery_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: autosave, SIGKILL, restore with Enter, save" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    # Mouse: look (right drag), orbit (middle drag, Alt + left drag), a tangent handle drag, the
+    # sheet splitter (editor.ini); each checks what the editor saved.
+    set(MOUSE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/mouse_test.sh)
+    foreach(mouse_case IN ITEMS "look|right drag turns the view 15 degrees"
+                                "orbit|middle drag orbits the point under the cursor"
+                                "orbit-alt|Alt + left drag orbits the point under the cursor"
+                                "splitter|dragging the sheet splitter persists in editor.ini")
+      string(REPLACE "|" ";" parts "${mouse_case}")
+      list(GET parts 0 name)
+      list(GET parts 1 what)
+      add_test(NAME "gui: mouse: ${what}" COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${GUI_SCENE} ${name})
+      set_tests_properties("gui: mouse: ${what}" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    endforeach()
+    find_program(FFMPEG ffmpeg)
+    if(FFMPEG)  # the handles are found in a screen capture
+      add_test(NAME "gui: mouse: dragging a tangent handle lengthens the tangent"
+        COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${CMAKE_CURRENT_SOURCE_DIR}/tangent_scene.json tangent)
+      set_tests_properties("gui: mouse: dragging a tangent handle lengthens the tangent" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    endif()
+    add_test(NAME "gui: File > Render, progress modal, Escape cancels"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: File > Render, progress modal, Escape cancels" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+  endif()
+endif()

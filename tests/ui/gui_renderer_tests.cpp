@@ -1,0 +1,146 @@
+// app::GuiRenderer against ImGui's OpenGL3 backend drawing the same frames: the pixels must be the
+// same in every frame while windows stay, change, move, open, and while the "3D view" under one
+// of them changes. Runs under xvfb-run (see CMakeLists.txt).
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "ui/gui_renderer.h"
+
+namespace {
+
+// Size of the test window (pixels).
+constexpr int kWidth = 640;
+constexpr int kHeight = 360;
+// Background the frame is cleared to (RGBA).
+constexpr float kBackground[4] = {0.075f, 0.078f, 0.086f, 1.0f};
+// Where the stand-in for the 3D view is (display coordinates): under the window "Scene side".
+const ImVec2 kSceneMin(330, 10), kSceneMax(630, 300);
+
+// A GL 3.3 window with an ImGui context using the OpenGL3 backend (no platform backend: the
+// display size is set by hand).
+struct GuiContext {
+    GLFWwindow* window = nullptr;
+    GuiContext() {
+        REQUIRE(glfwInit());
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+        window = glfwCreateWindow(kWidth, kHeight, "gui_renderer_tests", nullptr, nullptr);
+        REQUIRE(window);
+        glfwMakeContextCurrent(window);
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;
+        ImGui::GetIO().DisplaySize = ImVec2(kWidth, kHeight);
+        ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+        REQUIRE(ImGui_ImplOpenGL3_Init("#version 330 core"));
+    }
+    ~GuiContext() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui::DestroyContext();
+        glfwDestroyWindow(window);
+        glfwTerminate();
+    }
+};
+
+// Enough text for a list of several hundred triangles.
+void manyLines(const char* word, int count) {
+    for (int i = 0; i < count; ++i) ImGui::Text("%s %d: the quick brown fox", word, i);
+}
+
+// The frame's windows; `frame` decides what changes.
+void buildFrame(int frame) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
+    // Moves by 5 pixels from frame 15 on; its text changes in frames 4 and 5.
+    ImGui::SetNextWindowPos(ImVec2(frame >= 15 ? 15.0f : 10.0f, 10));
+    ImGui::SetNextWindowSize(ImVec2(300, 330));
+    ImGui::Begin("Panel", nullptr, fixed);
+    // Drawn by the parent under its child; its colour changes from frame 8 on.
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 150), ImVec2(p.x + 280, p.y + 300),
+                                              frame >= 8 ? IM_COL32(90, 40, 40, 255) : IM_COL32(40, 40, 90, 255));
+    manyLines(frame == 4 || frame == 5 ? "changed" : "line", 8);
+    ImGui::SetCursorScreenPos(ImVec2(p.x + 10, p.y + 160));
+    ImGui::BeginChild("child", ImVec2(260, 130), true);
+    manyLines("child", 12);
+    ImGui::EndChild();
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(330, 10));
+    ImGui::SetNextWindowSize(ImVec2(300, 290));
+    ImGui::Begin("Scene side", nullptr, fixed | ImGuiWindowFlags_NoBackground);
+    manyLines("over the scene", 14);
+    ImGui::End();
+    // A tooltip over the panel in frames 10 to 13 (ImGui shows it from its second frame on).
+    if (frame >= 10 && frame <= 13) {
+        ImGui::SetNextWindowPos(ImVec2(100, 100));
+        ImGui::BeginTooltip();
+        ImGui::TextUnformatted("a tooltip over the panel");
+        ImGui::EndTooltip();
+    }
+    ImGui::Render();
+}
+
+// Clear the frame and draw the changing stand-in for the 3D view.
+void clearFrame(int frame) {
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, kWidth, kHeight);
+    glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(static_cast<GLint>(kSceneMin.x), kHeight - static_cast<GLint>(kSceneMax.y),
+              static_cast<GLsizei>(kSceneMax.x - kSceneMin.x), static_cast<GLsizei>(kSceneMax.y - kSceneMin.y));
+    glClearColor(0.2f + 0.05f * static_cast<float>(frame % 10), 0.5f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+std::vector<unsigned char> readFrame() {
+    std::vector<unsigned char> pixels(static_cast<std::size_t>(kWidth) * kHeight * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    return pixels;
+}
+
+}  // namespace
+
+TEST_CASE("the same pixels as the backend in every frame; unchanged big windows are copied") {
+    GuiContext context;
+    app::GuiRenderer renderer;
+    std::vector<int> copied;
+    for (int frame = 0; frame < 20; ++frame) {
+        CAPTURE(frame);
+        buildFrame(frame);
+        clearFrame(frame);
+        renderer.render(ImGui::GetDrawData(), kSceneMin, kSceneMax);
+        const std::vector<unsigned char> kept = readFrame();
+        copied.push_back(renderer.listsCopied());
+        clearFrame(frame);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        const std::vector<unsigned char> direct = readFrame();
+        REQUIRE(kept.size() == direct.size());
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < kept.size(); ++i) differing += kept[i] != direct[i] ? 1 : 0;
+        CHECK(differing == 0);
+        glfwSwapBuffers(context.window);
+    }
+    // Per frame: ImGui lays windows out in frames 0 and 1, so a list is first unchanged in frame 2:
+    // drawn once more and its pixels taken, then copied (3). The window over the scene is never
+    // copied, so at most the panel and its child are. 4: the panel's text changes (its child is
+    // then over a changed list); 5: taken again; 6: the text changes back; 7: taken; 8: the panel
+    // draws another colour under the child; 9: taken; 10: copied (the tooltip is not drawn in its
+    // first frame); 11: the tooltip shows (another set of lists: nothing copied); 12: taken;
+    // 13: copied under the tooltip; 14: the tooltip closes; 15: the panel moves; 16: taken.
+    CHECK(copied == std::vector<int>{0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 2, 0, 0, 2, 0, 0, 0, 2, 2, 2});
+    renderer.destroy();
+}
