@@ -1,6 +1,5 @@
 #include "model/document_edits.h"
 
-#include <cstdio>
 #include <utility>
 
 #include "model/keyframe_capture.h"
@@ -13,8 +12,8 @@ void refreshDiagnostics(EditorState& s) {
     s.diagnostics = s.path.diagnostics();
     s.keyProblems.assign(s.document.keyframes.size(), KeyProblem::None);
     for (const campath::Diagnostic& d : s.diagnostics) {
-        std::size_t i = 0;
-        if (std::sscanf(d.place.c_str(), "segments[%zu]", &i) != 1) continue;
+        if (!d.segment) continue;
+        const std::size_t i = *d.segment;
         const KeyProblem p = d.severity == campath::Diagnostic::Severity::Error ? KeyProblem::Error : KeyProblem::Warning;
         for (std::size_t k : {i, i + 1})
             if (k < s.keyProblems.size() && s.keyProblems[k] < p) s.keyProblems[k] = p;

@@ -47,8 +47,6 @@ std::vector<Keyframe> sanitizedKeys(const std::vector<Keyframe>& in, std::size_t
     return out;
 }
 
-std::string segmentPlace(std::size_t i) { return "segments[" + std::to_string(i) + "]"; }
-
 }  // namespace
 
 void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i) {
@@ -250,19 +248,21 @@ Diagnostics CameraPath::diagnostics() const {
     Diagnostics out;
     for (std::size_t i = 0; i < segments_.size(); ++i) {
         const SegmentInfo info = segment(i);
-        if (info.neverArrives)
-            out.push_back({Diagnostic::Severity::Error, segmentPlace(i),
-                           segments_[i].ramp.meanSpeed() <= 0.0
-                               ? "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                                     " both have velocity 0: the camera would never arrive"
-                               : "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                                     " are so slow that the segment would last over 1e12 s"});
+        if (info.neverArrives) {
+            const bool stopped = segments_[i].ramp.meanSpeed() <= 0.0;
+            out.push_back(Diagnostic::atSegment(
+                Diagnostic::Severity::Error, stopped ? Diagnostic::Code::SegmentNeverArrives : Diagnostic::Code::SegmentTooSlow, i,
+                stopped ? "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                              " both have velocity 0: the camera would never arrive"
+                        : "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                              " are so slow that the segment would last over 1e12 s"));
+        }
         if (info.ambiguousTurn) {
             char angle[32];
             std::snprintf(angle, sizeof angle, "%.1f", info.viewTurnDegrees);
-            out.push_back({Diagnostic::Severity::Warning, segmentPlace(i),
-                           std::string("the view turns ") + angle +
-                               " degrees; the turn direction is ambiguous (turning about world up)"});
+            out.push_back(Diagnostic::atSegment(Diagnostic::Severity::Warning, Diagnostic::Code::AmbiguousTurn, i,
+                                                std::string("the view turns ") + angle +
+                                                    " degrees; the turn direction is ambiguous (turning about world up)"));
         }
     }
     return out;

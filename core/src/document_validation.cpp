@@ -6,12 +6,18 @@
 namespace campath {
 namespace {
 
-std::string keyPlace(std::size_t i, const char* field) {
-    return "keyframes[" + std::to_string(i) + "]." + field;
+using Code = Diagnostic::Code;
+constexpr Diagnostic::Severity kError = Diagnostic::Severity::Error;
+
+// An error about `field` of the document's settings (or root).
+void error(Diagnostics& out, const char* field, std::string message) {
+    out.push_back(Diagnostic::atField(kError, Code::OutOfRange, field, std::move(message)));
 }
 
-void error(Diagnostics& out, std::string place, std::string message) {
-    out.push_back({Diagnostic::Severity::Error, std::move(place), std::move(message)});
+// An error about `field` of keyframe i: NotFinite when the message says so, else OutOfRange.
+void keyError(Diagnostics& out, std::size_t i, const char* field, std::string message) {
+    const Code code = message == "must be finite" ? Code::NotFinite : Code::OutOfRange;
+    out.push_back(Diagnostic::atKeyframe(kError, code, i, field, std::move(message)));
 }
 
 bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -36,20 +42,20 @@ Diagnostics validateDocument(const Document& document) {
     const auto& keys = document.keyframes.keys();
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Keyframe& k = keys[i];
-        if (!finite3(k.position)) error(out, keyPlace(i, "position"), "must be finite");
-        else if (!inRange3(k.position)) error(out, keyPlace(i, "position"), "coordinates must be within +-1e9");
-        if (!finite3(k.lookAt)) error(out, keyPlace(i, "lookAt"), "must be finite");
-        else if (!inRange3(k.lookAt)) error(out, keyPlace(i, "lookAt"), "coordinates must be within +-1e9");
-        if (!std::isfinite(k.velocity)) error(out, keyPlace(i, "velocity"), "must be finite");
-        else if (k.velocity < 0.0) error(out, keyPlace(i, "velocity"), "must be >= 0");
-        else if (k.velocity > kMaxVelocity) error(out, keyPlace(i, "velocity"), "must be <= 1e9");
-        if (!std::isfinite(k.tangentLength)) error(out, keyPlace(i, "tangentLength"), "must be finite");
-        else if (k.tangentLength < 0.0) error(out, keyPlace(i, "tangentLength"), "must be >= 0");
-        else if (k.tangentLength > kMaxTangentLength) error(out, keyPlace(i, "tangentLength"), "must be <= 1e9");
+        if (!finite3(k.position)) keyError(out, i, "position", "must be finite");
+        else if (!inRange3(k.position)) keyError(out, i, "position", "coordinates must be within +-1e9");
+        if (!finite3(k.lookAt)) keyError(out, i, "lookAt", "must be finite");
+        else if (!inRange3(k.lookAt)) keyError(out, i, "lookAt", "coordinates must be within +-1e9");
+        if (!std::isfinite(k.velocity)) keyError(out, i, "velocity", "must be finite");
+        else if (k.velocity < 0.0) keyError(out, i, "velocity", "must be >= 0");
+        else if (k.velocity > kMaxVelocity) keyError(out, i, "velocity", "must be <= 1e9");
+        if (!std::isfinite(k.tangentLength)) keyError(out, i, "tangentLength", "must be finite");
+        else if (k.tangentLength < 0.0) keyError(out, i, "tangentLength", "must be >= 0");
+        else if (k.tangentLength > kMaxTangentLength) keyError(out, i, "tangentLength", "must be <= 1e9");
         if (!std::isfinite(k.fov) || k.fov <= 0.0 || k.fov >= 180.0)
-            error(out, keyPlace(i, "fov"), "must be in (0, 180) degrees");
-        if (!std::isfinite(k.roll)) error(out, keyPlace(i, "roll"), "must be finite");
-        else if (std::abs(k.roll) > kMaxRollDegrees) error(out, keyPlace(i, "roll"), "must be within +-1e6 degrees");
+            keyError(out, i, "fov", "must be in (0, 180) degrees");
+        if (!std::isfinite(k.roll)) keyError(out, i, "roll", "must be finite");
+        else if (std::abs(k.roll) > kMaxRollDegrees) keyError(out, i, "roll", "must be within +-1e6 degrees");
     }
     return out;
 }

@@ -21,17 +21,31 @@ namespace {
 
 using nlohmann::json;
 
+using Code = Diagnostic::Code;
+constexpr Diagnostic::Severity kError = Diagnostic::Severity::Error;
+constexpr Diagnostic::Severity kWarning = Diagnostic::Severity::Warning;
+
+// Where in the document a check looks: a field of keyframe `keyframe`, or a field from the root.
+struct Where {
+    std::optional<std::size_t> keyframe;
+    std::string field;
+    // One level down: the object member `key`.
+    Where operator/(const std::string& key) const { return {keyframe, field.empty() ? key : field + "." + key}; }
+    // One level down: the array element `i`.
+    Where at(std::size_t i) const { return {keyframe, field + "[" + std::to_string(i) + "]"}; }
+};
+
 // Collects diagnostics while walking the JSON tree; every check names its place.
 class Reader {
 public:
     explicit Reader(Diagnostics& out) : out_(out) {}
 
-    void error(const std::string& place, const std::string& message) {
-        out_.push_back({Diagnostic::Severity::Error, place, message});
+    void report(Diagnostic::Severity severity, const Where& where, Code code, const std::string& message) {
+        out_.push_back(where.keyframe ? Diagnostic::atKeyframe(severity, code, *where.keyframe, where.field, message)
+                                      : Diagnostic::atField(severity, code, where.field, message));
     }
-    void warning(const std::string& place, const std::string& message) {
-        out_.push_back({Diagnostic::Severity::Warning, place, message});
-    }
+    void error(const Where& where, Code code, const std::string& message) { report(kError, where, code, message); }
+    void warning(const Where& where, Code code, const std::string& message) { report(kWarning, where, code, message); }
 
     static const char* typeName(const json& j) {
         switch (j.type()) {
@@ -46,52 +60,54 @@ public:
     }
 
     // A finite number; reports and returns false otherwise.
-    bool number(const json& j, const std::string& place, double& out) {
+    bool number(const json& j, const Where& where, double& out) {
         if (!j.is_number()) {
-            error(place, std::string("must be a number, not ") + typeName(j));
+            error(where, Code::WrongType, std::string("must be a number, not ") + typeName(j));
             return false;
         }
         out = j.get<double>();
         if (!std::isfinite(out)) {
-            error(place, "must be a finite number");
+            error(where, Code::NotFinite, "must be a finite number");
             return false;
         }
         return true;
     }
 
-    bool vec3(const json& j, const std::string& place, glm::dvec3& out) {
+    bool vec3(const json& j, const Where& where, glm::dvec3& out) {
         if (!j.is_array() || j.size() != 3) {
-            error(place, j.is_array() ? "must have exactly 3 numbers, has " + std::to_string(j.size())
-                                      : std::string("must be an array of 3 numbers, not ") + typeName(j));
+            error(where, Code::WrongType,
+                  j.is_array() ? "must have exactly 3 numbers, has " + std::to_string(j.size())
+                               : std::string("must be an array of 3 numbers, not ") + typeName(j));
             return false;
         }
         bool ok = true;
-        for (int c = 0; c < 3; ++c) ok = number(j[static_cast<std::size_t>(c)], place + "[" + std::to_string(c) + "]", out[c]) && ok;
+        for (int c = 0; c < 3; ++c)
+            ok = number(j[static_cast<std::size_t>(c)], where.at(static_cast<std::size_t>(c)), out[c]) && ok;
         return ok;
     }
 
-    void unknownKeys(const json& object, const std::string& place, std::initializer_list<const char*> known) {
+    void unknownKeys(const json& object, const Where& where, std::initializer_list<const char*> known) {
         for (const auto& item : object.items()) {
             bool isKnown = false;
             for (const char* k : known) isKnown = isKnown || item.key() == k;
-            if (!isKnown) warning(place.empty() ? item.key() : place + "." + item.key(), "unknown key, ignored");
+            if (!isKnown) warning(where / item.key(), Code::UnknownKey, "unknown key, ignored");
         }
     }
 
     template <class E>
-    void enumeration(const json& object, const char* key, const std::string& place,
+    void enumeration(const json& object, const char* key, const Where& where,
                      std::optional<E> (*parse)(std::string_view), const std::string& names, E& out) {
         const auto it = object.find(key);
         if (it == object.end()) return;
         if (!it->is_string()) {
-            error(place, std::string("must be a string (one of ") + names + "), not " + typeName(*it));
+            error(where, Code::WrongType, std::string("must be a string (one of ") + names + "), not " + typeName(*it));
             return;
         }
         const std::string value = it->get<std::string>();
         if (const auto parsed = parse(value))
             out = *parsed;
         else
-            error(place, "unknown value \"" + value + "\" (expected one of " + names + ")");
+            error(where, Code::UnknownValue, "unknown value \"" + value + "\" (expected one of " + names + ")");
     }
 
 private:
@@ -131,6 +147,14 @@ std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::si
     return {line, column};
 }
 
+// A malformed-JSON error at 1-based (line, column) of `file`.
+Diagnostic atPosition(const std::string& file, std::pair<std::size_t, std::size_t> position, std::string message) {
+    Diagnostic d = Diagnostic::atFile(Code::MalformedJson, file, std::move(message));
+    d.line = position.first;
+    d.column = position.second;
+    return d;
+}
+
 // nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
 std::string parseErrorReason(const std::string& what) {
     const std::size_t colon = what.find(": ");
@@ -138,29 +162,31 @@ std::string parseErrorReason(const std::string& what) {
 }
 
 void readSettings(Reader& r, const json& j, PathSettings& s) {
+    const Where settings{std::nullopt, "settings"};
     if (!j.is_object()) {
-        r.error("settings", std::string("must be an object, not ") + Reader::typeName(j));
+        r.error(settings, Code::WrongType, std::string("must be an object, not ") + Reader::typeName(j));
         return;
     }
-    r.unknownKeys(j, "settings", {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength",
-                                  "arcLengthSamples", "midpointTolerance", "varianceTolerance"});
+    r.unknownKeys(j, settings, {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength",
+                                "arcLengthSamples", "midpointTolerance", "varianceTolerance"});
     if (const auto it = j.find("easeFraction"); it != j.end()) {
         double v = 0.0;
-        if (r.number(*it, "settings.easeFraction", v)) {
-            if (v < 0.0 || v > 0.5) r.error("settings.easeFraction", "must be in [0, 0.5]");
+        if (r.number(*it, settings / "easeFraction", v)) {
+            if (v < 0.0 || v > 0.5) r.error(settings / "easeFraction", Code::OutOfRange, "must be in [0, 0.5]");
             else s.easeFraction = v;
         }
     }
-    r.enumeration(j, "speedProfile", "settings.speedProfile", &parseSpeedProfile, speedProfileNames(), s.speedProfile);
-    r.enumeration(j, "tangentMode", "settings.tangentMode", &parseTangentMode, tangentModeNames(), s.tangentMode);
-    r.enumeration(j, "viewInterpolation", "settings.viewInterpolation", &parseViewInterpolation,
+    r.enumeration(j, "speedProfile", settings / "speedProfile", &parseSpeedProfile, speedProfileNames(), s.speedProfile);
+    r.enumeration(j, "tangentMode", settings / "tangentMode", &parseTangentMode, tangentModeNames(), s.tangentMode);
+    r.enumeration(j, "viewInterpolation", settings / "viewInterpolation", &parseViewInterpolation,
                   viewInterpolationNames(), s.viewInterpolation);
-    r.enumeration(j, "arcLength", "settings.arcLength", &parseArcLengthMethod, arcLengthMethodNames(), s.arcLength);
+    r.enumeration(j, "arcLength", settings / "arcLength", &parseArcLengthMethod, arcLengthMethodNames(), s.arcLength);
     if (const auto it = j.find("arcLengthSamples"); it != j.end()) {
         double v = 0.0;
-        if (r.number(*it, "settings.arcLengthSamples", v)) {
+        if (r.number(*it, settings / "arcLengthSamples", v)) {
             if (v != std::floor(v) || v < 1 || v > kMaxArcLengthSamples)
-                r.error("settings.arcLengthSamples", "must be an integer in [1, " + std::to_string(kMaxArcLengthSamples) + "]");
+                r.error(settings / "arcLengthSamples", Code::OutOfRange,
+                        "must be an integer in [1, " + std::to_string(kMaxArcLengthSamples) + "]");
             else
                 s.arcLengthSamples = static_cast<int>(v);
         }
@@ -169,39 +195,39 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
         const auto it = j.find(key);
         if (it == j.end()) return;
         double v = 0.0;
-        const std::string place = std::string("settings.") + key;
-        if (!r.number(*it, place, v)) return;
-        if (!(v > 0.0) || v > max) r.error(place, std::string("must be in ") + range);
+        if (!r.number(*it, settings / key, v)) return;
+        if (!(v > 0.0) || v > max) r.error(settings / key, Code::OutOfRange, std::string("must be in ") + range);
         else out = v;
     };
     positive("midpointTolerance", kMaxMidpointTolerance, "(0, 1e9]", s.midpointTolerance);
     positive("varianceTolerance", kMaxVarianceTolerance, "(0, 1e18]", s.varianceTolerance);
 }
 
-void readKeyframe(Reader& r, const json& j, const std::string& place, Keyframe& k) {
+void readKeyframe(Reader& r, const json& j, std::size_t index, Keyframe& k) {
+    const Where key{index, ""};
     if (!j.is_object()) {
-        r.error(place, std::string("must be an object, not ") + Reader::typeName(j));
+        r.error(key, Code::WrongType, std::string("must be an object, not ") + Reader::typeName(j));
         return;
     }
-    r.unknownKeys(j, place, {"position", "lookAt", "velocity", "tangentLength", "fov", "roll"});
-    const auto required = [&](const char* key) -> const json* {
-        const auto it = j.find(key);
+    r.unknownKeys(j, key, {"position", "lookAt", "velocity", "tangentLength", "fov", "roll"});
+    const auto required = [&](const char* name) -> const json* {
+        const auto it = j.find(name);
         if (it == j.end()) {
-            r.error(place + "." + key, "missing (required)");
+            r.error(key / name, Code::Missing, "missing (required)");
             return nullptr;
         }
         return &*it;
     };
-    if (const json* v = required("position")) r.vec3(*v, place + ".position", k.position);
-    if (const json* v = required("lookAt")) r.vec3(*v, place + ".lookAt", k.lookAt);
-    if (const json* v = required("velocity"); v && r.number(*v, place + ".velocity", k.velocity) && k.velocity < 0.0)
-        r.error(place + ".velocity", "must be >= 0");
+    if (const json* v = required("position")) r.vec3(*v, key / "position", k.position);
+    if (const json* v = required("lookAt")) r.vec3(*v, key / "lookAt", k.lookAt);
+    if (const json* v = required("velocity"); v && r.number(*v, key / "velocity", k.velocity) && k.velocity < 0.0)
+        r.error(key / "velocity", Code::OutOfRange, "must be >= 0");
     if (const json* v = required("tangentLength");
-        v && r.number(*v, place + ".tangentLength", k.tangentLength) && k.tangentLength < 0.0)
-        r.error(place + ".tangentLength", "must be >= 0");
-    if (const auto it = j.find("fov"); it != j.end() && r.number(*it, place + ".fov", k.fov) && (k.fov <= 0.0 || k.fov >= 180.0))
-        r.error(place + ".fov", "must be in (0, 180) degrees");
-    if (const auto it = j.find("roll"); it != j.end()) r.number(*it, place + ".roll", k.roll);
+        v && r.number(*v, key / "tangentLength", k.tangentLength) && k.tangentLength < 0.0)
+        r.error(key / "tangentLength", Code::OutOfRange, "must be >= 0");
+    if (const auto it = j.find("fov"); it != j.end() && r.number(*it, key / "fov", k.fov) && (k.fov <= 0.0 || k.fov >= 180.0))
+        r.error(key / "fov", Code::OutOfRange, "must be in (0, 180) degrees");
+    if (const auto it = j.find("roll"); it != j.end()) r.number(*it, key / "roll", k.roll);
 }
 
 }  // namespace
@@ -211,20 +237,21 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
     Reader r(result.diagnostics);
     const std::string source(sourceName);
     if (text.size() > kMaxSceneFileBytes) {
-        r.error(source, "file is larger than 64 MiB (" + std::to_string(text.size()) + " bytes); refused");
+        result.diagnostics.push_back(Diagnostic::atFile(
+            Code::FileTooLarge, source, "file is larger than 64 MiB (" + std::to_string(text.size()) + " bytes); refused"));
         return result;
     }
     if (maxNesting(text) > kMaxJsonNesting) {
-        r.error(source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused");
+        result.diagnostics.push_back(Diagnostic::atFile(
+            Code::NestingTooDeep, source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused"));
         return result;
     }
     json root;
     try {
         root = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
-        const auto [line, column] = lineAndColumn(text, e.byte);
-        r.error(source + ":" + std::to_string(line) + ":" + std::to_string(column),
-                "malformed JSON: " + parseErrorReason(e.what()));
+        result.diagnostics.push_back(
+            atPosition(source, lineAndColumn(text, e.byte), "malformed JSON: " + parseErrorReason(e.what())));
         return result;
     } catch (const json::exception& e) {
         // Number overflow ("1e999") is reported without a position: find the literal instead.
@@ -232,35 +259,35 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         const std::size_t q0 = what.find('\''), q1 = what.rfind('\'');
         const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
         const std::size_t at = literal.empty() ? std::string_view::npos : text.find(literal);
-        const auto [line, column] = lineAndColumn(text, at == std::string_view::npos ? 1 : at + 1);
-        r.error(source + ":" + std::to_string(line) + ":" + std::to_string(column),
-                literal.empty() ? "malformed JSON: " + parseErrorReason(what)
-                                : "number out of range: " + literal + " (not a finite double)");
+        result.diagnostics.push_back(atPosition(source, lineAndColumn(text, at == std::string_view::npos ? 1 : at + 1),
+                                                literal.empty() ? "malformed JSON: " + parseErrorReason(what)
+                                                                : "number out of range: " + literal + " (not a finite double)"));
         return result;
     }
     if (!root.is_object()) {
-        r.error("", std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
+        r.error(Where{}, Code::WrongType, std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
         return result;
     }
-    r.unknownKeys(root, "", {"version", "settings", "keyframes"});
+    r.unknownKeys(root, Where{}, {"version", "settings", "keyframes"});
     if (const auto it = root.find("version"); it == root.end()) {
-        r.warning("version", "missing; reading as version 1");
+        r.warning(Where{std::nullopt, "version"}, Code::MissingVersion, "missing; reading as version 1");
     } else if (!it->is_number_integer() || it->get<long long>() != kSceneFileVersion) {
-        r.error("version", "unsupported version " + it->dump() + " (this build reads version 1)");
+        r.error(Where{std::nullopt, "version"}, Code::UnsupportedVersion, "unsupported version " + it->dump() + " (this build reads version 1)");
     }
     Document doc;
     if (const auto it = root.find("settings"); it != root.end()) readSettings(r, *it, doc.settings);
     std::vector<Keyframe> keys;
+    const Where keyframes{std::nullopt, "keyframes"};
     if (const auto it = root.find("keyframes"); it == root.end()) {
-        r.error("keyframes", "missing (required; may be an empty array)");
+        r.error(keyframes, Code::Missing, "missing (required; may be an empty array)");
     } else if (!it->is_array()) {
-        r.error("keyframes", std::string("must be an array, not ") + Reader::typeName(*it));
+        r.error(keyframes, Code::WrongType, std::string("must be an array, not ") + Reader::typeName(*it));
     } else if (it->size() > kMaxKeyframes) {
-        r.error("keyframes", "has " + std::to_string(it->size()) + " entries; at most 1000000 are accepted");
+        r.error(keyframes, Code::TooMany, "has " + std::to_string(it->size()) + " entries; at most 1000000 are accepted");
     } else {
         keys.resize(it->size());
         for (std::size_t i = 0; i < keys.size(); ++i)
-            readKeyframe(r, (*it)[i], "keyframes[" + std::to_string(i) + "]", keys[i]);
+            readKeyframe(r, (*it)[i], i, keys[i]);
     }
     if (hasErrors(result.diagnostics)) return result;
     doc.keyframes = KeyframeList(std::move(keys));
@@ -278,21 +305,21 @@ LoadResult loadSceneFile(const std::string& path) {
     LoadResult result;
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) {
-        result.diagnostics.push_back({Diagnostic::Severity::Error, path, std::string("cannot open: ") + std::strerror(errno)});
+        result.diagnostics.push_back(Diagnostic::atFile(Code::FileUnreadable, path, std::string("cannot open: ") + std::strerror(errno)));
         return result;
     }
     if (S_ISDIR(st.st_mode)) {
-        result.diagnostics.push_back({Diagnostic::Severity::Error, path, "is a folder, not a scene file"});
+        result.diagnostics.push_back(Diagnostic::atFile(Code::NotARegularFile, path, "is a folder, not a scene file"));
         return result;
     }
     if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes) {
-        result.diagnostics.push_back({Diagnostic::Severity::Error, path,
-                                      "file is larger than 64 MiB (" + std::to_string(st.st_size) + " bytes); refused"});
+        result.diagnostics.push_back(Diagnostic::atFile(
+            Code::FileTooLarge, path, "file is larger than 64 MiB (" + std::to_string(st.st_size) + " bytes); refused"));
         return result;
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        result.diagnostics.push_back({Diagnostic::Severity::Error, path, std::string("cannot open: ") + std::strerror(errno)});
+        result.diagnostics.push_back(Diagnostic::atFile(Code::FileUnreadable, path, std::string("cannot open: ") + std::strerror(errno)));
         return result;
     }
     std::ostringstream buffer;
@@ -300,7 +327,7 @@ LoadResult loadSceneFile(const std::string& path) {
     result = parseScene(buffer.str(), path);
     // Name the file in every message that is placed inside the JSON.
     for (Diagnostic& d : result.diagnostics)
-        if (d.place.rfind(path, 0) != 0) d.place = d.place.empty() ? path : path + ": " + d.place;
+        if (d.file.empty()) d.file = path;
     return result;
 }
 

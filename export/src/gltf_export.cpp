@@ -101,12 +101,12 @@ bool isGlbPath(const std::string& path) {
     return ext == ".glb";
 }
 
-std::string gltfBytes(const std::vector<campath::FrameSample>& input, const GltfCameraSettings& settings, bool binary) {
+std::string gltfBytes(const std::vector<campath::FrameSample>& sampled, const GltfCameraSettings& settings, bool binary) {
     // Times in float must strictly increase (an animation input the validator accepts): a frame
     // whose float time does not exceed the previous one replaces it.
     std::vector<campath::FrameSample> frames;
-    frames.reserve(input.size());
-    for (const campath::FrameSample& f : input) {
+    frames.reserve(sampled.size());
+    for (const campath::FrameSample& f : sampled) {
         if (!frames.empty() && static_cast<float>(f.time) <= static_cast<float>(frames.back().time))
             frames.back() = f;
         else

@@ -200,8 +200,13 @@ TEST_CASE("camera path: diagnostics name the segment") {
     const campath::Diagnostics d = path.diagnostics();
     REQUIRE(d.size() == 2);
     CHECK(d[0].severity == campath::Diagnostic::Severity::Warning);
-    CHECK(d[0].place == "segments[0]");
+    CHECK(d[0].place() == "segments[0]");
+    CHECK(d[0].segment == std::optional<std::size_t>{0});
+    CHECK(d[0].code == campath::Diagnostic::Code::AmbiguousTurn);
     CHECK(d[1].severity == campath::Diagnostic::Severity::Error);
+    CHECK(d[1].segment == std::optional<std::size_t>{1});
+    CHECK_FALSE(d[1].keyframe.has_value());
+    CHECK(d[1].code == campath::Diagnostic::Code::SegmentNeverArrives);
     CHECK(d[1].text() == "segments[1]: keyframes 1 and 2 both have velocity 0: the camera would never arrive");
     CHECK(path.segment(1).duration == 0.0);
     checkFinite(path.evaluate(path.duration()));

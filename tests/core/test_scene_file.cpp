@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 
 #include <doctest/doctest.h>
@@ -83,6 +84,47 @@ TEST_CASE("scene file: unknown keys warn but load") {
     CHECK(r.diagnostics[0].text() == "colour: unknown key, ignored");
     CHECK(r.diagnostics[1].text() == "settings.wobble: unknown key, ignored");
     CHECK(r.diagnostics[2].text() == "keyframes[0].note: unknown key, ignored");
+}
+
+TEST_CASE("scene file: diagnostics carry structured fields (file, keyframe, field, code, line)") {
+    using Code = Diagnostic::Code;
+    const std::string k = R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1})";
+    struct Case {
+        std::string text;
+        Code code;
+        std::optional<std::size_t> keyframe;
+        std::string field;
+        std::optional<std::size_t> line;
+    };
+    const Case cases[] = {
+        {"{\n  ]", Code::MalformedJson, std::nullopt, "", 2},
+        {R"({"version": 1, "keyframes": [)" + k + R"(, {"position": [0,"a",0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1}]})",
+         Code::WrongType, 1, "position[1]", std::nullopt},
+        {R"({"version": 1, "keyframes": [)" + k + "," + k + R"(, {"position": [0,0,0], "lookAt": [0,0,1], "velocity": -2, "tangentLength": 1}]})",
+         Code::OutOfRange, 2, "velocity", std::nullopt},
+        {R"({"version": 1, "keyframes": [{"lookAt": [0,0,1], "velocity": 1, "tangentLength": 1}]})", Code::Missing, 0, "position", std::nullopt},
+        {R"({"version": 1, "settings": {"easeFraction": 0.7}, "keyframes": []})", Code::OutOfRange, std::nullopt, "settings.easeFraction", std::nullopt},
+        {R"({"version": 1, "settings": {"arcLength": "exact"}, "keyframes": []})", Code::UnknownValue, std::nullopt, "settings.arcLength", std::nullopt},
+        {R"({"version": 3, "keyframes": []})", Code::UnsupportedVersion, std::nullopt, "version", std::nullopt},
+        {R"({"version": 1, "keyframes": [{"position": [0,0,0], "lookAt": [0,0,1e999], "velocity": 1, "tangentLength": 1}]})", Code::MalformedJson, std::nullopt, "", 1},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.text);
+        const LoadResult r = parseScene(c.text, "in.json");
+        const Diagnostic* e = campath::firstError(r.diagnostics);
+        REQUIRE(e);
+        CHECK(e->code == c.code);
+        CHECK(e->keyframe == c.keyframe);
+        CHECK(e->field == c.field);
+        CHECK(e->line == c.line);
+        CHECK_FALSE(e->segment.has_value());
+    }
+    // Unknown keys are warnings with their own code and the key as the field.
+    const LoadResult unknown = parseScene(R"({"version": 1, "keyframes": [], "extra": 1})", "in.json");
+    REQUIRE(unknown.diagnostics.size() == 1);
+    CHECK(unknown.diagnostics[0].severity == Diagnostic::Severity::Warning);
+    CHECK(unknown.diagnostics[0].code == Code::UnknownKey);
+    CHECK(unknown.diagnostics[0].field == "extra");
 }
 
 TEST_CASE("scene file: every class of bad input is refused with a message that names the place") {

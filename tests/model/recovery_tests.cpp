@@ -276,19 +276,27 @@ TEST_CASE("background job: progress, outcome, cancel") {
 
 TEST_CASE("diagnostics are shown with keys and segments counted from 1") {
     using campath::Diagnostic;
-    const Diagnostic never{Diagnostic::Severity::Error, "segments[2]",
-                           "keyframes 2 and 3 both have velocity 0: the camera would never arrive"};
+    using Code = Diagnostic::Code;
+    const Diagnostic never = Diagnostic::atSegment(Diagnostic::Severity::Error, Code::SegmentNeverArrives, 2,
+                                                   "keyframes 2 and 3 both have velocity 0: the camera would never arrive");
+    CHECK(never.text() == "segments[2]: keyframes 2 and 3 both have velocity 0: the camera would never arrive");
     CHECK(app::diagnosticDisplayText(never) ==
           "segment 3 (keys 3-4): keyframes 3 and 4 both have velocity 0: the camera would never arrive");
-    const Diagnostic turn{Diagnostic::Severity::Warning, "segments[0]", "the view turns 180.0 degrees"};
+    const Diagnostic turn = Diagnostic::atSegment(Diagnostic::Severity::Warning, Code::AmbiguousTurn, 0,
+                                                  "the view turns 180.0 degrees");
     CHECK(app::diagnosticDisplayText(turn) == "segment 1 (keys 1-2): the view turns 180.0 degrees");
-    const Diagnostic field{Diagnostic::Severity::Warning, "keyframes[9].velocity", "negative, read as 0"};
+    const Diagnostic field = Diagnostic::atKeyframe(Diagnostic::Severity::Warning, Code::OutOfRange, 9, "velocity",
+                                                    "negative, read as 0");
+    CHECK(field.text() == "keyframes[9].velocity: negative, read as 0");
     CHECK(app::diagnosticDisplayText(field) == "keyframe 10, velocity: negative, read as 0");
-    const Diagnostic file{Diagnostic::Severity::Error, "a.json:3:4", "syntax error"};
+    Diagnostic file = Diagnostic::atFile(Code::MalformedJson, "a.json", "syntax error");
+    file.line = 3;
+    file.column = 4;
+    CHECK(file.text() == "a.json:3:4: syntax error");
     CHECK(app::diagnosticDisplayText(file) == file.text());
-    const Diagnostic odd{Diagnostic::Severity::Error, "segments[x]", "m"};
-    CHECK(app::diagnosticDisplayText(odd) == odd.text());
-    const Diagnostic none{Diagnostic::Severity::Error, "", "whole document"};
+    const Diagnostic setting = Diagnostic::atField(Diagnostic::Severity::Error, Code::OutOfRange, "settings.easeFraction", "m");
+    CHECK(app::diagnosticDisplayText(setting) == "settings.easeFraction: m");
+    const Diagnostic none = Diagnostic::atField(Diagnostic::Severity::Error, Code::Invalid, "", "whole document");
     CHECK(app::diagnosticDisplayText(none) == "whole document");
 }
 
