@@ -4,10 +4,18 @@ if(CAMERA_EDITOR_FUZZ)
   return()
 endif()
 
+# A test that cannot run here (a tool is missing) still shows up: it prints why and is reported
+# as skipped by ctest (exit code 77), instead of silently not existing.
+function(add_skipped_test name reason)
+  add_test(NAME "${name}" COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${reason}")
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endfunction()
+
 find_package(doctest REQUIRED)
 include(doctest)
 
 add_subdirectory(core)
+add_subdirectory(package)
 if(CAMERA_EDITOR_BUILD_APP)
   add_subdirectory(cli)
   add_subdirectory(export)

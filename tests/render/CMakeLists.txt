@@ -12,6 +12,7 @@ set(RENDER_TEST ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh)
 
 function(render_test mode name needs_display)
   if(needs_display AND NOT XVFB_RUN)
+    add_skipped_test("render: ${name}" "xvfb-run not found (apt-get install xvfb xauth): this render test needs a display")
     return()
   endif()
   add_test(NAME "render: ${name}"

@@ -58,5 +58,11 @@ if(XVFB_RUN)
     add_test(NAME "gui: File > Render, progress modal, Escape cancels"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: File > Render, progress modal, Escape cancels" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+  else()
+    add_skipped_test("gui: window tests driven by real keys and mouse"
+                     "xdotool or python3 not found (apt-get install xdotool python3): the key and mouse tests did not run")
   endif()
+else()
+  add_skipped_test("gui: window tests under Xvfb"
+                   "xvfb-run not found (apt-get install xvfb xauth): no screenshot, key or mouse test ran")
 endif()

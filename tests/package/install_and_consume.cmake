@@ -1,0 +1,23 @@
+# cmake -P script: install campath from BUILD_DIR into WORK/prefix, build CONSUMER_SOURCE against
+# it in WORK/consumer and run it. Fails on the first step that fails.
+file(REMOVE_RECURSE ${WORK})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    string(REPLACE ";" " " shown "${ARGN}")
+    message(FATAL_ERROR "failed (${rc}): ${shown}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR}/core --prefix ${WORK}/prefix)
+if(NOT EXISTS ${WORK}/prefix/lib/cmake/campath/campathConfig.cmake)
+  message(FATAL_ERROR "no campathConfig.cmake in the installed prefix")
+endif()
+foreach(header campath/camera_path.h campath/detail/sin_cos.h)
+  if(NOT EXISTS ${WORK}/prefix/include/${header})
+    message(FATAL_ERROR "${header} missing from the installed prefix")
+  endif()
+endforeach()
+run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK}/consumer -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX}
+    -DCMAKE_PREFIX_PATH=${WORK}/prefix "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
+run(${CMAKE_COMMAND} --build ${WORK}/consumer)
+run(${WORK}/consumer/consumer)
