@@ -32,17 +32,6 @@ constexpr const char* kSampleHelp =
     "Prints CSV with header time,px,py,pz,lx,ly,lz: the camera position and look-at point\n"
     "at t = k/N for every t <= duration, and a last row at t = duration. N > 0 (may be fractional).\n";
 
-bool wantsHelp(const std::vector<std::string>& args) {
-    for (const std::string& a : args)
-        if (a == "--help" || a == "-h") return true;
-    return false;
-}
-
-int usageError(const std::string& message, const char* help) {
-    std::cerr << "camera-editor: " << message << "\n" << help;
-    return 2;
-}
-
 int runInfo(const std::vector<std::string>& args) {
     if (wantsHelp(args)) {
         std::cout << kInfoHelp;

@@ -45,4 +45,24 @@ std::optional<int> parseImageSide(const std::string& text, int max) {
     return v;
 }
 
+std::optional<ImageSize> parseImageSize(const std::string& text, int max) {
+    const std::size_t x = text.find_first_of("xX");
+    if (x == std::string::npos) return std::nullopt;
+    const auto w = parseImageSide(text.substr(0, x), max);
+    const auto h = parseImageSide(text.substr(x + 1), max);
+    if (!w || !h) return std::nullopt;
+    return ImageSize{*w, *h};
+}
+
+bool wantsHelp(const std::vector<std::string>& args) {
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h") return true;
+    return false;
+}
+
+int usageError(const std::string& message, const char* help) {
+    std::cerr << "camera-editor: " << message << "\n" << help;
+    return 2;
+}
+
 }  // namespace app

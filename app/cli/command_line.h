@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "campath/camera_path.h"
 
@@ -17,5 +18,18 @@ std::optional<double> parsePositiveNumber(const std::string& text);
 
 // `text` as an image side in pixels: decimal digits only, in [1, max]; nullopt otherwise.
 std::optional<int> parseImageSide(const std::string& text, int max);
+
+// An image size in pixels (each side in [1, the caller's maximum]).
+struct ImageSize {
+    int width = 0;
+    int height = 0;
+};
+// `text` as "WxH" (or "WXH") with both sides parseImageSide(..., max); nullopt otherwise.
+std::optional<ImageSize> parseImageSize(const std::string& text, int max);
+
+// True when any argument is --help or -h.
+bool wantsHelp(const std::vector<std::string>& args);
+// Prints "camera-editor: MESSAGE" and the command's help to stderr; returns 2 (bad usage).
+int usageError(const std::string& message, const char* help);
 
 }  // namespace app

@@ -35,21 +35,18 @@ constexpr const char* kExportHelp =
     "Options: --fps N (> 0, may be fractional), --size WxH (default 1920x1080), -o OUT (- for\n"
     "stdout). Exit 0 on success, 1 on bad input, 2 on bad usage.\n";
 
-int usageError(const std::string& message) {
-    std::cerr << "camera-editor: " << message << "\n" << kExportHelp;
-    return 2;
-}
+// Bad usage of this command: the message and the help, exit 2.
+int usageError(const std::string& message) { return app::usageError(message, kExportHelp); }
 
 }  // namespace
 
 const char* exportHelp() { return kExportHelp; }
 
 int runExportCommand(const std::vector<std::string>& args) {
-    for (const std::string& a : args)
-        if (a == "--help" || a == "-h") {
-            std::cout << kExportHelp;
-            return 0;
-        }
+    if (wantsHelp(args)) {
+        std::cout << kExportHelp;
+        return 0;
+    }
     std::string file, out;
     std::optional<campath::ExportFormat> format;
     std::optional<double> fps;
@@ -66,12 +63,10 @@ int runExportCommand(const std::vector<std::string>& args) {
             if (!fps) return usageError("--fps must be a positive number, got '" + args[i] + "'");
         } else if (a == "--size") {
             const std::string& v = args[++i];
-            const std::size_t x = v.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(0, x), kMaxImageSide);
-            const auto h = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(x + 1), kMaxImageSide);
-            if (!w || !h) return usageError("--size must be WxH with 1 <= W, H <= 65536, got '" + v + "'");
-            options.width = *w;
-            options.height = *h;
+            const auto size = parseImageSize(v, kMaxImageSide);
+            if (!size) return usageError("--size must be WxH with 1 <= W, H <= 65536, got '" + v + "'");
+            options.width = size->width;
+            options.height = size->height;
         } else if (a == "-o" || a == "--output") {
             out = args[++i];
             if (out.empty()) return usageError("-o needs a file name");

@@ -31,21 +31,18 @@ constexpr const char* kRenderHelp =
     "Options: --fps N (> 0, may be fractional), --size WxH (default 1280x720). Progress goes to\n"
     "stderr. Exit 0 on success, 1 on bad input or a failed render, 2 on bad usage.\n";
 
-int usageError(const std::string& message) {
-    std::cerr << "camera-editor: " << message << "\n" << kRenderHelp;
-    return 2;
-}
+// Bad usage of this command: the message and the help, exit 2.
+int usageError(const std::string& message) { return app::usageError(message, kRenderHelp); }
 
 }  // namespace
 
 const char* renderHelp() { return kRenderHelp; }
 
 int runRenderCommand(const std::vector<std::string>& args) {
-    for (const std::string& a : args)
-        if (a == "--help" || a == "-h") {
-            std::cout << kRenderHelp;
-            return 0;
-        }
+    if (wantsHelp(args)) {
+        std::cout << kRenderHelp;
+        return 0;
+    }
     std::string file, out;
     RenderOptions options;
     std::optional<double> fps;
@@ -58,13 +55,11 @@ int runRenderCommand(const std::vector<std::string>& args) {
             if (!fps) return usageError("--fps must be a positive number, got '" + args[i] + "'");
         } else if (a == "--size") {
             const std::string& v = args[++i];
-            const std::size_t x = v.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(0, x), kMaxRenderSize);
-            const auto h = x == std::string::npos ? std::nullopt : parseImageSide(v.substr(x + 1), kMaxRenderSize);
-            if (!w || !h)
+            const auto size = parseImageSize(v, kMaxRenderSize);
+            if (!size)
                 return usageError("--size must be WxH with 1 <= W, H <= " + std::to_string(kMaxRenderSize) + ", got '" + v + "'");
-            options.width = *w;
-            options.height = *h;
+            options.width = size->width;
+            options.height = size->height;
         } else if (a == "-o" || a == "--output") {
             out = args[++i];
             if (out.empty()) return usageError("-o needs a folder or a video file name");
