@@ -101,23 +101,25 @@ bool isGlbPath(const std::string& path) {
     return ext == ".glb";
 }
 
-std::string gltfBytes(const std::vector<campath::FrameSample>& sampled, const GltfCameraSettings& settings, bool binary) {
-    // Times in float must strictly increase (an animation input the validator accepts): a frame
-    // whose float time does not exceed the previous one replaces it.
-    std::vector<campath::FrameSample> frames;
+namespace {
+
+// `sampled` with strictly increasing float times (an animation input the validator accepts): a
+// frame whose float time does not exceed the previous one replaces it.
+std::vector<FrameSample> framesWithIncreasingFloatTimes(const std::vector<FrameSample>& sampled) {
+    std::vector<FrameSample> frames;
     frames.reserve(sampled.size());
-    for (const campath::FrameSample& f : sampled) {
+    for (const FrameSample& f : sampled) {
         if (!frames.empty() && static_cast<float>(f.time) <= static_cast<float>(frames.back().time))
             frames.back() = f;
         else
             frames.push_back(f);
     }
-    const std::vector<glm::dquat> rotations = campath::continuousRotations(frames);
+    return frames;
+}
 
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = "camera-editor";
-
+// Camera 0 and node 0 ("Camera", posed at the first frame), and the scene holding it.
+void addCameraNode(tinygltf::Model& model, const std::vector<FrameSample>& frames,
+                   const std::vector<glm::dquat>& rotations, const GltfCameraSettings& settings) {
     tinygltf::Camera camera;
     camera.name = "Camera";
     camera.type = "perspective";
@@ -136,7 +138,7 @@ std::string gltfBytes(const std::vector<campath::FrameSample>& sampled, const Gl
         node.translation = {p.x, p.y, p.z};
         node.rotation = {q.x, q.y, q.z, q.w};
     } else {
-        const glm::dquat q = campath::cameraRotation(campath::CameraPose{}.frame);
+        const glm::dquat q = cameraRotation(CameraPose{}.frame);
         node.rotation = {q.x, q.y, q.z, q.w};
     }
     model.nodes.push_back(node);
@@ -146,60 +148,67 @@ std::string gltfBytes(const std::vector<campath::FrameSample>& sampled, const Gl
     scene.nodes = {0};
     model.scenes.push_back(scene);
     model.defaultScene = 0;
+}
 
-    if (!frames.empty()) {
-        model.buffers.emplace_back();
-        std::vector<float> times, translations, quats, yfovs;
-        bool fovChanges = false;
-        for (std::size_t i = 0; i < frames.size(); ++i) {
-            const campath::CameraPose& p = frames[i].pose;
-            times.push_back(static_cast<float>(frames[i].time));
-            for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(p.position[c]));
-            // Normalize in float so the stored quaternion is unit to float precision.
-            float q[4] = {static_cast<float>(rotations[i].x), static_cast<float>(rotations[i].y),
-                          static_cast<float>(rotations[i].z), static_cast<float>(rotations[i].w)};
-            const float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-            for (float& c : q) quats.push_back(c / len);
-            yfovs.push_back(static_cast<float>(p.fov * kDegToRad));
-            // Linear interpolation of equal fovs may differ in the last bit: that is no change.
-            if (std::abs(p.fov - frames.front().pose.fov) > 1e-9) fovChanges = true;
-        }
-        const int input = addAccessor(model, times, TINYGLTF_TYPE_SCALAR, 1, "time");
-        // The spec requires min and max on animation inputs; they must equal the stored floats.
-        model.accessors[static_cast<std::size_t>(input)].minValues = {static_cast<double>(times.front())};
-        model.accessors[static_cast<std::size_t>(input)].maxValues = {static_cast<double>(times.back())};
-        const int translation = addAccessor(model, translations, TINYGLTF_TYPE_VEC3, 3, "translation");
-        const int rotation = addAccessor(model, quats, TINYGLTF_TYPE_VEC4, 4, "rotation");
-
-        tinygltf::Animation animation;
-        animation.name = "CameraPath";
-        const auto addChannel = [&](int output, const char* path) {
-            tinygltf::AnimationSampler sampler;
-            sampler.input = input;
-            sampler.output = output;
-            sampler.interpolation = "LINEAR";
-            animation.samplers.push_back(sampler);
-            tinygltf::AnimationChannel channel;
-            channel.sampler = static_cast<int>(animation.samplers.size() - 1);
-            channel.target_node = 0;
-            channel.target_path = path;
-            animation.channels.push_back(channel);
-            return &animation.channels.back();
-        };
-        addChannel(translation, "translation");
-        addChannel(rotation, "rotation");
-        if (fovChanges) {
-            const int yfov = addAccessor(model, yfovs, TINYGLTF_TYPE_SCALAR, 1, "yfov");
-            tinygltf::AnimationChannel* channel = addChannel(yfov, "pointer");
-            channel->target_node = -1;  // absent (see dropPointerChannelNodes)
-            tinygltf::Value::Object pointer;
-            pointer["pointer"] = tinygltf::Value(std::string(kYfovPointer));
-            channel->target_extensions["KHR_animation_pointer"] = tinygltf::Value(pointer);
-            model.extensionsUsed.push_back("KHR_animation_pointer");
-        }
-        model.animations.push_back(animation);
+// Animation "CameraPath" of node 0: LINEAR translation and rotation per frame, and yfov through
+// KHR_animation_pointer when the fov changes. Precondition: frames is not empty.
+void addCameraAnimation(tinygltf::Model& model, const std::vector<FrameSample>& frames,
+                        const std::vector<glm::dquat>& rotations) {
+    model.buffers.emplace_back();
+    std::vector<float> times, translations, quats, yfovs;
+    bool fovChanges = false;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const CameraPose& p = frames[i].pose;
+        times.push_back(static_cast<float>(frames[i].time));
+        for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(p.position[c]));
+        // Normalize in float so the stored quaternion is unit to float precision.
+        float q[4] = {static_cast<float>(rotations[i].x), static_cast<float>(rotations[i].y),
+                      static_cast<float>(rotations[i].z), static_cast<float>(rotations[i].w)};
+        const float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        for (float& c : q) quats.push_back(c / len);
+        yfovs.push_back(static_cast<float>(p.fov * kDegToRad));
+        // Linear interpolation of equal fovs may differ in the last bit: that is no change.
+        if (std::abs(p.fov - frames.front().pose.fov) > 1e-9) fovChanges = true;
     }
+    const int input = addAccessor(model, times, TINYGLTF_TYPE_SCALAR, 1, "time");
+    // The spec requires min and max on animation inputs; they must equal the stored floats.
+    model.accessors[static_cast<std::size_t>(input)].minValues = {static_cast<double>(times.front())};
+    model.accessors[static_cast<std::size_t>(input)].maxValues = {static_cast<double>(times.back())};
+    const int translation = addAccessor(model, translations, TINYGLTF_TYPE_VEC3, 3, "translation");
+    const int rotation = addAccessor(model, quats, TINYGLTF_TYPE_VEC4, 4, "rotation");
 
+    tinygltf::Animation animation;
+    animation.name = "CameraPath";
+    const auto addChannel = [&](int output, const char* path) {
+        tinygltf::AnimationSampler sampler;
+        sampler.input = input;
+        sampler.output = output;
+        sampler.interpolation = "LINEAR";
+        animation.samplers.push_back(sampler);
+        tinygltf::AnimationChannel channel;
+        channel.sampler = static_cast<int>(animation.samplers.size() - 1);
+        channel.target_node = 0;
+        channel.target_path = path;
+        animation.channels.push_back(channel);
+        return &animation.channels.back();
+    };
+    addChannel(translation, "translation");
+    addChannel(rotation, "rotation");
+    if (fovChanges) {
+        const int yfov = addAccessor(model, yfovs, TINYGLTF_TYPE_SCALAR, 1, "yfov");
+        tinygltf::AnimationChannel* channel = addChannel(yfov, "pointer");
+        channel->target_node = -1;  // absent (see dropPointerChannelNodes)
+        tinygltf::Value::Object pointer;
+        pointer["pointer"] = tinygltf::Value(std::string(kYfovPointer));
+        channel->target_extensions["KHR_animation_pointer"] = tinygltf::Value(pointer);
+        model.extensionsUsed.push_back("KHR_animation_pointer");
+    }
+    model.animations.push_back(animation);
+}
+
+// The model as .glb bytes or .gltf JSON text, with tinygltf's output fixed where
+// KHR_animation_pointer needs it (see fixGlb, dropPointerChannelNodes).
+std::string serializeModel(tinygltf::Model& model, bool binary) {
     tinygltf::TinyGLTF writer;
     std::ostringstream stream;
     if (!writer.WriteGltfSceneToStream(&model, stream, /*prettyPrint=*/!binary, binary))
@@ -210,6 +219,19 @@ std::string gltfBytes(const std::vector<campath::FrameSample>& sampled, const Gl
     nlohmann::json gltf = nlohmann::json::parse(bytes);
     dropPointerChannelNodes(gltf);
     return gltf.dump(2) + "\n";
+}
+
+}  // namespace
+
+std::string gltfBytes(const std::vector<FrameSample>& sampled, const GltfCameraSettings& settings, bool binary) {
+    const std::vector<FrameSample> frames = framesWithIncreasingFloatTimes(sampled);
+    const std::vector<glm::dquat> rotations = continuousRotations(frames);
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = "camera-editor";
+    addCameraNode(model, frames, rotations, settings);
+    if (!frames.empty()) addCameraAnimation(model, frames, rotations);
+    return serializeModel(model, binary);
 }
 
 }  // namespace campath
