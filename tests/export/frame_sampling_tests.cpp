@@ -3,7 +3,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <random>
 #include <sstream>
+#include <vector>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -149,4 +154,31 @@ TEST_CASE("gltf bytes: a last frame within float precision of the previous one r
     CHECK(campath::isGlbPath("a/b.GLB"));
     CHECK_FALSE(campath::isGlbPath("a/b.gltf"));
     CHECK_FALSE(campath::isGlbPath("-"));
+}
+
+TEST_CASE("CSV rows: to_chars writes the same bytes as printf(\"%.17g\") for every kind of double") {
+    // Random bit patterns (every exponent, subnormals, signed zeros), integers, and the values a
+    // path produces; NaN and infinity cannot occur in a baked pose and are left out.
+    std::mt19937_64 random(20261216);
+    std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e-300, 5e-324, 1.7976931348623157e308, 123456789.0,
+                                  1e16, 1e17, 0.30000000000000004, 2.5, 1e-5, 9.999999999999999e22};
+    for (int i = 0; i < 200000; ++i) {
+        const std::uint64_t bits = random();
+        double v = 0.0;
+        std::memcpy(&v, &bits, sizeof v);
+        if (std::isfinite(v)) values.push_back(v);
+        values.push_back(std::ldexp(static_cast<double>(random() % 1000000), static_cast<int>(random() % 40) - 20));
+    }
+    for (std::size_t i = 0; i + 7 <= values.size(); i += 7) {
+        campath::FrameSample f;
+        f.time = values[i];
+        f.pose.position = {values[i + 1], values[i + 2], values[i + 3]};
+        f.pose.lookAt = {values[i + 4], values[i + 5], values[i + 6]};
+        std::string row;
+        campath::appendCsvRow(row, f, campath::CsvColumns::PositionLookAt);
+        char expected[512];
+        std::snprintf(expected, sizeof expected, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", values[i], values[i + 1],
+                      values[i + 2], values[i + 3], values[i + 4], values[i + 5], values[i + 6]);
+        REQUIRE(row == expected);
+    }
 }
