@@ -20,6 +20,7 @@ add_library(editor_model STATIC
   model/fly_camera.cpp
   model/frame_stats.cpp
   model/keyframe_capture.cpp
+  model/path_revision.cpp
   model/playback.cpp
   model/recovery.cpp
   model/undo_history.cpp

@@ -15,6 +15,7 @@
 #include "cli/cli.h"
 #include "model/document_edits.h"
 #include "ui/editor_frame.h"
+#include "ui/editor_ui.h"
 #include "model/editor_options.h"
 #include "model/editor_state.h"
 #include "ui/editor_window.h"
@@ -35,11 +36,11 @@ constexpr int kAutomatedHeight = 720;
 constexpr double kBenchDegreesPerFrame = 0.5;
 
 // Open the options' file (or start untitled) and place the free camera.
-bool startDocument(app::EditorState& state, const app::EditorOptions& options) {
+bool startDocument(app::EditorState& state, app::EditorUi& ui, const app::EditorOptions& options) {
     app::replaceDocument(state, campath::Document{}, "");
-    if (!options.file.empty() && !app::openFileNow(state, options.file)) {
+    if (!options.file.empty() && !app::openFileNow(state, ui.files, options.file)) {
         if (state.automated) {
-            std::cerr << "camera-editor: " << state.files.errorMessage << "\n";
+            std::cerr << "camera-editor: " << ui.files.errorMessage << "\n";
             return false;
         }
     }
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
 
     // --- init
     app::EditorState state;
+    app::EditorUi ui;
     state.automated = options->automated();
     state.config = state.automated ? app::EditorConfig{} : app::loadConfig();
     const int width = state.automated ? kAutomatedWidth : state.config.windowWidth;
@@ -108,12 +110,12 @@ int main(int argc, char** argv) {
         window.close();
         return 1;
     }
-    if (!startDocument(state, *options)) {
+    if (!startDocument(state, ui, *options)) {
         renderer.destroy();
         window.close();
         return 1;
     }
-    if (!state.automated) app::startAutosave(state, options->autosaveSeconds, glfwGetTime());
+    if (!state.automated) app::startAutosave(ui.autosave, options->autosaveSeconds, glfwGetTime());
 
     // --- loop
     const int framesToRender = options->benchFrames > 0 ? options->benchFrames : options->frames;
@@ -123,7 +125,7 @@ int main(int argc, char** argv) {
     auto previous = std::chrono::steady_clock::now();
     while (!state.quit) {
         window.pollEvents(!state.automated && !isBusy(state, window));
-        if (window.takeCloseRequest()) app::requestQuit(state);
+        if (window.takeCloseRequest()) app::requestQuit(state, ui.files);
         const auto start = std::chrono::steady_clock::now();
         const double cpuStart = processCpuMs();
         const double seconds = std::chrono::duration<double>(start - previous).count();
@@ -131,7 +133,7 @@ int main(int argc, char** argv) {
 
         if (options->benchFrames > 0) app::orbitAroundPath(state, kBenchDegreesPerFrame);
         window.beginFrame();
-        app::buildEditorFrame(state, seconds);
+        app::buildEditorFrame(state, ui, seconds);
         ImGui::Render();
         int fbWidth = 0, fbHeight = 0, winWidth = 0, winHeight = 0;
         window.framebufferSize(fbWidth, fbHeight);
@@ -159,17 +161,18 @@ int main(int argc, char** argv) {
         }
         window.swapBuffers();
         window.setTitle(app::windowTitle(state));
-        app::autosaveTick(state, glfwGetTime());
-        if (state.renderDialog.startRequested) {
+        if (const std::string failed = app::autosaveTick(ui.autosave, state, glfwGetTime()); !failed.empty())
+            state.statusMessage = failed;
+        if (ui.renderDialog.startRequested) {
             // File > Render: renderPath runs here on the main thread and calls back once per frame;
             // each call draws one editor frame with the dialog's progress bar and Cancel.
             bool closeRequested = false;
-            app::runPendingRender(state, [&] {
+            app::runPendingRender(state, ui.renderDialog, [&] {
                 window.pollEvents(false);
-                if (window.takeCloseRequest()) state.renderDialog.cancel = closeRequested = true;
+                if (window.takeCloseRequest()) ui.renderDialog.cancel = closeRequested = true;
                 state.keyPresses.clear();  // no shortcuts (edits, other dialogs) while rendering
                 window.beginFrame();
-                app::buildEditorFrame(state, 0.0);
+                app::buildEditorFrame(state, ui, 0.0);
                 ImGui::Render();
                 int fbW = 0, fbH = 0, winW = 0, winH = 0;
                 window.framebufferSize(fbW, fbH);
@@ -184,7 +187,7 @@ int main(int argc, char** argv) {
                 window.renderGui(sceneMin, sceneMax);
                 window.swapBuffers();
             });
-            if (closeRequested) app::requestQuit(state);
+            if (closeRequested) app::requestQuit(state, ui.files);
             previous = std::chrono::steady_clock::now();
         }
         if (options->benchFrames > 0) {
@@ -196,7 +199,7 @@ int main(int argc, char** argv) {
     }
 
     // --- shutdown
-    app::stopAutosave(state);  // a clean exit leaves no recovery copy
+    app::stopAutosave(ui.autosave);  // a clean exit leaves no recovery copy
     if (options->benchFrames > 0) {
         const app::FrameStats stats = app::summarizeFrameTimes(frameMs);
         const app::FrameStats cpu = app::summarizeFrameTimes(frameCpuMs);

@@ -149,11 +149,15 @@ void PathRenderer::uploadKeys(const campath::CameraPath& path, const campath::Do
                     static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
 }
 
-void PathRenderer::update(const campath::CameraPath& path, const campath::Document& document, PathChange& change) {
-    if (!change.any()) return;
+void PathRenderer::update(const campath::CameraPath& path, const campath::Document& document,
+                          const PathRevision& revision) {
+    if (revision.current() == uploadedRevision_) return;
     const std::size_t keys = document.keyframes.size();
     const std::size_t segments = path.segmentCount();
-    if (change.all || keys != keyCount_ || segments != segmentCount_) {
+    const bool rebuilt = revision.rebuiltSince(uploadedRevision_);
+    const std::optional<KeyRange> changed = rebuilt ? std::nullopt : revision.keysChangedSince(uploadedRevision_);
+    uploadedRevision_ = revision.current();
+    if (rebuilt || keys != keyCount_ || segments != segmentCount_) {
         keyCount_ = keys;
         segmentCount_ = segments;
         pathPoints_.assign(segments * kPathSamplesPerSegment + 1, glm::vec3(0.0f));
@@ -171,11 +175,11 @@ void PathRenderer::update(const campath::CameraPath& path, const campath::Docume
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>((keys + 1) * 3 * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
         if (segments > 0) uploadSegments(path, 0, segments - 1);
         if (keys > 0) uploadKeys(path, document, 0, keys - 1);
-    } else if (change.keys && keys > 0) {
+    } else if (changed && keys > 0) {
         // A key's position feeds the tangents of its neighbours (Catmull-Rom) and the view fallback,
         // so segments k-2 .. k+1 and glyphs k-1 .. k+1 may change.
-        const std::size_t lastKey = std::min(change.lastKey, keys - 1);
-        const std::size_t firstKey = std::min(change.firstKey, lastKey);
+        const std::size_t lastKey = std::min(changed->last, keys - 1);
+        const std::size_t firstKey = std::min(changed->first, lastKey);
         if (segments > 0) {
             const std::size_t first = firstKey >= 2 ? firstKey - 2 : 0;
             const std::size_t last = std::min(lastKey + 1, segments - 1);
@@ -184,7 +188,6 @@ void PathRenderer::update(const campath::CameraPath& path, const campath::Docume
         uploadKeys(path, document, firstKey >= 1 ? firstKey - 1 : 0, std::min(lastKey + 1, keys - 1));
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    change.clear();
 }
 
 void PathRenderer::drawLines(GLuint vao, GLenum mode, GLint first, GLsizei count, const float colour[3],

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,7 +11,7 @@
 
 #include "campath/camera_path.h"
 #include "campath/document.h"
-#include "model/path_change.h"
+#include "model/path_revision.h"
 #include "model/view_toggles.h"
 
 namespace app {
@@ -49,9 +50,9 @@ class PathRenderer {
 public:
     bool init(std::string& error);
     void destroy();
-    // Upload what `change` marks (everything, or the segments and glyphs around a key range),
-    // then clear it.
-    void update(const campath::CameraPath& path, const campath::Document& document, PathChange& change);
+    // Upload what changed since the revision uploaded last (everything, or the segments and glyphs
+    // around the keys updated since); nothing when `revision` is still that one.
+    void update(const campath::CameraPath& path, const campath::Document& document, const PathRevision& revision);
     // Draw with depth testing into the bound viewport (its size in pixels), seen from
     // `eye`. `pathCamera`: the pose to draw as the moving camera (nullopt: none). Glyphs outside the
     // view, smaller than a few pixels, or around the eye are left out.
@@ -81,6 +82,7 @@ private:
     GLuint dynamicVao_ = 0, dynamicVbo_ = 0;
     std::size_t segmentCount_ = 0;
     std::size_t keyCount_ = 0;
+    std::uint64_t uploadedRevision_ = 0;  // PathRevision::current() of the geometry in the buffers (0: none)
     std::vector<float> scratch_;  // reused upload buffer
     std::vector<glm::vec3> pathPoints_;    // copy of the path buffer, for per-frame level of detail
     std::vector<GLuint> pathIndices_;      // this frame's polyline (line strips with restarts)

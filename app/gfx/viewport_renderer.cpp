@@ -14,8 +14,8 @@ void ViewportRenderer::destroy() {
     path_.destroy();
 }
 
-void ViewportRenderer::render(EditorState& s, float sx, float sy, int framebufferHeight) {
-    path_.update(s.path, s.document, s.pathChange);
+void ViewportRenderer::render(const EditorState& s, float sx, float sy, int framebufferHeight) {
+    path_.update(s.path, s.document, s.pathRevision);
     const ViewportFrame& v = s.viewport;
     if (!v.visible) return;
     const GLint x = static_cast<GLint>(std::lround(v.origin.x * sx));

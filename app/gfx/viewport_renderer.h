@@ -16,7 +16,7 @@ public:
     // Upload changed path geometry and draw state.viewport's view into the default framebuffer,
     // which the caller has cleared (colour, depth = 1, stencil). `framebufferScale` converts
     // window pixels to framebuffer pixels; `framebufferHeight` is in framebuffer pixels.
-    void render(EditorState& state, float framebufferScaleX, float framebufferScaleY, int framebufferHeight);
+    void render(const EditorState& state, float framebufferScaleX, float framebufferScaleY, int framebufferHeight);
 
 private:
     SceneRenderer scene_;

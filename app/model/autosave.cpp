@@ -7,10 +7,6 @@
 namespace app {
 namespace {
 
-// Revision 0 is never a live revision (UndoHistory starts at 1): a restored document compares
-// unequal to it, so it counts as unsaved changes.
-constexpr std::uint64_t kNeverSaved = 0;
-
 void removeOwnCopy(Autosave& a) {
     if (!a.written) return;
     discardRecovery(a.folder, a.id, &a.lock);
@@ -21,8 +17,7 @@ void removeOwnCopy(Autosave& a) {
 
 }  // namespace
 
-void startAutosave(EditorState& s, double intervalSeconds, double now, const std::string& folder) {
-    Autosave& a = s.autosave;
+void startAutosave(Autosave& a, double intervalSeconds, double now, const std::string& folder) {
     a.enabled = true;
     a.intervalSeconds = intervalSeconds > 0.0 ? intervalSeconds : 30.0;
     a.folder = folder.empty() ? recoveryFolder() : folder;
@@ -32,17 +27,16 @@ void startAutosave(EditorState& s, double intervalSeconds, double now, const std
     a.askRestore = !a.pending.empty();
 }
 
-void autosaveTick(EditorState& s, double now) {
-    Autosave& a = s.autosave;
-    if (!a.enabled) return;
+std::string autosaveTick(Autosave& a, const EditorState& s, double now) {
+    if (!a.enabled) return "";
     if (!hasUnsavedChanges(s)) {
         removeOwnCopy(a);
         a.lastWrite = now;  // the first copy comes one interval after the changes begin
-        return;
+        return "";
     }
     const bool changed = !a.written || a.writtenRevision != s.history.revision() || a.writtenPath != s.filePath ||
                          (s.editBefore && s.editChanged);
-    if (!changed || (!a.writeNow && now - a.lastWrite < a.intervalSeconds)) return;
+    if (!changed || (!a.writeNow && now - a.lastWrite < a.intervalSeconds)) return "";
     a.lastWrite = now;
     a.writeNow = false;
     std::string error;
@@ -53,17 +47,17 @@ void autosaveTick(EditorState& s, double now) {
         a.lastError.clear();
     } else if (error != a.lastError) {
         a.lastError = error;
-        s.statusMessage = "Autosave failed: " + error;
+        return "Autosave failed: " + error;
     }
+    return "";
 }
 
-void stopAutosave(EditorState& s) {
-    removeOwnCopy(s.autosave);
-    s.autosave.enabled = false;
+void stopAutosave(Autosave& a) {
+    removeOwnCopy(a);
+    a.enabled = false;
 }
 
-bool restorePendingRecovery(EditorState& s, std::string& error) {
-    Autosave& a = s.autosave;
+bool restorePendingRecovery(Autosave& a, EditorState& s, std::string& error) {
     if (a.pending.empty()) return false;
     const RecoveryEntry entry = a.pending.front();
     a.pending.erase(a.pending.begin());
@@ -72,26 +66,23 @@ bool restorePendingRecovery(EditorState& s, std::string& error) {
         error = e ? e->text() : std::string("unknown error");
         return false;
     }
-    replaceDocument(s, *loaded.document, entry.originalPath);
-    s.savedRevision = kNeverSaved;
+    restoreDocument(s, *loaded.document, entry.originalPath);
     s.statusMessage = "Restored unsaved changes of " + (entry.originalPath.empty() ? "an untitled document" : entry.originalPath) +
                       " from " + entry.savedAt + " (not saved yet)";
     // Hand the copy over: write it again as this instance's, then remove the old one.
     a.writeNow = true;
-    autosaveTick(s, a.lastWrite);
+    if (const std::string failed = autosaveTick(a, s, a.lastWrite); !failed.empty()) s.statusMessage = failed;
     if (a.written) discardRecovery(a.folder, entry.id);
     return true;
 }
 
-void discardPendingRecovery(EditorState& s) {
-    Autosave& a = s.autosave;
+void discardPendingRecovery(Autosave& a) {
     if (a.pending.empty()) return;
     discardRecovery(a.folder, a.pending.front().id);
     a.pending.erase(a.pending.begin());
 }
 
-void postponePendingRecovery(EditorState& s) {
-    Autosave& a = s.autosave;
+void postponePendingRecovery(Autosave& a) {
     if (!a.pending.empty()) a.pending.erase(a.pending.begin());
 }
 

@@ -33,18 +33,19 @@ struct Autosave {
 
 // Start autosaving in recoveryFolder() (or `folder` when given) and look for pending copies;
 // `now` is the clock (seconds) autosaveTick is called with.
-void startAutosave(EditorState& state, double intervalSeconds, double now, const std::string& folder = "");
-// Once per frame: write the copy when it is due, remove it when there is nothing unsaved.
-void autosaveTick(EditorState& state, double now);
+void startAutosave(Autosave& autosave, double intervalSeconds, double now, const std::string& folder = "");
+// Once per frame: write a copy of state's document when it is due, remove it when there is nothing
+// unsaved. Returns the line for the status bar when a write failed with a new error, else "".
+std::string autosaveTick(Autosave& autosave, const EditorState& state, double now);
 // Clean exit: remove this instance's copy.
-void stopAutosave(EditorState& state);
+void stopAutosave(Autosave& autosave);
 
 // The front pending copy: Restore loads it as unsaved changes of its original file (the copy is
 // handed over to this instance: written again as ours, the old one removed). False with `error`
 // when it cannot be loaded (the entry is kept on disk). Discard deletes it; Later keeps it on disk
 // for the next start. Each drops the entry from `pending`.
-bool restorePendingRecovery(EditorState& state, std::string& error);
-void discardPendingRecovery(EditorState& state);
-void postponePendingRecovery(EditorState& state);
+bool restorePendingRecovery(Autosave& autosave, EditorState& state, std::string& error);
+void discardPendingRecovery(Autosave& autosave);
+void postponePendingRecovery(Autosave& autosave);
 
 }  // namespace app

@@ -1,6 +1,7 @@
 #include "model/document_edits.h"
 
 #include <cstdio>
+#include <functional>
 #include <utility>
 
 #include "model/keyframe_capture.h"
@@ -21,6 +22,22 @@ void refreshDiagnostics(EditorState& s) {
     }
 }
 
+// A discrete edit (insert, delete): records one undo step, applies `edit`, rebakes.
+void applyEdit(EditorState& s, const std::function<void(campath::Document&)>& edit) {
+    const campath::Document before = s.document;
+    edit(s.document);
+    if (s.document == before) return;
+    s.history.record(before);
+    rebuildPath(s);
+}
+
+// After a change made by setKeyframe or setPathSettings: part of the running widget edit, or an
+// undo step of its own from `before`.
+void noteChange(EditorState& s, const std::optional<campath::Document>& before) {
+    if (s.editBefore) s.editChanged = true;
+    else if (before) s.history.record(*before);
+}
+
 }  // namespace
 
 void replaceDocument(EditorState& s, campath::Document document, const std::string& filePath) {
@@ -36,19 +53,16 @@ void replaceDocument(EditorState& s, campath::Document document, const std::stri
     rebuildPath(s);
 }
 
-void rebuildPath(EditorState& s) {
-    s.path.rebuild(s.document);
-    ++s.pathRevision;
-    refreshDiagnostics(s);
-    s.pathChange.markAll();
+void restoreDocument(EditorState& s, campath::Document document, const std::string& filePath) {
+    replaceDocument(s, std::move(document), filePath);
+    // Revision 0 is never a live revision (UndoHistory starts at 1), so this counts as unsaved.
+    s.savedRevision = 0;
 }
 
-void applyEdit(EditorState& s, const std::function<void(campath::Document&)>& edit) {
-    const campath::Document before = s.document;
-    edit(s.document);
-    if (s.document == before) return;
-    s.history.record(before);
-    rebuildPath(s);
+void rebuildPath(EditorState& s) {
+    s.path.rebuild(s.document);
+    s.pathRevision.markAll(s.document.keyframes.size());
+    refreshDiagnostics(s);
 }
 
 void beginWidgetEdit(EditorState& s) {
@@ -64,17 +78,35 @@ void endWidgetEdit(EditorState& s) {
 
 void setKeyframe(EditorState& s, std::size_t index, const campath::Keyframe& key) {
     if (index >= s.document.keyframes.size() || s.document.keyframes[index] == key) return;
+    std::optional<campath::Document> before;
+    if (!s.editBefore) before = s.document;
     s.document.keyframes.set(index, key);
     if (s.path.keyframeCount() == s.document.keyframes.size() && s.path.settings() == s.document.settings) {
         s.path.updateKeyframe(s.document, index);
-        s.pathChange.markKey(index);
+        s.pathRevision.markKey(index);
     } else {
         s.path.rebuild(s.document);
-        s.pathChange.markAll();
+        s.pathRevision.markAll(s.document.keyframes.size());
     }
-    ++s.pathRevision;
     refreshDiagnostics(s);
-    if (s.editBefore) s.editChanged = true;
+    noteChange(s, before);
+}
+
+void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
+    if (s.document.settings == settings) return;
+    std::optional<campath::Document> before;
+    if (!s.editBefore) before = s.document;
+    s.document.settings = settings;
+    rebuildPath(s);
+    noteChange(s, before);
+}
+
+void insertEmptyKeyframe(EditorState& s) {
+    applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); });
+}
+
+void deleteCurrentKeyframe(EditorState& s) {
+    applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
 }
 
 std::optional<double> focusDistance(const EditorState& s) {
@@ -97,9 +129,7 @@ void updateKeyframeFromView(EditorState& s) {
     campath::Keyframe k = keys[i];
     k.position = captured.position;
     k.lookAt = captured.lookAt;
-    const campath::Document before = s.document;
     setKeyframe(s, i, k);
-    if (!(before == s.document)) s.history.record(before);
 }
 
 bool undoEdit(EditorState& s) {
@@ -117,5 +147,20 @@ bool redoEdit(EditorState& s) {
 }
 
 void selectKeyframe(EditorState& s, std::size_t index) { s.document.keyframes.setCurrent(index); }
+
+void stepSelection(EditorState& s, KeyStep step) {
+    campath::KeyframeList& keys = s.document.keyframes;
+    switch (step) {
+        case KeyStep::First: keys.first(); break;
+        case KeyStep::Previous: keys.previous(); break;
+        case KeyStep::Next: keys.next(); break;
+        case KeyStep::Last: keys.last(); break;
+    }
+}
+
+void markSaved(EditorState& s, const std::string& filePath) {
+    s.filePath = filePath;
+    s.savedRevision = s.history.revision();
+}
 
 }  // namespace app

@@ -1,35 +1,44 @@
 #pragma once
 #include <cstddef>
-#include <functional>
 #include <optional>
 #include <string>
 
 #include "campath/document.h"
 #include "campath/keyframe.h"
+#include "campath/path_settings.h"
 #include "model/editor_state.h"
 
 namespace app {
 
 // Every change of the document goes through these functions: each keeps the baked path, its
-// diagnostics and the renderer's change marks up to date at once, and records undo steps.
+// diagnostics and its revision (what the renderer uploads) up to date at once, and records undo steps. Panels
+// read state.document and never write it.
 
 // Replace the document (New, Open): rebakes, clears the undo history, marks it saved as `filePath`.
 void replaceDocument(EditorState& state, campath::Document document, const std::string& filePath);
+// Replace the document by a recovered copy of unsaved changes of `filePath` (empty: untitled): as
+// replaceDocument, but it counts as unsaved until saved.
+void restoreDocument(EditorState& state, campath::Document document, const std::string& filePath);
 // Re-bake the whole path from the document (after a structural edit or undo).
 void rebuildPath(EditorState& state);
 
-// A discrete edit (insert, delete, a setting): records one undo step, applies `edit`, rebakes.
-void applyEdit(EditorState& state, const std::function<void(campath::Document&)>& edit);
-
 // A continuous edit (one drag, one typed value): beginWidgetEdit snapshots the document, the
-// setKeyframe calls in between note changes, endWidgetEdit records them as one undo step (none
-// when nothing changed). See widget_edit.h for the ImGui glue.
+// setKeyframe / setPathSettings calls in between note changes, endWidgetEdit records them as one
+// undo step (none when nothing changed). See widget_edit.h for the ImGui glue.
 void beginWidgetEdit(EditorState& state);
 void endWidgetEdit(EditorState& state);
 
-// Set key `index` to `key` (same count and settings): incremental re-bake. Records no undo step
-// (use inside a tracked widget edit or applyEdit).
+// Set key `index` (< size) to `key`: incremental re-bake of the segments that read it. Inside a
+// widget edit this is part of its undo step, otherwise one undo step of its own; no change, no step.
 void setKeyframe(EditorState& state, std::size_t index, const campath::Keyframe& key);
+// Set the path settings (ease, speed profile, tangents, arc length): full re-bake. Undo steps as
+// for setKeyframe.
+void setPathSettings(EditorState& state, const campath::PathSettings& settings);
+
+// Insert: an all-zero keyframe after the current one (it becomes current). Delete: remove the
+// current key (nothing when there is none). One undo step each.
+void insertEmptyKeyframe(EditorState& state);
+void deleteCurrentKeyframe(EditorState& state);
 
 // Ctrl+N: insert after the current key a keyframe captured from the free camera (see
 // keyframe_capture.h); it becomes current. Ctrl+U: set the current key's position and lookAt from
@@ -41,8 +50,17 @@ void updateKeyframeFromView(EditorState& state);
 bool undoEdit(EditorState& state);
 bool redoEdit(EditorState& state);
 
-// Make key `index` current (navigation: not an undo step, not an unsaved change).
+// Make key `index` current (navigation: not an undo step, not an unsaved change); ignored when
+// index >= size.
 void selectKeyframe(EditorState& state, std::size_t index);
+// A step of the keyframe navigation (Home, Page Up, Page Down, End).
+enum class KeyStep { First, Previous, Next, Last };
+// Make the first / previous / next / last key current (nothing at the ends or without keys).
+void stepSelection(EditorState& state, KeyStep step);
+
+// The document was written to `filePath` (Save, Save As; end a running widget edit first): it is
+// now the document's file and has no unsaved changes.
+void markSaved(EditorState& state, const std::string& filePath);
 
 // Distance from the free camera to the scene point at the centre of the view, if any.
 std::optional<double> focusDistance(const EditorState& state);

@@ -7,14 +7,10 @@
 #include "campath/camera_path.h"
 #include "campath/diagnostic.h"
 #include "campath/document.h"
-#include "model/autosave.h"
 #include "model/editor_config.h"
-#include "ui/dialogs/export_dialog.h"
-#include "ui/dialogs/file_browser.h"
 #include "model/fly_camera.h"
-#include "model/path_change.h"
+#include "model/path_revision.h"
 #include "model/playback.h"
-#include "ui/dialogs/render_dialog.h"
 #include "model/demo_scene.h"
 #include "model/undo_history.h"
 #include "model/view_toggles.h"
@@ -31,22 +27,6 @@ struct KeyPress {
 // Worst diagnostic of the segments next to a key (shown at the key in the viewport and sheet).
 enum class KeyProblem : unsigned char { None, Warning, Error };
 
-// What to do once the user has answered the "unsaved changes" question.
-enum class PendingAction { None, NewDocument, OpenFile, Quit };
-
-// Files, prompts and modals of the editor.
-struct FileUi {
-    FileBrowser browser;
-    // An action waiting for Save / Discard / Cancel, and the file it would open.
-    PendingAction pending = PendingAction::None;
-    std::string pendingPath;
-    bool askUnsaved = false;  // open the prompt this frame
-    // A failed load or save: the message shown in a modal (empty: none).
-    std::string errorTitle;
-    std::string errorMessage;
-    bool showError = false;   // open the modal this frame
-};
-
 // A drag of a tangent handle in the viewport (the handle end and the key being changed).
 struct HandleDrag {
     bool active = false;
@@ -57,7 +37,7 @@ struct HandleDrag {
 // Samples of the velocity plot's curves, taken again only when the path or the number of samples
 // changes (1000 keys: about a quarter millisecond per frame otherwise).
 struct VelocityPlotSamples {
-    std::uint64_t pathRevision = ~std::uint64_t{0};  // EditorState::pathRevision they were taken at
+    std::uint64_t pathRevision = 0;  // EditorState::pathRevision.current() they were taken at (0: none)
     std::vector<double> keyTimes;   // time of each key (seconds)
     std::vector<double> speeds;     // v(t) at t = duration * j / (size - 1) (scene units per second)
     std::vector<double> distances;  // s(t) at the same times by the trapezoid rule (scene units)
@@ -80,7 +60,8 @@ struct OrbitDrag {
     glm::dvec3 pivot{0.0};
 };
 
-// All state of the editor, owned by main() and passed to every panel.
+// The editor's GUI-free state, owned by main() and passed to every panel (the state of the dialogs
+// and prompts is EditorUi, ui/editor_ui.h).
 struct EditorState {
     // --- the document and what is baked from it
     campath::Document document;
@@ -89,10 +70,9 @@ struct EditorState {
     campath::Diagnostics diagnostics;
     // Per key: the worst diagnostic of the segments before and after it (same size as the list).
     std::vector<KeyProblem> keyProblems;
-    // Geometry the renderer must upload again.
-    PathChange pathChange;
-    // Counts the changes of `path` (each rebuild or key update), for caches of values taken from it.
-    std::uint64_t pathRevision = 0;
+    // Revisions of `path` (each rebuild or key update) and the keys each changed, for the renderer's
+    // buffers and caches of values taken from the path.
+    PathRevision pathRevision;
     UndoHistory history;
     // Snapshot taken when a widget edit (a drag, typing) began, pushed to the history when it ends.
     std::optional<campath::Document> editBefore;
@@ -114,12 +94,7 @@ struct EditorState {
 
     // --- shell
     EditorConfig config;
-    FileUi files;
-    Autosave autosave;          // recovery copies of unsaved changes
-    ExportDialog exportDialog;  // File > Export
-    RenderDialog renderDialog;  // File > Render
     std::vector<KeyPress> keyPresses;  // this frame's key presses, cleared after handling
-    bool showShortcuts = false;
     std::string statusMessage;  // the last action's result, shown in the status bar
     bool quit = false;          // the main loop ends after this frame
     bool automated = false;     // screenshot/benchmark run: no prompts, no config writes

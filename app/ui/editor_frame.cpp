@@ -17,12 +17,12 @@
 
 namespace app {
 
-void buildEditorFrame(EditorState& s, double seconds) {
-    handleShortcuts(s);
+void buildEditorFrame(EditorState& s, EditorUi& ui, double seconds) {
+    handleShortcuts(s, ui);
     advancePlayback(s.playback, seconds, s.path.duration());
 
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    const float menuHeight = drawMainMenu(s);
+    const float menuHeight = drawMainMenu(s, ui);
     clampPanelSizes(s.config, display);
     const PanelLayout layout = computeLayout(s.config, display, menuHeight);
     drawToolbarPanel(s, layout.toolbar);
@@ -31,11 +31,11 @@ void buildEditorFrame(EditorState& s, double seconds) {
     drawVelocityPanel(s, layout.velocity);
     drawStatusBar(s, layout.status);
     if (drawSplitters(s.config, layout, display) && !s.automated) saveConfig(s.config);
-    drawShortcutsWindow(s);
-    drawFileDialogs(s);
-    drawRecoveryPrompt(s);
-    drawExportDialog(s);
-    drawRenderDialog(s);
+    drawShortcutsWindow(ui);
+    drawFileDialogs(s, ui.files);
+    drawRecoveryPrompt(s, ui.autosave, ui.files);
+    drawExportDialog(s, ui.exportDialog);
+    drawRenderDialog(s, ui.renderDialog);
 }
 
 }  // namespace app

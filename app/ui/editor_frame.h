@@ -1,11 +1,12 @@
 #pragma once
 #include "model/editor_state.h"
+#include "ui/editor_ui.h"
 
 namespace app {
 
 // Build one frame of the editor's GUI (between ImGui::NewFrame and ImGui::Render): shortcuts,
 // playback clock, menu, layout regions and every panel, dialogs. `seconds` is the wall time since
 // the previous frame. Fills state.viewport for the 3D renderer.
-void buildEditorFrame(EditorState& state, double seconds);
+void buildEditorFrame(EditorState& state, EditorUi& ui, double seconds);
 
 }  // namespace app

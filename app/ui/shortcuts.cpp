@@ -5,9 +5,6 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
-#include "ui/dialogs/export_dialog.h"
-#include "ui/dialogs/file_actions.h"
-#include "ui/dialogs/render_dialog.h"
 #include "model/view_framing.h"
 
 namespace app {
@@ -44,23 +41,23 @@ constexpr ShortcutLine kShortcuts[] = {
     {"F1", "this window"},
 };
 
-void handleCtrl(EditorState& s, const KeyPress& k, bool typing) {
+void handleCtrl(EditorState& s, EditorUi& ui, const KeyPress& k, bool typing) {
     const bool shift = (k.mods & GLFW_MOD_SHIFT) != 0;
     switch (k.key) {
         case GLFW_KEY_N: insertKeyframeFromView(s); break;
         case GLFW_KEY_U: updateKeyframeFromView(s); break;
         case GLFW_KEY_S:
-            if (shift) requestSaveAs(s);
-            else saveDocument(s);
+            if (shift) requestSaveAs(s, ui.files);
+            else saveDocument(s, ui.files);
             break;
-        case GLFW_KEY_O: requestOpenFile(s, ""); break;
+        case GLFW_KEY_O: requestOpenFile(s, ui.files, ""); break;
         case GLFW_KEY_E:
-            if (!s.document.keyframes.empty()) requestExport(s);
+            if (!s.document.keyframes.empty()) requestExport(s, ui.exportDialog);
             break;
         case GLFW_KEY_R:
-            if (!s.document.keyframes.empty()) requestRender(s);
+            if (!s.document.keyframes.empty()) requestRender(s, ui.renderDialog);
             break;
-        case GLFW_KEY_Q: requestQuit(s); break;
+        case GLFW_KEY_Q: requestQuit(s, ui.files); break;
         case GLFW_KEY_Z:
             if (typing) break;  // the text field has its own undo
             if (shift) redoEdit(s);
@@ -74,7 +71,6 @@ void handleCtrl(EditorState& s, const KeyPress& k, bool typing) {
 }
 
 void handlePlain(EditorState& s, const KeyPress& k) {
-    campath::KeyframeList& keys = s.document.keyframes;
     switch (k.key) {
         case GLFW_KEY_SPACE: togglePlay(s.playback, s.path.duration()); break;
         case GLFW_KEY_BACKSPACE: stopPlayback(s.playback); break;
@@ -85,40 +81,40 @@ void handlePlain(EditorState& s, const KeyPress& k) {
         case GLFW_KEY_T: s.view.tangentHandles = !s.view.tangentHandles; break;
         case GLFW_KEY_C: s.view.pathCamera = !s.view.pathCamera; break;
         case GLFW_KEY_F: frameWholePath(s); break;
-        case GLFW_KEY_HOME: keys.first(); break;
-        case GLFW_KEY_END: keys.last(); break;
-        case GLFW_KEY_PAGE_UP: keys.previous(); break;
-        case GLFW_KEY_PAGE_DOWN: keys.next(); break;
-        case GLFW_KEY_INSERT: applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); }); break;
-        case GLFW_KEY_DELETE: applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); }); break;
+        case GLFW_KEY_HOME: stepSelection(s, KeyStep::First); break;
+        case GLFW_KEY_END: stepSelection(s, KeyStep::Last); break;
+        case GLFW_KEY_PAGE_UP: stepSelection(s, KeyStep::Previous); break;
+        case GLFW_KEY_PAGE_DOWN: stepSelection(s, KeyStep::Next); break;
+        case GLFW_KEY_INSERT: insertEmptyKeyframe(s); break;
+        case GLFW_KEY_DELETE: deleteCurrentKeyframe(s); break;
         default: break;
     }
 }
 
 }  // namespace
 
-void handleShortcuts(EditorState& s) {
+void handleShortcuts(EditorState& s, EditorUi& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool typing = io.WantTextInput;
     const bool modal = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
     for (const KeyPress& k : s.keyPresses) {
         if (k.key == GLFW_KEY_F1) {
-            s.showShortcuts = !s.showShortcuts;
+            ui.showShortcuts = !ui.showShortcuts;
             continue;
         }
         if (modal) continue;
-        if (k.mods & GLFW_MOD_CONTROL) handleCtrl(s, k, typing);
+        if (k.mods & GLFW_MOD_CONTROL) handleCtrl(s, ui, k, typing);
         else if (!typing && !(k.mods & GLFW_MOD_ALT)) handlePlain(s, k);
     }
     s.keyPresses.clear();
 }
 
-void drawShortcutsWindow(EditorState& s) {
-    if (!s.showShortcuts) return;
+void drawShortcutsWindow(EditorUi& ui) {
+    if (!ui.showShortcuts) return;
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImGui::GetStyleColorVec4(ImGuiCol_PopupBg));
-    const bool open = ImGui::Begin("Shortcuts (F1)", &s.showShortcuts,
+    const bool open = ImGui::Begin("Shortcuts (F1)", &ui.showShortcuts,
                                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                                        ImGuiWindowFlags_NoCollapse);
     ImGui::PopStyleColor();

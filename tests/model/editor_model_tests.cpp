@@ -118,27 +118,90 @@ TEST_CASE("edits: one widget edit with many changes is one undo step") {
     CHECK(s.document == original);
 }
 
+TEST_CASE("path revision: each consumer sees the keys changed since the revision it last used") {
+    app::PathRevision r;
+    CHECK(r.rebuiltSince(0));
+    r.markAll(10);
+    const std::uint64_t uploaded = r.current();
+    CHECK_FALSE(r.rebuiltSince(uploaded));
+    CHECK_FALSE(r.keysChangedSince(uploaded));
+    r.markKey(7);
+    const std::uint64_t afterSeven = r.current();
+    r.markKey(3);
+    const std::optional<app::KeyRange> sinceUpload = r.keysChangedSince(uploaded);
+    REQUIRE(sinceUpload);
+    CHECK(sinceUpload->first == 3);
+    CHECK(sinceUpload->last == 7);
+    const std::optional<app::KeyRange> sinceSeven = r.keysChangedSince(afterSeven);
+    REQUIRE(sinceSeven);
+    CHECK(sinceSeven->first == 3);
+    CHECK(sinceSeven->last == 3);
+    r.markAll(4);
+    CHECK(r.rebuiltSince(afterSeven));
+}
+
+TEST_CASE("edits: a settings change is one undo step, or part of the widget edit it happens in") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(4), "");
+    const Document original = s.document;
+    campath::PathSettings settings = s.document.settings;
+    settings.tangentMode = campath::TangentMode::CatmullRom;
+    app::setPathSettings(s, settings);
+    CHECK(s.history.undoCount() == 1);
+    CHECK(s.path.settings() == settings);
+    app::beginWidgetEdit(s);
+    for (int i = 1; i <= 10; ++i) {
+        settings.easeFraction = 0.02 * i;
+        app::setPathSettings(s, settings);
+    }
+    app::endWidgetEdit(s);
+    CHECK(s.history.undoCount() == 2);
+    CHECK(s.path.settings().easeFraction == doctest::Approx(0.2));
+    app::setPathSettings(s, settings);  // no change
+    CHECK(s.history.undoCount() == 2);
+    CHECK(app::undoEdit(s));
+    CHECK(app::undoEdit(s));
+    CHECK(s.document == original);
+}
+
+TEST_CASE("edits: navigation moves the current key within the list, records nothing") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(3), "");
+    app::stepSelection(s, app::KeyStep::Last);
+    CHECK(s.document.keyframes.current() == 2);
+    app::stepSelection(s, app::KeyStep::Next);
+    CHECK(s.document.keyframes.current() == 2);
+    app::stepSelection(s, app::KeyStep::Previous);
+    CHECK(s.document.keyframes.current() == 1);
+    app::stepSelection(s, app::KeyStep::First);
+    CHECK(s.document.keyframes.current() == 0);
+    app::stepSelection(s, app::KeyStep::Previous);
+    CHECK(s.document.keyframes.current() == 0);
+    CHECK(s.history.undoCount() == 0);
+    CHECK_FALSE(app::hasUnsavedChanges(s));
+}
+
 TEST_CASE("edits: every change of the baked path counts up pathRevision, selection does not") {
     app::EditorState s;
     app::replaceDocument(s, documentWith(4), "");
-    std::uint64_t revision = s.pathRevision;
+    std::uint64_t revision = s.pathRevision.current();
     Keyframe k = s.document.keyframes[1];
     k.velocity = 3.5;
     app::setKeyframe(s, 1, k);  // incremental update of the path
-    CHECK(s.pathRevision > revision);
-    revision = s.pathRevision;
+    CHECK(s.pathRevision.current() > revision);
+    revision = s.pathRevision.current();
     app::setKeyframe(s, 1, k);  // no change
-    CHECK(s.pathRevision == revision);
+    CHECK(s.pathRevision.current() == revision);
     app::selectKeyframe(s, 2);
-    CHECK(s.pathRevision == revision);
-    app::applyEdit(s, [](Document& d) { d.keyframes.insertEmpty(); });
-    CHECK(s.pathRevision > revision);
-    revision = s.pathRevision;
+    CHECK(s.pathRevision.current() == revision);
+    app::insertEmptyKeyframe(s);
+    CHECK(s.pathRevision.current() > revision);
+    revision = s.pathRevision.current();
     CHECK(app::undoEdit(s));
-    CHECK(s.pathRevision > revision);
-    revision = s.pathRevision;
+    CHECK(s.pathRevision.current() > revision);
+    revision = s.pathRevision.current();
     app::replaceDocument(s, documentWith(2), "");
-    CHECK(s.pathRevision > revision);
+    CHECK(s.pathRevision.current() > revision);
 }
 
 TEST_CASE("edits: a widget edit without changes records nothing") {
@@ -152,7 +215,7 @@ TEST_CASE("edits: a widget edit without changes records nothing") {
 TEST_CASE("edits: an empty keyframe keeps the path finite") {
     app::EditorState s;
     app::replaceDocument(s, documentWith(3), "");
-    app::applyEdit(s, [](Document& d) { d.keyframes.insertEmpty(); });
+    app::insertEmptyKeyframe(s);
     REQUIRE(s.document.keyframes.size() == 4);
     for (int i = 0; i <= 20; ++i) {
         const campath::CameraPose p = s.path.evaluate(s.path.duration() * i / 20.0);
@@ -262,6 +325,7 @@ TEST_CASE("edits: dragging a tangent length on a 1000-key path stays fast (incre
     Document d;
     d.keyframes = campath::KeyframeList(keys);
     app::replaceDocument(s, d, "");
+    const std::uint64_t beforeDrag = s.pathRevision.current();
     app::beginWidgetEdit(s);
     const auto start = std::chrono::steady_clock::now();
     const int steps = 200;  // a drag of 200 frames
@@ -278,5 +342,10 @@ TEST_CASE("edits: dragging a tangent length on a 1000-key path stays fast (incre
     const campath::CameraPath full(s.document);
     CHECK(full.duration() == doctest::Approx(s.path.duration()).epsilon(1e-12));
     CHECK(s.history.undoCount() == 1);
-    CHECK(s.pathChange.keys);
+    // Only key 500 changed: the renderer re-uploads the geometry around it, not the whole path.
+    CHECK_FALSE(s.pathRevision.rebuiltSince(beforeDrag));
+    const std::optional<app::KeyRange> changed = s.pathRevision.keysChangedSince(beforeDrag);
+    REQUIRE(changed);
+    CHECK(changed->first == 500);
+    CHECK(changed->last == 500);
 }

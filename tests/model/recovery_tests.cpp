@@ -75,7 +75,7 @@ void leaveCrashedCopy(const std::string& folder, const std::string& id, const Do
 }
 
 void insertKey(app::EditorState& s) {
-    app::applyEdit(s, [](Document& d) { d.keyframes.insertEmpty(); });
+    app::insertEmptyKeyframe(s);
 }
 
 }  // namespace
@@ -139,44 +139,46 @@ TEST_CASE("autosave: a copy every interval while unsaved, removed once saved") {
     TempFolder t;
     const std::string folder = t.path.string();
     app::EditorState s;
+    app::Autosave a;
     app::replaceDocument(s, documentWith(3), "/home/u/scene.json");
-    app::startAutosave(s, 10.0, 0.0, folder);
-    CHECK_FALSE(s.autosave.askRestore);
-    const std::string copy = app::recoveryFiles(folder, s.autosave.id).document;
-    app::autosaveTick(s, 50.0);  // nothing unsaved: nothing written
+    app::startAutosave(a, 10.0, 0.0, folder);
+    CHECK_FALSE(a.askRestore);
+    const std::string copy = app::recoveryFiles(folder, a.id).document;
+    app::autosaveTick(a, s, 50.0);  // nothing unsaved: nothing written
     CHECK_FALSE(fs::exists(copy));
     insertKey(s);
-    app::autosaveTick(s, 55.0);  // unsaved for 5 s
+    app::autosaveTick(a, s, 55.0);  // unsaved for 5 s
     CHECK_FALSE(fs::exists(copy));
-    app::autosaveTick(s, 60.0);
+    app::autosaveTick(a, s, 60.0);
     REQUIRE(fs::exists(copy));
     CHECK(campath::loadSceneFile(copy).document->keyframes.size() == 4);
     CHECK(app::findPendingRecoveries(folder).empty());  // ours, and we are running
     insertKey(s);
-    app::autosaveTick(s, 65.0);
+    app::autosaveTick(a, s, 65.0);
     CHECK(campath::loadSceneFile(copy).document->keyframes.size() == 4);  // not due yet
-    app::autosaveTick(s, 70.0);
+    app::autosaveTick(a, s, 70.0);
     CHECK(campath::loadSceneFile(copy).document->keyframes.size() == 5);
     s.savedRevision = s.history.revision();  // what a successful save does
-    app::autosaveTick(s, 71.0);
+    app::autosaveTick(a, s, 71.0);
     CHECK(fileCount(folder) == 0);
     insertKey(s);
-    app::autosaveTick(s, 90.0);
+    app::autosaveTick(a, s, 90.0);
     CHECK(fs::exists(copy));
-    app::stopAutosave(s);  // clean exit
+    app::stopAutosave(a);  // clean exit
     CHECK(fileCount(folder) == 0);
 }
 
 TEST_CASE("autosave: undo back to the saved state removes the copy") {
     TempFolder t;
     app::EditorState s;
+    app::Autosave a;
     app::replaceDocument(s, documentWith(2), "");
-    app::startAutosave(s, 1.0, 0.0, t.path.string());
+    app::startAutosave(a, 1.0, 0.0, t.path.string());
     insertKey(s);
-    app::autosaveTick(s, 2.0);
+    app::autosaveTick(a, s, 2.0);
     CHECK(fileCount(t.path) == 3);  // copy, sidecar, lock
     app::undoEdit(s);
-    app::autosaveTick(s, 2.1);
+    app::autosaveTick(a, s, 2.1);
     CHECK(fileCount(t.path) == 0);
 }
 
@@ -185,22 +187,23 @@ TEST_CASE("recovery: restore loads the copy as unsaved changes of the original f
     const std::string folder = t.path.string();
     leaveCrashedCopy(folder, "7-7", documentWith(5), "/home/u/scene.json");
     app::EditorState s;
+    app::Autosave a;
     app::replaceDocument(s, documentWith(2), "/home/u/scene.json");
-    app::startAutosave(s, 30.0, 0.0, folder);
-    REQUIRE(s.autosave.askRestore);
-    REQUIRE(s.autosave.pending.size() == 1);
+    app::startAutosave(a, 30.0, 0.0, folder);
+    REQUIRE(a.askRestore);
+    REQUIRE(a.pending.size() == 1);
     std::string error;
-    REQUIRE(app::restorePendingRecovery(s, error));
+    REQUIRE(app::restorePendingRecovery(a, s, error));
     CHECK(s.document == documentWith(5));
     CHECK(s.path.keyframeCount() == 5);
     CHECK(s.filePath == "/home/u/scene.json");
     CHECK(app::hasUnsavedChanges(s));
-    CHECK(s.autosave.pending.empty());
+    CHECK(a.pending.empty());
     CHECK_FALSE(fs::exists(app::recoveryFiles(folder, "7-7").document));  // handed over ...
-    const std::string ours = app::recoveryFiles(folder, s.autosave.id).document;
+    const std::string ours = app::recoveryFiles(folder, a.id).document;
     REQUIRE(fs::exists(ours));  // ... to this instance's copy
     CHECK(*campath::loadSceneFile(ours).document == documentWith(5));
-    app::stopAutosave(s);
+    app::stopAutosave(a);
     CHECK(fileCount(folder) == 0);
 }
 
@@ -209,19 +212,19 @@ TEST_CASE("recovery: discard deletes the copy, later keeps it for the next start
     const std::string folder = t.path.string();
     leaveCrashedCopy(folder, "1-1", documentWith(2), "/a.json");
     leaveCrashedCopy(folder, "2-2", documentWith(3), "/b.json");
-    app::EditorState s;
-    app::startAutosave(s, 30.0, 0.0, folder);
-    REQUIRE(s.autosave.pending.size() == 2);
-    const std::string first = s.autosave.pending[0].id, second = s.autosave.pending[1].id;
-    app::discardPendingRecovery(s);
+    app::Autosave a;
+    app::startAutosave(a, 30.0, 0.0, folder);
+    REQUIRE(a.pending.size() == 2);
+    const std::string first = a.pending[0].id, second = a.pending[1].id;
+    app::discardPendingRecovery(a);
     CHECK_FALSE(fs::exists(app::recoveryFiles(folder, first).document));
-    app::postponePendingRecovery(s);
-    CHECK(s.autosave.pending.empty());
+    app::postponePendingRecovery(a);
+    CHECK(a.pending.empty());
     CHECK(fs::exists(app::recoveryFiles(folder, second).document));
-    app::EditorState next;  // the next start offers it again
-    app::startAutosave(next, 30.0, 0.0, folder);
-    REQUIRE(next.autosave.pending.size() == 1);
-    CHECK(next.autosave.pending[0].id == second);
+    app::Autosave nextAutosave;  // the next start offers it again
+    app::startAutosave(nextAutosave, 30.0, 0.0, folder);
+    REQUIRE(nextAutosave.pending.size() == 1);
+    CHECK(nextAutosave.pending[0].id == second);
 }
 
 TEST_CASE("recovery: a copy that no longer parses is kept and reported") {
@@ -230,10 +233,11 @@ TEST_CASE("recovery: a copy that no longer parses is kept and reported") {
     leaveCrashedCopy(folder, "1-1", documentWith(2), "/a.json");
     { std::ofstream(app::recoveryFiles(folder, "1-1").document) << "{ broken"; }
     app::EditorState s;
+    app::Autosave a;
     app::replaceDocument(s, documentWith(3), "/x.json");
-    app::startAutosave(s, 30.0, 0.0, folder);
+    app::startAutosave(a, 30.0, 0.0, folder);
     std::string error;
-    CHECK_FALSE(app::restorePendingRecovery(s, error));
+    CHECK_FALSE(app::restorePendingRecovery(a, s, error));
     CHECK_FALSE(error.empty());
     CHECK(s.document == documentWith(3));
     CHECK(fs::exists(app::recoveryFiles(folder, "1-1").document));

@@ -54,8 +54,7 @@ std::string withFormatSuffix(const std::string& path, int format) {
 }
 
 // Start the export of a copy of the baked path; false with d.error set when the input is unusable.
-bool startExport(EditorState& s) {
-    ExportDialog& d = s.exportDialog;
+bool startExport(const EditorState& s, ExportDialog& d) {
     d.error.clear();
     d.note.clear();
     std::error_code ec;
@@ -87,8 +86,7 @@ bool startExport(EditorState& s) {
     return true;
 }
 
-void drawSettings(EditorState& s) {
-    ExportDialog& d = s.exportDialog;
+void drawSettings(const EditorState& s, ExportDialog& d) {
     const float labelWidth = ImGui::GetFontSize() * 9.0f;
     ImGui::PushItemWidth(ImGui::GetFontSize() * 22.0f);
 
@@ -137,16 +135,14 @@ void drawSettings(EditorState& s) {
 
 }  // namespace
 
-void requestExport(EditorState& s) {
-    ExportDialog& d = s.exportDialog;
+void requestExport(const EditorState& s, ExportDialog& d) {
     d.requestOpen = true;
     d.error.clear();
     d.note.clear();
     if (d.outPath.empty()) d.outPath = defaultOutput(s, d.format);
 }
 
-void drawExportDialog(EditorState& s) {
-    ExportDialog& d = s.exportDialog;
+void drawExportDialog(EditorState& s, ExportDialog& d) {
     // Reopen it if something else replaced it while an export runs (the progress stays visible).
     if (d.requestOpen || (d.job.busy() && !ImGui::IsPopupOpen(kPopup))) {
         if (!ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) || d.requestOpen) ImGui::OpenPopup(kPopup);
@@ -163,7 +159,7 @@ void drawExportDialog(EditorState& s) {
     const bool keys = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
     const bool running = d.job.busy();
     ImGui::BeginDisabled(running);
-    drawSettings(s);
+    drawSettings(s, d);
     ImGui::EndDisabled();
     ImGui::Spacing();
 
@@ -196,7 +192,7 @@ void drawExportDialog(EditorState& s) {
         if (!d.note.empty()) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "%s", d.note.c_str());
         const bool typing = ImGui::GetIO().WantTextInput;
         if (ImGui::Button("Export", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)))
-            startExport(s);
+            startExport(s, d);
         ImGui::SameLine();
         if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
             ImGui::CloseCurrentPopup();

@@ -23,8 +23,9 @@ struct ExportDialog {
 };
 
 // File > Export...: open the dialog with an output path next to the document.
-void requestExport(EditorState& state);
+void requestExport(const EditorState& state, ExportDialog& dialog);
 // Draw the export dialog (settings, then a progress bar with Cancel while it runs); once a frame.
-void drawExportDialog(EditorState& state);
+// The result of a finished export goes to state.statusMessage.
+void drawExportDialog(EditorState& state, ExportDialog& dialog);
 
 }  // namespace app

@@ -14,27 +14,20 @@ namespace {
 const char* kUnsavedPopup = "Unsaved changes";
 const char* kErrorPopup = "Problem##file-error";
 
-void showError(EditorState& s, const std::string& title, const std::string& message) {
-    s.files.errorTitle = title;
-    s.files.errorMessage = message;
-    s.files.showError = true;
-}
-
 std::string absolutePath(const std::string& path) {
     std::error_code ec;
     const std::filesystem::path p = std::filesystem::absolute(path, ec);
     return ec ? path : p.lexically_normal().string();
 }
 
-bool saveTo(EditorState& s, const std::string& path) {
+bool saveTo(EditorState& s, FileUi& f, const std::string& path) {
     if (s.editBefore) endWidgetEdit(s);
     const campath::SaveResult r = campath::saveSceneFile(path, s.document);
     if (!r.ok) {
-        showError(s, "Could not save", r.message);
+        showFileError(f, "Could not save", r.message);
         return false;
     }
-    s.filePath = absolutePath(path);
-    s.savedRevision = s.history.revision();
+    markSaved(s, absolutePath(path));
     s.statusMessage = "Saved " + s.filePath;
     if (!s.automated) {
         rememberRecentFile(s.config, s.filePath);
@@ -44,17 +37,17 @@ bool saveTo(EditorState& s, const std::string& path) {
 }
 
 // Run the action the prompt was guarding.
-void runPending(EditorState& s) {
-    const PendingAction action = s.files.pending;
-    s.files.pending = PendingAction::None;
+void runPending(EditorState& s, FileUi& f) {
+    const PendingAction action = f.pending;
+    f.pending = PendingAction::None;
     switch (action) {
         case PendingAction::NewDocument:
             replaceDocument(s, campath::Document{}, "");
             s.statusMessage = "New document";
             break;
         case PendingAction::OpenFile:
-            if (s.files.pendingPath.empty()) openFileBrowser(s.files.browser, FileBrowser::Purpose::Open, s.filePath);
-            else openFileNow(s, s.files.pendingPath);
+            if (f.pendingPath.empty()) openFileBrowser(f.browser, FileBrowser::Purpose::Open, s.filePath);
+            else openFileNow(s, f, f.pendingPath);
             break;
         case PendingAction::Quit:
             s.quit = true;
@@ -64,33 +57,33 @@ void runPending(EditorState& s) {
     }
 }
 
-void request(EditorState& s, PendingAction action, const std::string& path) {
-    s.files.pending = action;
-    s.files.pendingPath = path;
-    if (hasUnsavedChanges(s) && !s.automated) s.files.askUnsaved = true;
-    else runPending(s);
+void request(EditorState& s, FileUi& f, PendingAction action, const std::string& path) {
+    f.pending = action;
+    f.pendingPath = path;
+    if (hasUnsavedChanges(s) && !s.automated) f.askUnsaved = true;
+    else runPending(s, f);
 }
 
 }  // namespace
 
-void requestNewDocument(EditorState& s) { request(s, PendingAction::NewDocument, ""); }
-void requestOpenFile(EditorState& s, const std::string& path) { request(s, PendingAction::OpenFile, path); }
-void requestQuit(EditorState& s) { request(s, PendingAction::Quit, ""); }
+void requestNewDocument(EditorState& s, FileUi& f) { request(s, f, PendingAction::NewDocument, ""); }
+void requestOpenFile(EditorState& s, FileUi& f, const std::string& path) { request(s, f, PendingAction::OpenFile, path); }
+void requestQuit(EditorState& s, FileUi& f) { request(s, f, PendingAction::Quit, ""); }
 
-bool saveDocument(EditorState& s) {
+bool saveDocument(EditorState& s, FileUi& f) {
     if (s.filePath.empty()) {
-        requestSaveAs(s);
+        requestSaveAs(s, f);
         return false;
     }
-    return saveTo(s, s.filePath);
+    return saveTo(s, f, s.filePath);
 }
 
-void requestSaveAs(EditorState& s) { openFileBrowser(s.files.browser, FileBrowser::Purpose::SaveAs, s.filePath); }
+void requestSaveAs(const EditorState& s, FileUi& f) { openFileBrowser(f.browser, FileBrowser::Purpose::SaveAs, s.filePath); }
 
-bool openFileNow(EditorState& s, const std::string& path) {
+bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
     const campath::LoadResult loaded = campath::loadSceneFile(path);
     if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics); e || !loaded.document) {
-        showError(s, "Could not open " + path,
+        showFileError(f, "Could not open " + path,
                   (e ? e->text() : std::string("unknown error")) + "\n\nThe open document was not changed.");
         return false;
     }
@@ -106,21 +99,27 @@ bool openFileNow(EditorState& s, const std::string& path) {
     return true;
 }
 
-void drawFileDialogs(EditorState& s) {
+void showFileError(FileUi& f, const std::string& title, const std::string& message) {
+    f.errorTitle = title;
+    f.errorMessage = message;
+    f.showError = true;
+}
+
+void drawFileDialogs(EditorState& s, FileUi& f) {
     // Load and save errors. Drawn first: a popup opened in the frame another one closes would be
     // dropped by ImGui 1.86, so an error found below opens its modal next frame.
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    if (s.files.showError) {
+    if (f.showError) {
         ImGui::OpenPopup(kErrorPopup);
-        s.files.showError = false;
+        f.showError = false;
     }
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(300, 0), ImVec2(display.x * 0.8f, display.y * 0.8f));
     if (ImGui::BeginPopupModal(kErrorPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted(s.files.errorTitle.c_str());
+        ImGui::TextUnformatted(f.errorTitle.c_str());
         ImGui::Separator();
         ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
-        ImGui::TextUnformatted(s.files.errorMessage.c_str());
+        ImGui::TextUnformatted(f.errorMessage.c_str());
         ImGui::PopTextWrapPos();
         ImGui::Spacing();
         if (ImGui::Button("OK", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
@@ -130,23 +129,23 @@ void drawFileDialogs(EditorState& s) {
     }
 
     // The file browser (Open or Save As).
-    const FileBrowserResult browsed = drawFileBrowser(s.files.browser);
+    const FileBrowserResult browsed = drawFileBrowser(f.browser);
     if (const auto& chosen = browsed.chosen) {
-        if (s.files.browser.purpose == FileBrowser::Purpose::Open) {
-            openFileNow(s, *chosen);
-        } else if (saveTo(s, *chosen)) {
-            runPending(s);  // "Save" in the prompt of an untitled document, then go on (if any)
+        if (f.browser.purpose == FileBrowser::Purpose::Open) {
+            openFileNow(s, f, *chosen);
+        } else if (saveTo(s, f, *chosen)) {
+            runPending(s, f);  // "Save" in the prompt of an untitled document, then go on (if any)
         } else {
-            s.files.pending = PendingAction::None;  // the save failed: the guarded action is off
+            f.pending = PendingAction::None;  // the save failed: the guarded action is off
         }
     } else if (browsed.cancelled) {
-        s.files.pending = PendingAction::None;  // Save As cancelled after "Save" in the prompt
+        f.pending = PendingAction::None;  // Save As cancelled after "Save" in the prompt
     }
 
     // Save / Discard / Cancel.
-    if (s.files.askUnsaved) {
+    if (f.askUnsaved) {
         ImGui::OpenPopup(kUnsavedPopup);
-        s.files.askUnsaved = false;
+        f.askUnsaved = false;
     }
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal(kUnsavedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -155,19 +154,19 @@ void drawFileDialogs(EditorState& s) {
         ImGui::Spacing();
         if (ImGui::Button("Save", ImVec2(90, 0))) {
             ImGui::CloseCurrentPopup();
-            if (s.filePath.empty()) requestSaveAs(s);  // runPending() follows the Save As
-            else if (saveTo(s, s.filePath)) runPending(s);
-            else s.files.pending = PendingAction::None;
+            if (s.filePath.empty()) requestSaveAs(s, f);  // runPending() follows the Save As
+            else if (saveTo(s, f, s.filePath)) runPending(s, f);
+            else f.pending = PendingAction::None;
         }
         ImGui::SameLine();
         if (ImGui::Button("Discard", ImVec2(90, 0))) {
             ImGui::CloseCurrentPopup();
-            runPending(s);
+            runPending(s, f);
         }
         ImGui::SameLine();
         if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
             ImGui::CloseCurrentPopup();
-            s.files.pending = PendingAction::None;
+            f.pending = PendingAction::None;
         }
         ImGui::EndPopup();
     }

@@ -2,28 +2,47 @@
 #include <string>
 
 #include "model/editor_state.h"
+#include "ui/dialogs/file_browser.h"
 
 namespace app {
+
+// What to do once the user has answered the "unsaved changes" question.
+enum class PendingAction { None, NewDocument, OpenFile, Quit };
+
+// The file commands' browser, prompt and error modal.
+struct FileUi {
+    FileBrowser browser;
+    // An action waiting for Save / Discard / Cancel, and the file it would open.
+    PendingAction pending = PendingAction::None;
+    std::string pendingPath;
+    bool askUnsaved = false;  // open the prompt this frame
+    // A failed load or save: the message shown in a modal (empty: none).
+    std::string errorTitle;
+    std::string errorMessage;
+    bool showError = false;   // open the modal this frame
+};
 
 // File commands. Each that would drop unsaved changes first asks Save / Discard / Cancel.
 
 // File > New: an empty untitled document.
-void requestNewDocument(EditorState& state);
+void requestNewDocument(EditorState& state, FileUi& files);
 // File > Open: `path` empty opens the file browser; otherwise opens that file (after the prompt).
-void requestOpenFile(EditorState& state, const std::string& path);
+void requestOpenFile(EditorState& state, FileUi& files, const std::string& path);
 // Quit (Ctrl+Q, the window's close button): sets state.quit once the prompt allows it.
-void requestQuit(EditorState& state);
+void requestQuit(EditorState& state, FileUi& files);
 // File > Save: to the document's file, or Save As for an untitled document. True when written.
-bool saveDocument(EditorState& state);
+bool saveDocument(EditorState& state, FileUi& files);
 // File > Save As: opens the file browser.
-void requestSaveAs(EditorState& state);
+void requestSaveAs(const EditorState& state, FileUi& files);
 
 // Open `path` now (no prompt): on failure the core's message is shown in a modal and the open
 // document stays as it was. True when opened.
-bool openFileNow(EditorState& state, const std::string& path);
+bool openFileNow(EditorState& state, FileUi& files, const std::string& path);
+// Show `message` under `title` in the error modal (from the next frame on).
+void showFileError(FileUi& files, const std::string& title, const std::string& message);
 
 // Draw the file browser, the unsaved-changes prompt and the error modal; call once per frame.
-void drawFileDialogs(EditorState& state);
+void drawFileDialogs(EditorState& state, FileUi& files);
 
 // "name.json *" style title: the file name (or "untitled") and a mark for unsaved changes.
 std::string windowTitle(const EditorState& state);

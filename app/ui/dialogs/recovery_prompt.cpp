@@ -19,8 +19,7 @@ bool pressed(int glfwKey) { return ImGui::IsKeyPressed(glfwKey, false); }
 
 }  // namespace
 
-void drawRecoveryPrompt(EditorState& s) {
-    Autosave& a = s.autosave;
+void drawRecoveryPrompt(EditorState& s, Autosave& a, FileUi& files) {
     // Wait while another modal (an error) is up: opening ours in its frame would drop one of them.
     if (a.askRestore && !a.pending.empty() && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup(kPopup);
@@ -61,17 +60,15 @@ void drawRecoveryPrompt(EditorState& s) {
         ImGui::CloseCurrentPopup();
         if (answer == Answer::Restore) {
             std::string error;
-            if (restorePendingRecovery(s, error)) {
+            if (restorePendingRecovery(a, s, error))
                 viewFromCurrentKeyframe(s);
-            } else {
-                s.files.errorTitle = "Could not restore the recovery copy";
-                s.files.errorMessage = error + "\n\nThe copy was kept; the open document was not changed.";
-                s.files.showError = true;
-            }
+            else
+                showFileError(files, "Could not restore the recovery copy",
+                              error + "\n\nThe copy was kept; the open document was not changed.");
         } else if (answer == Answer::Discard) {
-            discardPendingRecovery(s);
+            discardPendingRecovery(a);
         } else {
-            postponePendingRecovery(s);
+            postponePendingRecovery(a);
         }
         a.askRestore = !a.pending.empty();  // the next copy, once this modal has closed
     }

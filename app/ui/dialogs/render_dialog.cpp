@@ -30,8 +30,7 @@ std::string defaultOutput(const EditorState& s) {
 
 // Check the settings; false with d.error set when they cannot work. On success the render starts
 // from runPendingRender after this frame (renderPath must not run inside an ImGui frame).
-bool validate(EditorState& s) {
-    RenderDialog& d = s.renderDialog;
+bool validate(const EditorState& s, RenderDialog& d) {
     d.error.clear();
     d.note.clear();
     std::error_code ec;
@@ -55,8 +54,7 @@ bool validate(EditorState& s) {
     return true;
 }
 
-void drawSettings(EditorState& s) {
-    RenderDialog& d = s.renderDialog;
+void drawSettings(const EditorState& s, RenderDialog& d) {
     const float labelWidth = ImGui::GetFontSize() * 9.0f;
     ImGui::PushItemWidth(ImGui::GetFontSize() * 22.0f);
 
@@ -94,8 +92,7 @@ void drawSettings(EditorState& s) {
                         frames);
 }
 
-void drawProgress(EditorState& s, bool keys) {
-    RenderDialog& d = s.renderDialog;
+void drawProgress(RenderDialog& d, bool keys) {
     ImGui::Text("Rendering frame %zu of %zu, ~%.0fs left", std::min(d.done + 1, std::max<std::size_t>(d.total, 1)),
                 d.total, std::ceil(std::max(0.0, d.secondsLeft)));
     char overlay[64];
@@ -110,16 +107,14 @@ void drawProgress(EditorState& s, bool keys) {
 
 }  // namespace
 
-void requestRender(EditorState& s) {
-    RenderDialog& d = s.renderDialog;
+void requestRender(const EditorState& s, RenderDialog& d) {
     d.requestOpen = true;
     d.error.clear();
     d.note.clear();
     if (d.outPath.empty()) d.outPath = defaultOutput(s);
 }
 
-void drawRenderDialog(EditorState& s) {
-    RenderDialog& d = s.renderDialog;
+void drawRenderDialog(const EditorState& s, RenderDialog& d) {
     if (d.requestOpen || (d.running && !ImGui::IsPopupOpen(kPopup))) {
         if (!ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) || d.requestOpen) ImGui::OpenPopup(kPopup);
         d.requestOpen = false;
@@ -138,12 +133,12 @@ void drawRenderDialog(EditorState& s) {
     const bool keys = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
     const bool busy = d.running || d.startRequested;
     ImGui::BeginDisabled(busy);
-    drawSettings(s);
+    drawSettings(s, d);
     ImGui::EndDisabled();
     ImGui::Spacing();
 
     if (d.running) {
-        drawProgress(s, keys);
+        drawProgress(d, keys);
     } else if (d.startRequested) {
         ImGui::TextDisabled("Starting...");
     } else {
@@ -155,7 +150,7 @@ void drawRenderDialog(EditorState& s) {
         if (!d.note.empty()) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "%s", d.note.c_str());
         const bool typing = ImGui::GetIO().WantTextInput;
         if (ImGui::Button("Render", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)))
-            d.startRequested = validate(s);
+            d.startRequested = validate(s, d);
         ImGui::SameLine();
         if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
             ImGui::CloseCurrentPopup();
@@ -166,8 +161,7 @@ void drawRenderDialog(EditorState& s) {
     ImGui::EndPopup();
 }
 
-void runPendingRender(EditorState& s, const std::function<void()>& drawFrame) {
-    RenderDialog& d = s.renderDialog;
+void runPendingRender(EditorState& s, RenderDialog& d, const std::function<void()>& drawFrame) {
     if (!d.startRequested) return;
     d.startRequested = false;
     d.running = true;

@@ -30,12 +30,12 @@ struct RenderDialog {
 };
 
 // File > Render...: open the dialog with an output folder next to the document.
-void requestRender(EditorState& state);
+void requestRender(const EditorState& state, RenderDialog& dialog);
 // Draw the render dialog (settings, or the progress bar with Cancel while rendering); once a frame.
-void drawRenderDialog(EditorState& state);
+void drawRenderDialog(const EditorState& state, RenderDialog& dialog);
 // When Render was pressed: render a copy of the baked path with renderPath on this (the main)
 // thread, calling `drawFrame` (poll events, build and draw one editor frame, swap) once per
 // rendered frame. The result goes to the dialog (errors) or the status bar (success).
-void runPendingRender(EditorState& state, const std::function<void()>& drawFrame);
+void runPendingRender(EditorState& state, RenderDialog& dialog, const std::function<void()>& drawFrame);
 
 }  // namespace app

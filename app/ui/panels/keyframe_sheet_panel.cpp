@@ -29,29 +29,29 @@ bool dragNumber(const char* label, double& v, float speed, double lo, double hi,
 }
 
 void navigationRow(EditorState& s) {
-    campath::KeyframeList& keys = s.document.keyframes;
+    const campath::KeyframeList& keys = s.document.keyframes;
     const bool has = !keys.empty();
     ImGui::BeginDisabled(!has || keys.current() == 0);
-    if (ImGui::Button("|<")) keys.first();
+    if (ImGui::Button("|<")) stepSelection(s, KeyStep::First);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("First keyframe (Home)");
     ImGui::SameLine();
-    if (ImGui::Button("<")) keys.previous();
+    if (ImGui::Button("<")) stepSelection(s, KeyStep::Previous);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Previous keyframe (Page Up)");
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(!has || keys.current() + 1 >= keys.size());
-    if (ImGui::Button(">")) keys.next();
+    if (ImGui::Button(">")) stepSelection(s, KeyStep::Next);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Next keyframe (Page Down)");
     ImGui::SameLine();
-    if (ImGui::Button(">|")) keys.last();
+    if (ImGui::Button(">|")) stepSelection(s, KeyStep::Last);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Last keyframe (End)");
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Insert empty")) applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); });
+    if (ImGui::Button("Insert empty")) insertEmptyKeyframe(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Insert an all-zero keyframe after the current one (Insert)");
     ImGui::SameLine();
     ImGui::BeginDisabled(!has);
-    if (ImGui::Button("Delete")) applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    if (ImGui::Button("Delete")) deleteCurrentKeyframe(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the current keyframe (Delete)");
     ImGui::EndDisabled();
 }
@@ -86,13 +86,21 @@ void segmentLine(const EditorState& s, const char* label, std::size_t segment) {
         ImGui::TextColored(ImVec4(1, 0.75f, 0.25f, 1), "  view turns %.1f deg: ambiguous direction", info.viewTurnDegrees);
 }
 
+// Set one field of the path settings (the others as the document has them).
+template <typename T>
+void setPathSetting(EditorState& s, T campath::PathSettings::*field, T value) {
+    campath::PathSettings settings = s.document.settings;
+    settings.*field = value;
+    setPathSettings(s, settings);
+}
+
 template <typename Enum, std::size_t N>
 void enumCombo(EditorState& s, const char* label, Enum campath::PathSettings::*field, const Enum (&values)[N]) {
     const Enum current = s.document.settings.*field;
     if (ImGui::BeginCombo(label, std::string(campath::settingName(current)).c_str())) {
         for (const Enum v : values) {
             if (ImGui::Selectable(std::string(campath::settingName(v)).c_str(), v == current) && v != current)
-                applyEdit(s, [&](campath::Document& d) { d.settings.*field = v; });
+                setPathSetting(s, field, v);
         }
         ImGui::EndCombo();
     }
@@ -104,10 +112,7 @@ void settingsSection(EditorState& s) {
     const double lo = 0.0, hi = 0.5;
     const bool easeChanged = ImGui::DragScalar("ease fraction", ImGuiDataType_Double, &settings.easeFraction, 0.002f,
                                                &lo, &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    applyWidgetEdit(s, easeChanged, [&] {
-        s.document.settings.easeFraction = settings.easeFraction;
-        rebuildPath(s);
-    });
+    applyWidgetEdit(s, easeChanged, [&] { setPathSetting(s, &campath::PathSettings::easeFraction, settings.easeFraction); });
     enumCombo(s, "speed profile", &campath::PathSettings::speedProfile,
               {campath::SpeedProfile::Linear, campath::SpeedProfile::Sine});
     enumCombo(s, "tangent mode", &campath::PathSettings::tangentMode,
@@ -119,10 +124,8 @@ void settingsSection(EditorState& s) {
     if (s.document.settings.arcLength == campath::ArcLengthMethod::Table) {
         const bool changed = ImGui::DragInt("table samples", &settings.arcLengthSamples, 0.5f, 1, 1000, "%d",
                                             ImGuiSliderFlags_AlwaysClamp);
-        applyWidgetEdit(s, changed, [&] {
-            s.document.settings.arcLengthSamples = settings.arcLengthSamples;
-            rebuildPath(s);
-        });
+        applyWidgetEdit(s, changed,
+                        [&] { setPathSetting(s, &campath::PathSettings::arcLengthSamples, settings.arcLengthSamples); });
     }
     ImGui::PopItemWidth();
 }

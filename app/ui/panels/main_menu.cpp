@@ -6,18 +6,15 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
-#include "ui/dialogs/export_dialog.h"
-#include "ui/dialogs/file_actions.h"
-#include "ui/dialogs/render_dialog.h"
 #include "model/view_framing.h"
 
 namespace app {
 namespace {
 
-void fileMenu(EditorState& s) {
+void fileMenu(EditorState& s, EditorUi& ui) {
     if (!ImGui::BeginMenu("File")) return;
-    if (ImGui::MenuItem("New")) requestNewDocument(s);
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) requestOpenFile(s, "");
+    if (ImGui::MenuItem("New")) requestNewDocument(s, ui.files);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) requestOpenFile(s, ui.files, "");
     if (ImGui::BeginMenu("Open recent", !s.config.recentFiles.empty())) {
         std::string chosen;
         for (const std::string& r : s.config.recentFiles)
@@ -25,16 +22,16 @@ void fileMenu(EditorState& s) {
         ImGui::Separator();
         if (ImGui::MenuItem("Clear list")) s.config.recentFiles.clear();
         ImGui::EndMenu();
-        if (!chosen.empty()) requestOpenFile(s, chosen);
+        if (!chosen.empty()) requestOpenFile(s, ui.files, chosen);
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s);
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s);
+    if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, ui.files);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s, ui.files);
     ImGui::Separator();
-    if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.document.keyframes.empty())) requestExport(s);
-    if (ImGui::MenuItem("Render...", "Ctrl+R", false, !s.document.keyframes.empty())) requestRender(s);
+    if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.document.keyframes.empty())) requestExport(s, ui.exportDialog);
+    if (ImGui::MenuItem("Render...", "Ctrl+R", false, !s.document.keyframes.empty())) requestRender(s, ui.renderDialog);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s, ui.files);
     ImGui::EndMenu();
 }
 
@@ -46,10 +43,8 @@ void editMenu(EditorState& s) {
     const bool has = !s.document.keyframes.empty();
     if (ImGui::MenuItem("Insert keyframe from view", "Ctrl+N")) insertKeyframeFromView(s);
     if (ImGui::MenuItem("Update keyframe from view", "Ctrl+U", false, has)) updateKeyframeFromView(s);
-    if (ImGui::MenuItem("Insert empty keyframe", "Insert"))
-        applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); });
-    if (ImGui::MenuItem("Delete keyframe", "Delete", false, has))
-        applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    if (ImGui::MenuItem("Insert empty keyframe", "Insert")) insertEmptyKeyframe(s);
+    if (ImGui::MenuItem("Delete keyframe", "Delete", false, has)) deleteCurrentKeyframe(s);
     ImGui::EndMenu();
 }
 
@@ -78,15 +73,15 @@ void playbackMenu(EditorState& s) {
 
 }  // namespace
 
-float drawMainMenu(EditorState& s) {
+float drawMainMenu(EditorState& s, EditorUi& ui) {
     float height = 0.0f;
     if (ImGui::BeginMainMenuBar()) {
-        fileMenu(s);
+        fileMenu(s, ui);
         editMenu(s);
         viewMenu(s);
         playbackMenu(s);
         if (ImGui::BeginMenu("Help")) {
-            if (ImGui::MenuItem("Shortcuts", "F1")) s.showShortcuts = true;
+            if (ImGui::MenuItem("Shortcuts", "F1")) ui.showShortcuts = true;
             ImGui::EndMenu();
         }
         height = ImGui::GetWindowSize().y;

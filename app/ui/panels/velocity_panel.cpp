@@ -78,10 +78,10 @@ void sliderStrip(EditorState& s, ImVec2 size) {
 const VelocityPlotSamples& plotSamples(EditorState& s, int samples) {
     VelocityPlotSamples& p = s.velocityView.samples;
     const std::size_t keys = s.document.keyframes.size();
-    if (p.pathRevision == s.pathRevision && p.keyTimes.size() == keys &&
+    if (p.pathRevision == s.pathRevision.current() && p.keyTimes.size() == keys &&
         p.speeds.size() == static_cast<std::size_t>(samples) + 1)
         return p;
-    p.pathRevision = s.pathRevision;
+    p.pathRevision = s.pathRevision.current();
     p.keyTimes.resize(keys);
     for (std::size_t i = 0; i < keys; ++i) p.keyTimes[i] = s.path.keyframeTime(i);
     const double duration = s.path.duration();

@@ -8,10 +8,7 @@ namespace app {
 
 void applyWidgetEdit(EditorState& state, bool changed, const std::function<void()>& apply) {
     if (ImGui::IsItemActivated() || (changed && !state.editBefore)) beginWidgetEdit(state);
-    if (changed) {
-        apply();
-        state.editChanged = true;
-    }
+    if (changed) apply();
     if (ImGui::IsItemDeactivated() || (state.editBefore && !ImGui::IsItemActive() && changed)) endWidgetEdit(state);
 }
 

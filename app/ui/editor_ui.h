@@ -1,0 +1,19 @@
+#pragma once
+#include "model/autosave.h"
+#include "ui/dialogs/export_dialog.h"
+#include "ui/dialogs/file_actions.h"
+#include "ui/dialogs/render_dialog.h"
+
+namespace app {
+
+// The state of the editor's dialogs and prompts, owned by main() next to the EditorState and
+// passed with it to the panels and dialogs (the model knows nothing of it).
+struct EditorUi {
+    FileUi files;               // the file browser, the unsaved-changes prompt, load / save errors
+    ExportDialog exportDialog;  // File > Export
+    RenderDialog renderDialog;  // File > Render
+    Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
+    bool showShortcuts = false; // the F1 window is open
+};
+
+}  // namespace app
