@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,22 +36,20 @@ constexpr int kAutomatedHeight = 720;
 // The benchmark turns the view a little every frame so nothing can be cached between frames.
 constexpr double kBenchDegreesPerFrame = 0.5;
 
-// Open the options' file (or start untitled) and place the free camera.
-bool startDocument(app::EditorState& state, app::EditorUi& ui, const app::EditorOptions& options) {
-    app::replaceDocument(state, campath::Document{}, "");
-    if (!options.file.empty() && !app::openFileNow(state, ui.files, options.file)) {
-        if (state.automated) {
-            std::cerr << "camera-editor: " << ui.files.errorMessage << "\n";
-            return false;
-        }
-    }
-    if (options.overview || state.document.keyframes.empty()) app::frameWholePath(state);
-    else app::viewFromCurrentKeyframe(state);
-    state.playback.time = options.time;
-    // What `camera-editor render` draws at t = options.time: the path camera's view, no overlay.
-    if (options.lookThrough) state.view = app::ViewToggles{false, false, false, false, false, true};
-    return true;
-}
+// The parts of the running editor, from init to shutdown (the window keeps a pointer to the state:
+// never moved).
+struct Editor {
+    app::EditorState state;
+    app::EditorUi ui;
+    app::EditorWindow window;
+    app::ViewportRenderer renderer;
+};
+
+// Measured per frame by a benchmark run (--bench-frames), in milliseconds.
+struct FrameTimes {
+    std::vector<double> wallMs;
+    std::vector<double> cpuMs;  // process CPU time (every thread, including the GL driver's)
+};
 
 // CPU time of the whole process (every thread, including the GL driver's) in milliseconds.
 double processCpuMs() {
@@ -76,143 +75,181 @@ bool isBusy(const app::EditorState& state, const app::EditorWindow& window) {
     return state.playback.playing || mouseDown || flying || glfwGetTime() - window.lastInputTime() < 0.5;
 }
 
-}  // namespace
+// --- the phases of main()
 
-int main(int argc, char** argv) {
-    const std::vector<std::string> args(argv + 1, argv + argc);
+// --help, a headless command, or the editor's options into `options`. Returns the exit code when
+// main is done (help printed, command run, bad usage), nullopt to start the editor.
+std::optional<int> parseOptions(const std::vector<std::string>& args, app::EditorOptions& options) {
     if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
         std::cout << app::usage();
         return 0;
     }
     if (app::isCommand(args)) return app::runCommand(args);
     std::string error;
-    const auto options = app::parseEditorOptions(args, error);
-    if (!options) {
+    const std::optional<app::EditorOptions> parsed = app::parseEditorOptions(args, error);
+    if (!parsed) {
         std::cerr << "camera-editor: " << error << "\n" << app::usage();
         return 2;
     }
+    options = *parsed;
+    return std::nullopt;
+}
 
-    // --- init
-    app::EditorState state;
-    app::EditorUi ui;
-    state.automated = options->automated();
-    state.config = state.automated ? app::EditorConfig{} : app::loadConfig();
-    const int width = state.automated ? kAutomatedWidth : state.config.windowWidth;
-    const int height = state.automated ? kAutomatedHeight : state.config.windowHeight;
-    app::EditorWindow window;
-    if (!window.open(state, width, height, !state.automated, error)) {
+// Read the config, open the window and set up GL. False (after saying why) when that fails.
+bool initWindow(Editor& e, const app::EditorOptions& options) {
+    e.state.automated = options.automated();
+    e.state.config = e.state.automated ? app::EditorConfig{} : app::loadConfig();
+    const int width = e.state.automated ? kAutomatedWidth : e.state.config.windowWidth;
+    const int height = e.state.automated ? kAutomatedHeight : e.state.config.windowHeight;
+    std::string error;
+    if (!e.window.open(e.state, width, height, !e.state.automated, error)) {
         std::cerr << "camera-editor: " << error << "\n";
-        return 1;
+        return false;
     }
-    app::ViewportRenderer renderer;
-    if (!renderer.init(state.scene, error)) {
+    if (!e.renderer.init(e.state.scene, error)) {
         std::cerr << "camera-editor: OpenGL setup failed: " << error << "\n";
-        window.close();
-        return 1;
+        e.window.close();
+        return false;
     }
-    if (!startDocument(state, ui, *options)) {
-        renderer.destroy();
-        window.close();
-        return 1;
-    }
-    if (!state.automated) app::startAutosave(ui.autosave, options->autosaveSeconds, glfwGetTime());
+    return true;
+}
 
-    // --- loop
-    const int framesToRender = options->benchFrames > 0 ? options->benchFrames : options->frames;
-    std::vector<double> frameMs, frameCpuMs;  // wall time and process CPU time (all threads) per frame
+// Open the options' file (or start untitled), place the free camera and start autosaving. False
+// when a screenshot or benchmark run cannot open its file.
+bool loadDocument(Editor& e, const app::EditorOptions& options) {
+    app::EditorState& state = e.state;
+    app::replaceDocument(state, campath::Document{}, "");
+    if (!options.file.empty() && !app::openFileNow(state, e.ui.files, options.file) && state.automated) {
+        std::cerr << "camera-editor: " << e.ui.files.errorMessage << "\n";
+        return false;
+    }
+    if (options.overview || state.document.keyframes.empty()) app::frameWholePath(state);
+    else app::viewFromCurrentKeyframe(state);
+    state.playback.time = options.time;
+    // What `camera-editor render` draws at t = options.time: the path camera's view, no overlay.
+    if (options.lookThrough) state.view = app::ViewToggles{false, false, false, false, false, true};
+    if (!state.automated) app::startAutosave(e.ui.autosave, options.autosaveSeconds, glfwGetTime());
+    return true;
+}
+
+// Build and draw one editor frame into the back buffer: the GUI, the 3D view under it. `seconds`
+// is the wall time the editor's clock advances by.
+void drawFrame(Editor& e, double seconds) {
+    e.window.beginFrame();
+    app::buildEditorFrame(e.state, e.ui, seconds);
+    ImGui::Render();
+    int fbWidth = 0, fbHeight = 0, winWidth = 0, winHeight = 0;
+    e.window.framebufferSize(fbWidth, fbHeight);
+    e.window.windowSize(winWidth, winHeight);
+    glViewport(0, 0, fbWidth, fbHeight);
+    glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
+    // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    e.renderer.render(e.state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
+                      winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
+    glViewport(0, 0, fbWidth, fbHeight);
+    ImVec2 sceneMin, sceneMax;
+    sceneRect(e.state, sceneMin, sceneMax);
+    e.window.renderGui(sceneMin, sceneMax);
+}
+
+// --screenshot: write the back buffer to the PNG (and the 3D view's place for --look-through).
+// False after printing why it could not be written.
+bool takeScreenshot(const Editor& e, const app::EditorOptions& options) {
+    int fbWidth = 0, fbHeight = 0;
+    e.window.framebufferSize(fbWidth, fbHeight);
+    std::string error;
+    const bool written = app::writeScreenshot(options.screenshotPath, fbWidth, fbHeight, error);
+    if (!written) std::cerr << "camera-editor: " << error << "\n";
+    if (options.lookThrough)  // where the 3D view is in the screenshot (window pixels, top left)
+        std::printf("viewport %g %g %g %g\n", e.state.viewport.origin.x, e.state.viewport.origin.y,
+                    e.state.viewport.size.x, e.state.viewport.size.y);
+    return written;
+}
+
+// The main loop: one editor frame per pass (and one frame of a File > Render in progress) until
+// the editor quits. Returns the exit code.
+int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
+    app::EditorState& state = e.state;
+    app::RenderDialog& render = e.ui.renderDialog;
+    const int framesToRender = options.benchFrames > 0 ? options.benchFrames : options.frames;
     int frame = 0;
     int exitCode = 0;
+    bool quitAfterRender = false;  // the window was closed while rendering: quit once the render stopped
     auto previous = std::chrono::steady_clock::now();
     while (!state.quit) {
-        window.pollEvents(!state.automated && !isBusy(state, window));
-        if (window.takeCloseRequest()) app::requestQuit(state, ui.files);
+        const bool rendering = app::renderInProgress(render);
+        e.window.pollEvents(!state.automated && !rendering && !isBusy(state, e.window));
+        if (e.window.takeCloseRequest()) {
+            if (rendering) render.cancel = quitAfterRender = true;
+            else app::requestQuit(state, e.ui.files);
+        }
         const auto start = std::chrono::steady_clock::now();
         const double cpuStart = processCpuMs();
         const double seconds = std::chrono::duration<double>(start - previous).count();
         previous = start;
 
-        if (options->benchFrames > 0) app::orbitAroundPath(state, kBenchDegreesPerFrame);
-        window.beginFrame();
-        app::buildEditorFrame(state, ui, seconds);
-        ImGui::Render();
-        int fbWidth = 0, fbHeight = 0, winWidth = 0, winHeight = 0;
-        window.framebufferSize(fbWidth, fbHeight);
-        window.windowSize(winWidth, winHeight);
-        glViewport(0, 0, fbWidth, fbHeight);
-        glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-        // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        renderer.render(state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
-                        winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
-        glViewport(0, 0, fbWidth, fbHeight);
-        ImVec2 sceneMin, sceneMax;
-        sceneRect(state, sceneMin, sceneMax);
-        window.renderGui(sceneMin, sceneMax);
+        if (rendering) state.keyPresses.clear();  // no shortcuts (edits, other dialogs) while rendering
+        if (options.benchFrames > 0) app::orbitAroundPath(state, kBenchDegreesPerFrame);
+        drawFrame(e, rendering ? 0.0 : seconds);  // the editor's clock stands still while rendering
         ++frame;
-        if (!options->screenshotPath.empty() && frame >= framesToRender) {
-            if (!app::writeScreenshot(options->screenshotPath, fbWidth, fbHeight, error)) {
-                std::cerr << "camera-editor: " << error << "\n";
-                exitCode = 1;
-            }
-            if (options->lookThrough)  // where the 3D view is in the screenshot (window pixels, top left)
-                std::printf("viewport %g %g %g %g\n", state.viewport.origin.x, state.viewport.origin.y,
-                            state.viewport.size.x, state.viewport.size.y);
+        if (!options.screenshotPath.empty() && frame >= framesToRender) {
+            if (!takeScreenshot(e, options)) exitCode = 1;
             state.quit = true;
         }
-        window.swapBuffers();
-        window.setTitle(app::windowTitle(state));
-        if (const std::string failed = app::autosaveTick(ui.autosave, state, glfwGetTime()); !failed.empty())
+        e.window.swapBuffers();
+        e.window.setTitle(app::windowTitle(state));
+        if (const std::string failed = app::autosaveTick(e.ui.autosave, state, glfwGetTime()); !failed.empty())
             state.statusMessage = failed;
-        if (ui.renderDialog.startRequested) {
-            // File > Render: renderPath runs here on the main thread and calls back once per frame;
-            // each call draws one editor frame with the dialog's progress bar and Cancel.
-            bool closeRequested = false;
-            app::runPendingRender(state, ui.renderDialog, [&] {
-                window.pollEvents(false);
-                if (window.takeCloseRequest()) ui.renderDialog.cancel = closeRequested = true;
-                state.keyPresses.clear();  // no shortcuts (edits, other dialogs) while rendering
-                window.beginFrame();
-                app::buildEditorFrame(state, ui, 0.0);
-                ImGui::Render();
-                int fbW = 0, fbH = 0, winW = 0, winH = 0;
-                window.framebufferSize(fbW, fbH);
-                window.windowSize(winW, winH);
-                glViewport(0, 0, fbW, fbH);
-                glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-                renderer.render(state, winW > 0 ? float(fbW) / winW : 1.0f, winH > 0 ? float(fbH) / winH : 1.0f, fbH);
-                glViewport(0, 0, fbW, fbH);
-                ImVec2 sceneMin, sceneMax;
-                sceneRect(state, sceneMin, sceneMax);
-                window.renderGui(sceneMin, sceneMax);
-                window.swapBuffers();
-            });
-            if (closeRequested) app::requestQuit(state, ui.files);
-            previous = std::chrono::steady_clock::now();
+        app::stepRender(state, render);
+        if (quitAfterRender && !app::renderInProgress(render)) {
+            quitAfterRender = false;
+            app::requestQuit(state, e.ui.files);
         }
-        if (options->benchFrames > 0) {
+        if (options.benchFrames > 0) {
             glFinish();
-            frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-            frameCpuMs.push_back(processCpuMs() - cpuStart);
+            times.wallMs.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            times.cpuMs.push_back(processCpuMs() - cpuStart);
             if (frame >= framesToRender) state.quit = true;
         }
     }
+    return exitCode;
+}
 
-    // --- shutdown
-    app::stopAutosave(ui.autosave);  // a clean exit leaves no recovery copy
-    if (options->benchFrames > 0) {
-        const app::FrameStats stats = app::summarizeFrameTimes(frameMs);
-        const app::FrameStats cpu = app::summarizeFrameTimes(frameCpuMs);
+// Clean exit: no recovery copy left, the benchmark's numbers, the window size kept, GL released.
+void shutdown(Editor& e, const app::EditorOptions& options, const FrameTimes& times) {
+    app::stopAutosave(e.ui.autosave);
+    if (options.benchFrames > 0) {
+        const app::FrameStats stats = app::summarizeFrameTimes(times.wallMs);
+        const app::FrameStats cpu = app::summarizeFrameTimes(times.cpuMs);
         std::printf("frames %d  keyframes %zu  median %.3f ms  p95 %.3f ms  min %.3f ms  max %.3f ms  "
                     "(CPU time of all threads per frame: median %.3f ms, p95 %.3f ms)\n",
-                    stats.frames, state.document.keyframes.size(), stats.medianMs, stats.p95Ms, stats.minMs, stats.maxMs,
-                    cpu.medianMs, cpu.p95Ms);
+                    stats.frames, e.state.document.keyframes.size(), stats.medianMs, stats.p95Ms, stats.minMs,
+                    stats.maxMs, cpu.medianMs, cpu.p95Ms);
     }
-    if (!state.automated) {
-        window.windowSize(state.config.windowWidth, state.config.windowHeight);
-        app::saveConfig(state.config);
+    if (!e.state.automated) {
+        e.window.windowSize(e.state.config.windowWidth, e.state.config.windowHeight);
+        app::saveConfig(e.state.config);
     }
-    renderer.destroy();
-    window.close();
+    e.renderer.destroy();
+    e.window.close();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    app::EditorOptions options;
+    if (const std::optional<int> exitCode = parseOptions({argv + 1, argv + argc}, options)) return *exitCode;
+    Editor editor;
+    if (!initWindow(editor, options)) return 1;
+    if (!loadDocument(editor, options)) {
+        editor.renderer.destroy();
+        editor.window.close();
+        return 1;
+    }
+    FrameTimes times;
+    const int exitCode = runLoop(editor, options, times);
+    shutdown(editor, options, times);
     return exitCode;
 }

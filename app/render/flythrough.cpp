@@ -80,171 +80,260 @@ bool isVideoOutput(const std::string& out) {
     return ext == ".mp4" || ext == ".mkv" || ext == ".mov";
 }
 
-RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& options, const std::string& out,
-                        const RenderProgress& progress) {
-    RenderResult result;
+struct FlythroughJob::Run {
+    campath::CameraPath path;
+    RenderOptions options;
+    std::string out;             // as given
+    fs::path target;
+    bool video = false;
+    std::string ffmpeg;          // the executable (video only)
+    fs::path temporaryVideo;     // written by ffmpeg, renamed to `target` at the end
+    std::vector<double> times;   // of each frame (campath::frameTimes)
+    std::size_t next = 0;        // the frame the next step draws
+    bool opened = false;         // renderer (and ffmpeg) started by the first step
+    Clock::time_point start;     // after opening
+    OffscreenRenderer renderer;
+    std::optional<IgnoreSigpipe> sigpipe;
+    FfmpegPipe encoder;
+    // PNG encoding (~100 ms for 1280x720, 6x the drawing on llvmpipe) runs on up to one thread per
+    // core, `encoders` frames at a time; a frame is encoded while the next ones are drawn.
+    std::size_t encoders = std::max(1u, std::thread::hardware_concurrency());
+    std::deque<std::future<std::string>> writing;  // each: empty, or the error of one frame
+    std::vector<unsigned char> pixels;
+};
+
+FlythroughJob::FlythroughJob() = default;
+
+FlythroughJob::~FlythroughJob() {
+    if (run_) cancel();
+}
+
+bool FlythroughJob::start(const campath::CameraPath& path, const RenderOptions& options, const std::string& out) {
+    if (run_) cancel();
+    result_ = {};
+    total_ = 0;
+    secondsLeft_ = 0.0;
     if (!(std::isfinite(options.fps) && options.fps > 0.0)) {
-        result.message = "the frame rate must be a positive number";
-        return result;
+        result_.message = "the frame rate must be a positive number";
+        return false;
     }
     if (options.width < 1 || options.height < 1 || options.width > kMaxRenderSize || options.height > kMaxRenderSize) {
-        result.message = "the size must be between 1x1 and " + std::to_string(kMaxRenderSize) + "x" +
-                         std::to_string(kMaxRenderSize);
-        return result;
+        result_.message = "the size must be between 1x1 and " + std::to_string(kMaxRenderSize) + "x" +
+                          std::to_string(kMaxRenderSize);
+        return false;
     }
     if (path.keyframeCount() == 0) {
-        result.message = "the path has no keyframes: nothing to render";
-        return result;
+        result_.message = "the path has no keyframes: nothing to render";
+        return false;
     }
     if (!campath::estimatedFrameCount(path, options.fps)) {
-        result.message = "too many frames (more than " + std::to_string(campath::kMaxExportFrames) + ")";
-        return result;
+        result_.message = "too many frames (more than " + std::to_string(campath::kMaxExportFrames) + ")";
+        return false;
     }
-    const bool video = isVideoOutput(out);
-    const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
-    if (video && (options.width % 2 != 0 || options.height % 2 != 0)) {
-        result.message = "a video needs an even width and height (yuv420p), got " + size + ": try " +
-                         std::to_string(options.width + options.width % 2) + "x" +
-                         std::to_string(options.height + options.height % 2);
-        return result;
+    auto run = std::make_unique<Run>();
+    run->video = isVideoOutput(out);
+    if (run->video && (options.width % 2 != 0 || options.height % 2 != 0)) {
+        result_.message = "a video needs an even width and height (yuv420p), got " + std::to_string(options.width) +
+                          "x" + std::to_string(options.height) + ": try " +
+                          std::to_string(options.width + options.width % 2) + "x" +
+                          std::to_string(options.height + options.height % 2);
+        return false;
     }
 
     // Where the output goes, before any GL work.
-    const fs::path target(out);
-    fs::path temporaryVideo;
-    std::string ffmpeg;
+    run->target = fs::path(out);
     std::error_code ec;
-    if (video) {
-        ffmpeg = findFfmpeg();
-        if (ffmpeg.empty()) {
-            result.message = "cannot encode " + out +
-                             ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg), or render PNG frames with -o DIR";
-            return result;
+    if (run->video) {
+        run->ffmpeg = findFfmpeg();
+        if (run->ffmpeg.empty()) {
+            result_.message = "cannot encode " + out +
+                              ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg), or render PNG frames with -o DIR";
+            return false;
         }
-        const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+        const fs::path folder = run->target.has_parent_path() ? run->target.parent_path() : fs::path(".");
         if (!fs::is_directory(folder, ec)) {
-            result.message = "cannot write " + out + ": no folder " + folder.string();
-            return result;
+            result_.message = "cannot write " + out + ": no folder " + folder.string();
+            return false;
         }
-        temporaryVideo = folder / ("." + target.stem().string() + ".partial-" + std::to_string(getpid()) +
-                                   target.extension().string());
+        run->temporaryVideo = folder / ("." + run->target.stem().string() + ".partial-" + std::to_string(getpid()) +
+                                        run->target.extension().string());
     } else {
-        fs::create_directories(target, ec);
-        if (!fs::is_directory(target)) {
-            result.message = "cannot make the folder " + out;
-            if (ec) result.message += ": " + ec.message();
-            return result;
+        fs::create_directories(run->target, ec);
+        if (!fs::is_directory(run->target)) {
+            result_.message = "cannot make the folder " + out;
+            if (ec) result_.message += ": " + ec.message();
+            return false;
         }
     }
+    run->path = path;
+    run->options = options;
+    run->out = out;
+    run->times = campath::frameTimes(path, options.fps);
+    total_ = run->times.size();
+    run_ = std::move(run);
+    return true;
+}
 
-    const std::vector<double> times = campath::frameTimes(path, options.fps);
-    OffscreenRenderer renderer;
-    if (!renderer.open(makeDemoScene(), options.width, options.height, result.message)) return result;
+bool FlythroughJob::step() {
+    if (!run_) return false;
+    if (!run_->opened && !open()) {
+        run_.reset();
+        return false;
+    }
+    if (run_->next == run_->times.size()) {
+        finish();
+        return false;
+    }
+    if (!renderFrame()) {
+        run_.reset();
+        return false;
+    }
+    return true;
+}
 
-    std::optional<IgnoreSigpipe> sigpipe;
-    FfmpegPipe encoder;
-    if (video) {
+void FlythroughJob::cancel() {
+    if (!run_) return;
+    while (!run_->writing.empty()) waitForWriter();
+    result_.cancelled = true;
+    result_.message = "cancelled after " + std::to_string(result_.frames) + " of " + std::to_string(total_) + " frames";
+    if (run_->video) stopVideo(result_.message);
+    run_.reset();
+}
+
+// The offscreen renderer and, for a video, ffmpeg reading raw RGBA frames from a pipe.
+bool FlythroughJob::open() {
+    Run& r = *run_;
+    r.opened = true;
+    if (!r.renderer.open(makeDemoScene(), r.options.width, r.options.height, result_.message)) return false;
+    if (r.video) {
         std::string encoders;
-        captureOutput({ffmpeg, "-hide_banner", "-encoders"}, encoders);
+        captureOutput({r.ffmpeg, "-hide_banner", "-encoders"}, encoders);
         const bool x264 = encoders.find(" libx264 ") != std::string::npos;
-        std::vector<std::string> argv = {ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
-                                         "-pix_fmt", "rgba", "-s", size, "-r", formatNumber(options.fps), "-i", "-",
+        const std::string size = std::to_string(r.options.width) + "x" + std::to_string(r.options.height);
+        std::vector<std::string> argv = {r.ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
+                                         "-pix_fmt", "rgba", "-s", size, "-r", formatNumber(r.options.fps), "-i", "-",
                                          "-vf", "vflip", "-pix_fmt", "yuv420p"};
         if (x264) argv.insert(argv.end(), {"-c:v", "libx264"});
         else argv.insert(argv.end(), {"-c:v", "mpeg4", "-q:v", "3"});
-        argv.push_back(temporaryVideo.string());
-        sigpipe.emplace();
-        if (!encoder.start(argv, result.message)) return result;
+        argv.push_back(r.temporaryVideo.string());
+        r.sigpipe.emplace();
+        if (!r.encoder.start(argv, result_.message)) return false;
     }
-    const auto failVideo = [&](const std::string& message) {
-        encoder.finish();
-        fs::remove(temporaryVideo, ec);
-        result.message = message;
-        return result;
-    };
+    r.start = Clock::now();
+    return true;
+}
 
-    // PNG encoding (~100 ms for 1280x720, 6x the drawing on llvmpipe) runs on up to one thread per
-    // core, `encoders` frames at a time; a frame is encoded while the next ones are drawn.
-    const std::size_t encoders = std::max(1u, std::thread::hardware_concurrency());
-    std::deque<std::future<std::string>> writing;  // each: empty, or the error of one frame
-    const auto waitForWriter = [&]() {
-        const std::string error = writing.front().get();
-        writing.pop_front();
-        if (!error.empty() && result.message.empty()) result.message = error;
-        return error.empty();
-    };
-    std::vector<unsigned char> pixels;
-    const auto start = Clock::now();
-    for (std::size_t k = 0; k < times.size(); ++k) {
-        const auto t0 = Clock::now();
-        renderer.makeCurrent();
-        renderer.draw(path.evaluate(times[k]));
-        renderer.read(video ? GL_RGBA : GL_RGB, pixels);
-        const auto t1 = Clock::now();
-        if (video) {
-            if (!encoder.write(pixels.data(), pixels.size())) {
-                const int status = encoder.finish();
-                return failVideo("ffmpeg stopped at frame " + std::to_string(k) + " of " + std::to_string(times.size()) +
-                                 " (exit status " + std::to_string(status) + ")");
-            }
-        } else {
-            writing.push_back(std::async(std::launch::async, [file = target / frameName(k), w = options.width,
-                                                              h = options.height, frame = std::move(pixels)]() {
-                std::string error;
-                writePng(file, w, h, frame, error);
-                return error;
-            }));
-            pixels = {};
-            bool ok = true;
-            while (writing.size() >= encoders) ok = waitForWriter() && ok;
-            if (!ok) {
-                while (!writing.empty()) waitForWriter();
-                return result;
-            }
+// Draw frame r.next, hand it to ffmpeg or a PNG encoder; false (with result_.message) on failure,
+// after which the caller drops the run (closing the renderer restores the caller's context).
+bool FlythroughJob::renderFrame() {
+    Run& r = *run_;
+    const std::size_t k = r.next;
+    const auto t0 = Clock::now();
+    r.renderer.makeCurrent();
+    r.renderer.draw(r.path.evaluate(r.times[k]));
+    r.renderer.read(r.video ? GL_RGBA : GL_RGB, r.pixels);
+    const auto t1 = Clock::now();
+    if (r.video) {
+        if (!r.encoder.write(r.pixels.data(), r.pixels.size())) {
+            const int status = r.encoder.finish();
+            stopVideo("ffmpeg stopped at frame " + std::to_string(k) + " of " + std::to_string(r.times.size()) +
+                      " (exit status " + std::to_string(status) + ")");
+            return false;
         }
-        const auto t2 = Clock::now();
-        result.renderSeconds += std::chrono::duration<double>(t1 - t0).count();
-        result.encodeSeconds += std::chrono::duration<double>(t2 - t1).count();
-        result.frames = k + 1;
-        renderer.restoreCaller();
-        if (progress) {
-            const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-            const double left = elapsed / static_cast<double>(k + 1) * static_cast<double>(times.size() - k - 1);
-            if (!progress(k + 1, times.size(), left)) {
-                while (!writing.empty()) waitForWriter();
-                result.cancelled = true;
-                result.message = "cancelled after " + std::to_string(k + 1) + " of " + std::to_string(times.size()) + " frames";
-                if (video) return failVideo(result.message);
-                return result;
-            }
+    } else {
+        r.writing.push_back(std::async(std::launch::async, [file = r.target / frameName(k), w = r.options.width,
+                                                            h = r.options.height, frame = std::move(r.pixels)]() {
+            std::string error;
+            writePng(file, w, h, frame, error);
+            return error;
+        }));
+        r.pixels = {};
+        bool ok = true;
+        while (r.writing.size() >= r.encoders) ok = waitForWriter() && ok;
+        if (!ok) {
+            while (!r.writing.empty()) waitForWriter();
+            return false;
         }
     }
-    renderer.close();
+    const auto t2 = Clock::now();
+    result_.renderSeconds += std::chrono::duration<double>(t1 - t0).count();
+    result_.encodeSeconds += std::chrono::duration<double>(t2 - t1).count();
+    result_.frames = k + 1;
+    r.next = k + 1;
+    r.renderer.restoreCaller();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - r.start).count();
+    secondsLeft_ = elapsed / static_cast<double>(k + 1) * static_cast<double>(r.times.size() - k - 1);
+    return true;
+}
+
+// After the last frame: wait for the encoders, then move the video into place or remove the PNG
+// frames of an earlier, longer render.
+void FlythroughJob::finish() {
+    Run& r = *run_;
+    r.renderer.close();
     {
         const auto t0 = Clock::now();
         bool ok = true;
-        while (!writing.empty()) ok = waitForWriter() && ok;
-        result.encodeSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
-        if (!ok) return result;
+        while (!r.writing.empty()) ok = waitForWriter() && ok;
+        result_.encodeSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (!ok) {
+            run_.reset();
+            return;
+        }
     }
-
-    if (video) {
+    std::error_code ec;
+    if (r.video) {
         const auto t0 = Clock::now();
-        const int status = encoder.finish();
-        result.encodeSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
-        if (status != 0) return failVideo("ffmpeg failed to encode " + out + " (exit status " + std::to_string(status) + ")");
-        fs::rename(temporaryVideo, target, ec);
-        if (ec) return failVideo("cannot write " + out + ": " + ec.message());
+        const int status = r.encoder.finish();
+        result_.encodeSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (status != 0) {
+            stopVideo("ffmpeg failed to encode " + r.out + " (exit status " + std::to_string(status) + ")");
+            run_.reset();
+            return;
+        }
+        fs::rename(r.temporaryVideo, r.target, ec);
+        if (ec) {
+            stopVideo("cannot write " + r.out + ": " + ec.message());
+            run_.reset();
+            return;
+        }
     } else {
         // Frames of an earlier, longer render right after ours would look like part of this one.
-        for (std::size_t k = times.size();; ++k) {
-            const fs::path stale = target / frameName(k);
+        for (std::size_t k = r.times.size();; ++k) {
+            const fs::path stale = r.target / frameName(k);
             if (!fs::is_regular_file(stale, ec) || !fs::remove(stale, ec)) break;
         }
     }
-    result.ok = true;
-    result.totalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-    return result;
+    result_.ok = true;
+    result_.totalSeconds = std::chrono::duration<double>(Clock::now() - r.start).count();
+    run_.reset();
+}
+
+// Wait for the oldest PNG encoder; false when it failed (its error becomes the result's message
+// unless there is one already).
+bool FlythroughJob::waitForWriter() {
+    std::deque<std::future<std::string>>& writing = run_->writing;
+    const std::string error = writing.front().get();
+    writing.pop_front();
+    if (!error.empty() && result_.message.empty()) result_.message = error;
+    return error.empty();
+}
+
+// A failed or cancelled video: stop ffmpeg, remove its partial file, report `message`.
+void FlythroughJob::stopVideo(const std::string& message) {
+    run_->encoder.finish();
+    std::error_code ec;
+    fs::remove(run_->temporaryVideo, ec);
+    result_.message = message;
+}
+
+RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& options, const std::string& out,
+                        const RenderProgress& progress) {
+    FlythroughJob job;
+    if (!job.start(path, options, out)) return job.result();
+    while (job.step())
+        if (progress && !progress(job.done(), job.total(), job.secondsLeft())) job.cancel();
+    return job.result();
 }
 
 }  // namespace app

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,7 @@ struct RenderResult {
 
 // Called after each frame with (frames done, frames in all, estimated seconds left); return false
 // to cancel. It runs on the calling thread with the caller's GL context current again (the
-// renderer's own context is made current only while a frame is drawn), so an editor can draw a
-// progress bar with Cancel from it.
+// renderer's own context is made current only while a frame is drawn).
 using RenderProgress = std::function<bool(std::size_t done, std::size_t total, double secondsLeft)>;
 
 // True when `out` names a video file (ends with .mp4, .mkv or .mov, any case) rather than a folder.
@@ -56,6 +56,51 @@ bool isVideoOutput(const std::string& out);
 // renderPath returns and while `progress` runs. SIGPIPE is ignored while frames are piped.
 RenderResult renderPath(const campath::CameraPath& path, const RenderOptions& options, const std::string& out,
                         const RenderProgress& progress = {});
+
+// The render of renderPath as a job its caller steps, one frame per step(), so an editor can run
+// it from its main loop and keep drawing its window (a progress bar, Cancel) between frames;
+// renderPath steps one to the end. Same output, thread and GL context rules as renderPath: the
+// caller's context is current again after every call. Destroying an unfinished job cancels it.
+class FlythroughJob {
+public:
+    FlythroughJob();
+    FlythroughJob(const FlythroughJob&) = delete;
+    FlythroughJob& operator=(const FlythroughJob&) = delete;
+    ~FlythroughJob();
+
+    // Check the options and prepare the output for rendering a copy of `path` to `out` (see
+    // renderPath). False, with result().message, when the render cannot be done; nothing is drawn
+    // yet (the first step opens the offscreen renderer and ffmpeg).
+    bool start(const campath::CameraPath& path, const RenderOptions& options, const std::string& out);
+    // Draw and write the next frame; after the last frame, finish the output (wait for the PNG
+    // encoders, or close ffmpeg and rename the video). True while the job runs: call it again.
+    bool step();
+    // Stop now: PNG frames written so far stay, a video is not written; result().cancelled.
+    void cancel();
+
+    // Started and not yet finished, failed or cancelled.
+    bool running() const { return run_ != nullptr; }
+    // Frames rendered and written, and frames in all (known after start).
+    std::size_t done() const { return result_.frames; }
+    std::size_t total() const { return total_; }
+    // Estimated wall time of the frames left (seconds, >= 0; 0 before the first frame).
+    double secondsLeft() const { return secondsLeft_; }
+    // How it went: final once running() is false.
+    const RenderResult& result() const { return result_; }
+
+private:
+    struct Run;  // the output, renderer, encoders of a running render
+    bool open();
+    bool renderFrame();
+    void finish();
+    bool waitForWriter();
+    void stopVideo(const std::string& message);
+
+    std::unique_ptr<Run> run_;
+    RenderResult result_;
+    std::size_t total_ = 0;
+    double secondsLeft_ = 0.0;
+};
 
 
 }  // namespace app

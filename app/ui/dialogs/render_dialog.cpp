@@ -29,7 +29,7 @@ std::string defaultOutput(const EditorState& s) {
 }
 
 // Check the settings; false with d.error set when they cannot work. On success the render starts
-// from runPendingRender after this frame (renderPath must not run inside an ImGui frame).
+// from stepRender after this frame (the job must not draw inside an ImGui frame).
 bool validate(const EditorState& s, RenderDialog& d) {
     d.error.clear();
     d.note.clear();
@@ -93,11 +93,12 @@ void drawSettings(const EditorState& s, RenderDialog& d) {
 }
 
 void drawProgress(RenderDialog& d, bool keys) {
-    ImGui::Text("Rendering frame %zu of %zu, ~%.0fs left", std::min(d.done + 1, std::max<std::size_t>(d.total, 1)),
-                d.total, std::ceil(std::max(0.0, d.secondsLeft)));
+    const std::size_t done = d.job.done(), total = d.job.total();
+    ImGui::Text("Rendering frame %zu of %zu, ~%.0fs left", std::min(done + 1, std::max<std::size_t>(total, 1)), total,
+                std::ceil(std::max(0.0, d.job.secondsLeft())));
     char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "%zu / %zu", d.done, d.total);
-    const float fraction = d.total > 0 ? float(double(d.done) / double(d.total)) : 0.0f;
+    std::snprintf(overlay, sizeof overlay, "%zu / %zu", done, total);
+    const float fraction = total > 0 ? float(double(done) / double(total)) : 0.0f;
     ImGui::ProgressBar(fraction, ImVec2(ImGui::GetFontSize() * 31.0f, 0), overlay);
     ImGui::TextDisabled("%s", d.runningPath.c_str());
     if (ImGui::Button(d.cancel ? "Cancelling..." : "Cancel", ImVec2(110, 0)) ||
@@ -115,7 +116,7 @@ void requestRender(const EditorState& s, RenderDialog& d) {
 }
 
 void drawRenderDialog(const EditorState& s, RenderDialog& d) {
-    if (d.requestOpen || (d.running && !ImGui::IsPopupOpen(kPopup))) {
+    if (d.requestOpen || (d.job.running() && !ImGui::IsPopupOpen(kPopup))) {
         if (!ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) || d.requestOpen) ImGui::OpenPopup(kPopup);
         d.requestOpen = false;
     }
@@ -131,13 +132,13 @@ void drawRenderDialog(const EditorState& s, RenderDialog& d) {
         ImGui::CloseCurrentPopup();
     }
     const bool keys = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-    const bool busy = d.running || d.startRequested;
+    const bool busy = renderInProgress(d);
     ImGui::BeginDisabled(busy);
     drawSettings(s, d);
     ImGui::EndDisabled();
     ImGui::Spacing();
 
-    if (d.running) {
+    if (d.job.running()) {
         drawProgress(d, keys);
     } else if (d.startRequested) {
         ImGui::TextDisabled("Starting...");
@@ -161,41 +162,34 @@ void drawRenderDialog(const EditorState& s, RenderDialog& d) {
     ImGui::EndPopup();
 }
 
-void runPendingRender(EditorState& s, RenderDialog& d, const std::function<void()>& drawFrame) {
-    if (!d.startRequested) return;
-    d.startRequested = false;
-    d.running = true;
-    d.cancel = false;
-    d.done = 0;
-    d.total = campath::estimatedFrameCount(s.path, d.fps).value_or(0);
-    d.secondsLeft = 0.0;
-    drawFrame();  // show the progress modal before the first (slowest) frame
-
-    // renderPath works on its own copy of the baked path; the modal blocks edits meanwhile anyway.
-    const campath::CameraPath path = s.path;
-    RenderOptions options;
-    options.fps = d.fps;
-    options.width = d.width;
-    options.height = d.height;
-    const std::string target = d.runningPath;
-    const RenderResult r = renderPath(path, options, target, [&](std::size_t done, std::size_t total, double left) {
-        d.done = done;
-        d.total = total;
-        d.secondsLeft = left;
-        drawFrame();
-        return !d.cancel;
-    });
-    d.running = false;
+void stepRender(EditorState& s, RenderDialog& d) {
+    if (d.startRequested) {
+        d.startRequested = false;
+        d.cancel = false;
+        RenderOptions options;
+        options.fps = d.fps;
+        options.width = d.width;
+        options.height = d.height;
+        // Nothing is drawn yet: the editor shows the progress modal before the first (slowest) frame.
+        if (!d.job.start(s.path, options, d.runningPath)) d.error = "Could not render: " + d.job.result().message;
+        return;
+    }
+    if (!d.job.running()) return;
+    if (d.cancel) d.job.cancel();
+    else if (d.job.step()) return;
+    const RenderResult& r = d.job.result();
     if (r.ok) {
-        s.statusMessage = "Rendered " + std::to_string(r.frames) + " frames to " + target;
+        s.statusMessage = "Rendered " + std::to_string(r.frames) + " frames to " + d.runningPath;
         d.closeAfter = true;
     } else if (r.cancelled) {
-        d.note = isVideoOutput(target) ? "Render cancelled; no video was written."
-                                       : "Render cancelled after " + std::to_string(r.frames) +
-                                             " frames (the frames written stay).";
+        d.note = isVideoOutput(d.runningPath) ? "Render cancelled; no video was written."
+                                              : "Render cancelled after " + std::to_string(r.frames) +
+                                                    " frames (the frames written stay).";
     } else {
         d.error = "Could not render: " + r.message;
     }
 }
+
+bool renderInProgress(const RenderDialog& d) { return d.startRequested || d.job.running(); }
 
 }  // namespace app

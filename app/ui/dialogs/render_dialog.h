@@ -1,29 +1,25 @@
 #pragma once
-#include <cstddef>
-#include <functional>
 #include <string>
 
+#include "render/flythrough.h"
 #include "ui/dialogs/file_browser.h"
 
 namespace app {
 
 struct EditorState;
 
-// File > Render: the dialog's settings and the render run from the main loop (renderPath must
-// run on the main thread). While it runs, the editor draws one frame per rendered frame from the
-// progress callback, with this dialog showing a progress bar and Cancel.
+// File > Render: the dialog's settings and the render, a FlythroughJob the main loop steps once per
+// editor frame (it needs the main thread's GL), while this dialog shows a progress bar and Cancel.
 struct RenderDialog {
     bool requestOpen = false;   // open the modal this frame
     double fps = 30.0;
     int width = 1280, height = 720;
     std::string outPath;        // a folder for PNG frames, or a .mp4/.mkv/.mov file
     FileBrowser browser;        // "Browse..." for the output
-    bool startRequested = false;  // Render was pressed: runPendingRender starts it after this frame
-    bool running = false;       // inside renderPath
-    bool cancel = false;        // Cancel (or Escape) pressed while running
+    bool startRequested = false;  // Render was pressed: stepRender starts the job after this frame
+    FlythroughJob job;          // the running render (of a copy of the baked path)
+    bool cancel = false;        // Cancel (or Escape) pressed: stepRender stops the job
     bool closeAfter = false;    // the render succeeded: close the modal next frame
-    std::size_t done = 0, total = 0;
-    double secondsLeft = 0.0;
     std::string runningPath;    // output of the running render
     std::string error;          // the last failure, shown in red ("" when none)
     std::string note;           // "cancelled" and similar
@@ -33,9 +29,11 @@ struct RenderDialog {
 void requestRender(const EditorState& state, RenderDialog& dialog);
 // Draw the render dialog (settings, or the progress bar with Cancel while rendering); once a frame.
 void drawRenderDialog(const EditorState& state, RenderDialog& dialog);
-// When Render was pressed: render a copy of the baked path with renderPath on this (the main)
-// thread, calling `drawFrame` (poll events, build and draw one editor frame, swap) once per
-// rendered frame. The result goes to the dialog (errors) or the status bar (success).
-void runPendingRender(EditorState& state, RenderDialog& dialog, const std::function<void()>& drawFrame);
+// Once per editor frame, after it is drawn (outside the ImGui frame, on the main thread): start
+// the render when Render was pressed, else render its next frame or stop it on Cancel. The result
+// goes to the dialog (errors, cancelled) or to state.statusMessage (success).
+void stepRender(EditorState& state, RenderDialog& dialog);
+// Render was pressed or the render runs: the editor takes no shortcuts and its clock stands still.
+bool renderInProgress(const RenderDialog& dialog);
 
 }  // namespace app
