@@ -5,7 +5,10 @@
 #   render  the offscreen flythrough, the ffmpeg pipe                 gfx + GLFW (hidden window)
 #   ui      panels, dialogs, window, shortcuts (Dear ImGui)           model, gfx, render, export
 #   cli     headless commands (info, sample, export, render)          campath, export, render
-#   main.cpp  init, loop, shutdown
+#   main.cpp  parse options, init window, load, loop, shutdown
+# Data flows one way: panels read EditorState and change the document only through
+# model/document_edits (undo, re-bake, PathRevision); renderers take const EditorState& and keep
+# the revision they uploaded; the dialogs' state is ui/editor_ui.h's EditorUi, next to the model.
 find_package(Threads REQUIRED)
 set(CAMERA_EDITOR_WARNINGS -Wall -Wextra)
 

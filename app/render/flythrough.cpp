@@ -73,6 +73,22 @@ std::string lowercase(std::string s) {
     return s;
 }
 
+// Why `options` cannot render `path` (to a video when `video`), or "" when they can.
+std::string refusal(const campath::CameraPath& path, const RenderOptions& options, bool video) {
+    if (!(std::isfinite(options.fps) && options.fps > 0.0)) return "the frame rate must be a positive number";
+    if (options.width < 1 || options.height < 1 || options.width > kMaxRenderSize || options.height > kMaxRenderSize)
+        return "the size must be between 1x1 and " + std::to_string(kMaxRenderSize) + "x" +
+               std::to_string(kMaxRenderSize);
+    if (path.keyframeCount() == 0) return "the path has no keyframes: nothing to render";
+    if (!campath::estimatedFrameCount(path, options.fps))
+        return "too many frames (more than " + std::to_string(campath::kMaxExportFrames) + ")";
+    if (video && (options.width % 2 != 0 || options.height % 2 != 0))
+        return "a video needs an even width and height (yuv420p), got " + std::to_string(options.width) + "x" +
+               std::to_string(options.height) + ": try " + std::to_string(options.width + options.width % 2) + "x" +
+               std::to_string(options.height + options.height % 2);
+    return "";
+}
+
 }  // namespace
 
 bool isVideoOutput(const std::string& out) {
@@ -113,32 +129,10 @@ bool FlythroughJob::start(const campath::CameraPath& path, const RenderOptions& 
     result_ = {};
     total_ = 0;
     secondsLeft_ = 0.0;
-    if (!(std::isfinite(options.fps) && options.fps > 0.0)) {
-        result_.message = "the frame rate must be a positive number";
-        return false;
-    }
-    if (options.width < 1 || options.height < 1 || options.width > kMaxRenderSize || options.height > kMaxRenderSize) {
-        result_.message = "the size must be between 1x1 and " + std::to_string(kMaxRenderSize) + "x" +
-                          std::to_string(kMaxRenderSize);
-        return false;
-    }
-    if (path.keyframeCount() == 0) {
-        result_.message = "the path has no keyframes: nothing to render";
-        return false;
-    }
-    if (!campath::estimatedFrameCount(path, options.fps)) {
-        result_.message = "too many frames (more than " + std::to_string(campath::kMaxExportFrames) + ")";
-        return false;
-    }
     auto run = std::make_unique<Run>();
     run->video = isVideoOutput(out);
-    if (run->video && (options.width % 2 != 0 || options.height % 2 != 0)) {
-        result_.message = "a video needs an even width and height (yuv420p), got " + std::to_string(options.width) +
-                          "x" + std::to_string(options.height) + ": try " +
-                          std::to_string(options.width + options.width % 2) + "x" +
-                          std::to_string(options.height + options.height % 2);
-        return false;
-    }
+    result_.message = refusal(path, options, run->video);
+    if (!result_.message.empty()) return false;
 
     // Where the output goes, before any GL work.
     run->target = fs::path(out);
