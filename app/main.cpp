@@ -232,6 +232,7 @@ void shutdown(Editor& e, const app::EditorOptions& options, const FrameTimes& ti
         e.window.windowSize(e.state.config.windowWidth, e.state.config.windowHeight);
         app::saveConfig(e.state.config);
     }
+    e.ui.renderDialog.job.cancel();  // a render still running needs GLFW: stop it before the window goes
     e.renderer.destroy();
     e.window.close();
 }

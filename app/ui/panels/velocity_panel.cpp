@@ -97,84 +97,85 @@ const VelocityPlotSamples& plotSamples(EditorState& s, int samples) {
     return p;
 }
 
-void velocityPlot(EditorState& s, ImVec2 size) {
-    ImGui::BeginChild("##plot", size, true, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float left = 38.0f, bottom = 16.0f;
-    const ImVec2 a(p0.x + left, p0.y + 2), b(p0.x + avail.x - 4, p0.y + avail.y - bottom);
-    const float w = std::max(1.0f, b.x - a.x), h = std::max(1.0f, b.y - a.y);
-    const double duration = s.path.duration();
-    const double top = s.velocityView.maxVelocity;
-    const campath::KeyframeList& keys = s.document.keyframes;
-    ImGui::InvisibleButton("##plotarea", avail);
-    const bool hovered = ImGui::IsItemHovered();
+// The plot rectangle in screen coordinates and its scales: time along x, velocity up y.
+struct PlotArea {
+    ImVec2 a, b;           // top left and bottom right corners
+    float w = 1.0f;        // b.x - a.x, at least 1 pixel
+    float h = 1.0f;        // b.y - a.y, at least 1 pixel
+    double duration = 0.0; // time at the right edge (seconds, > 0 when curves are drawn)
+    double top = 1.0;      // velocity at the top edge (scene units per second, > 0)
 
-    dl->AddRectFilled(a, b, IM_COL32(28, 30, 36, 255));
-    for (int g = 0; g <= 4; ++g) {  // horizontal grid with velocity labels
-        const float y = b.y - h * g / 4.0f;
-        dl->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), IM_COL32(70, 74, 84, 255));
+    float xOf(double t) const { return a.x + static_cast<float>(t / duration) * w; }
+    float yOf(double v) const { return b.y - static_cast<float>(std::clamp(v / top, 0.0, 1.05)) * h; }
+    // The velocity at screen height y and the time at screen column x, clamped to the plot.
+    double vOf(float y) const { return std::clamp((b.y - y) / h * top, 0.0, top); }
+    double tOf(float x) const { return std::clamp((x - a.x) / w * duration, 0.0, duration); }
+};
+
+// Background and the horizontal grid, with velocity labels left of the plot (from origin.x).
+void drawGrid(ImDrawList* dl, const PlotArea& p, ImVec2 origin) {
+    dl->AddRectFilled(p.a, p.b, IM_COL32(28, 30, 36, 255));
+    for (int g = 0; g <= 4; ++g) {
+        const float y = p.b.y - p.h * g / 4.0f;
+        dl->AddLine(ImVec2(p.a.x, y), ImVec2(p.b.x, y), IM_COL32(70, 74, 84, 255));
         char label[16];
-        std::snprintf(label, sizeof label, "%.3g", top * g / 4.0);
-        dl->AddText(ImVec2(p0.x + 2, y - 7), IM_COL32(170, 170, 180, 255), label);
+        std::snprintf(label, sizeof label, "%.3g", p.top * g / 4.0);
+        dl->AddText(ImVec2(origin.x + 2, y - 7), IM_COL32(170, 170, 180, 255), label);
     }
-    if (duration <= 0.0) {
-        dl->AddText(ImVec2(a.x + 8, a.y + 8), IM_COL32(220, 220, 220, 255),
-                    keys.size() < 2 ? "v(t): needs at least two keyframes" : "v(t): the path has duration 0");
-        ImGui::EndChild();
-        return;
-    }
-    const auto xOf = [&](double t) { return a.x + static_cast<float>(t / duration) * w; };
-    const auto yOf = [&](double v) { return b.y - static_cast<float>(std::clamp(v / top, 0.0, 1.05)) * h; };
-    const auto vOf = [&](float y) { return std::clamp((b.y - y) / h * top, 0.0, top); };
+}
 
-    // v(t) and s(t) sampled every 3 pixels (s by the trapezoid rule over the same samples), and
-    // the key times.
-    const int samples = std::max(2, static_cast<int>(w / 3.0f));
-    const VelocityPlotSamples& sampled = plotSamples(s, samples);
-
-    // Keyframe times (thinned to one line per 4 pixels).
+// Key time lines (thinned to one per 4 pixels), s(t) when shown, and v(t).
+void drawCurves(ImDrawList* dl, const PlotArea& p, const VelocityPlotSamples& sampled, const EditorState& s) {
+    const campath::KeyframeList& keys = s.document.keyframes;
     float lastX = -1e9f;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        const float x = xOf(sampled.keyTimes[i]);
+        const float x = p.xOf(sampled.keyTimes[i]);
         if (x - lastX < 4.0f && i != keys.current()) continue;
         lastX = x;
-        dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), IM_COL32(80, 90, 110, 255));
+        dl->AddLine(ImVec2(x, p.a.y), ImVec2(x, p.b.y), IM_COL32(80, 90, 110, 255));
     }
-    std::vector<ImVec2> vLine(static_cast<std::size_t>(samples) + 1), sLine(vLine.size());
+    const std::size_t samples = sampled.speeds.size() - 1;
+    std::vector<ImVec2> vLine(samples + 1), sLine(vLine.size());
     const double distance = sampled.distances.back();
-    for (int j = 0; j <= samples; ++j) {
-        const double t = duration * j / samples;
-        vLine[j] = ImVec2(xOf(t), yOf(sampled.speeds[j]));
-        sLine[j] = ImVec2(xOf(t), static_cast<float>(sampled.distances[j]));
+    for (std::size_t j = 0; j <= samples; ++j) {
+        const double t = p.duration * static_cast<double>(j) / static_cast<double>(samples);
+        vLine[j] = ImVec2(p.xOf(t), p.yOf(sampled.speeds[j]));
+        sLine[j] = ImVec2(p.xOf(t), static_cast<float>(sampled.distances[j]));
     }
     if (s.velocityView.showDistance && distance > 0.0) {
-        for (ImVec2& p : sLine) p.y = b.y - static_cast<float>(p.y / distance) * h;
+        for (ImVec2& q : sLine) q.y = p.b.y - static_cast<float>(q.y / distance) * p.h;
         dl->AddPolyline(sLine.data(), static_cast<int>(sLine.size()), IM_COL32(110, 170, 255, 160), 0, 1.0f);
     }
     dl->AddPolyline(vLine.data(), static_cast<int>(vLine.size()), IM_COL32(120, 225, 120, 255), 0, 2.0f);
+}
 
-    // Key points; find the one under the mouse.
-    const ImVec2 mouse = ImGui::GetIO().MousePos;
+// The key points (thinned like the time lines, the current one highlighted). Returns the key whose
+// point is nearest to `mouse` within kPickRadius, or npos.
+std::size_t drawKeyPoints(ImDrawList* dl, const PlotArea& p, const VelocityPlotSamples& sampled,
+                          const campath::KeyframeList& keys, ImVec2 mouse) {
     std::size_t hot = campath::KeyframeList::npos;
     float hotDistance = kPickRadius * kPickRadius;
-    lastX = -1e9f;
+    float lastX = -1e9f;
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        const ImVec2 p(xOf(sampled.keyTimes[i]), yOf(keys[i].velocity));
-        const float dx = p.x - mouse.x, dy = p.y - mouse.y;
+        const ImVec2 q(p.xOf(sampled.keyTimes[i]), p.yOf(keys[i].velocity));
+        const float dx = q.x - mouse.x, dy = q.y - mouse.y;
         if (dx * dx + dy * dy < hotDistance) {
             hot = i;
             hotDistance = dx * dx + dy * dy;
         }
         const bool current = i == keys.current();
-        if (p.x - lastX < 4.0f && !current) continue;
-        lastX = p.x;
-        if (current) dl->AddCircleFilled(p, kPointRadius + 1.5f, IM_COL32(255, 235, 25, 255));
-        else dl->AddRectFilled(ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3), IM_COL32(230, 230, 240, 255));
+        if (q.x - lastX < 4.0f && !current) continue;
+        lastX = q.x;
+        if (current) dl->AddCircleFilled(q, kPointRadius + 1.5f, IM_COL32(255, 235, 25, 255));
+        else dl->AddRectFilled(ImVec2(q.x - 3, q.y - 3), ImVec2(q.x + 3, q.y + 3), IM_COL32(230, 230, 240, 255));
     }
+    return hot;
+}
 
-    // Interaction: drag a point (velocity), or press elsewhere and drag to scrub.
+// The plot's button: press on the `hot` point and drag to change its velocity (one undo step), or
+// press elsewhere and drag to scrub the playhead.
+void handlePlotInput(EditorState& s, const PlotArea& p, std::size_t hot, ImVec2 mouse) {
+    const campath::KeyframeList& keys = s.document.keyframes;
     VelocityView& vv = s.velocityView;
     if (ImGui::IsItemActivated()) {
         if (hot != campath::KeyframeList::npos) {
@@ -188,33 +189,72 @@ void velocityPlot(EditorState& s, ImVec2 size) {
     }
     if (ImGui::IsItemActive() && vv.dragging && vv.dragKey < keys.size()) {
         campath::Keyframe k = keys[vv.dragKey];
-        k.velocity = vOf(mouse.y);
+        k.velocity = p.vOf(mouse.y);
         setKeyframe(s, vv.dragKey, k);
     }
-    if (ImGui::IsItemActive() && vv.scrubbing)
-        s.playback.time = std::clamp((mouse.x - a.x) / w * duration, 0.0, duration);
+    if (ImGui::IsItemActive() && vv.scrubbing) s.playback.time = p.tOf(mouse.x);
     if (ImGui::IsItemDeactivated()) {
         if (vv.dragging) endWidgetEdit(s);
         vv.dragging = vv.scrubbing = false;
     }
+}
 
-    // Playhead and hover values.
-    const float px = xOf(s.playback.time);
-    dl->AddLine(ImVec2(px, a.y), ImVec2(px, b.y), IM_COL32(255, 60, 200, 255), 2.0f);
+// The playhead, the time axis label, and the tooltip of the dragged or hovered point or time.
+void drawPlayhead(ImDrawList* dl, const PlotArea& p, const EditorState& s, std::size_t hot, ImVec2 mouse,
+                  bool hovered) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    const VelocityView& vv = s.velocityView;
+    const float px = p.xOf(s.playback.time);
+    dl->AddLine(ImVec2(px, p.a.y), ImVec2(px, p.b.y), IM_COL32(255, 60, 200, 255), 2.0f);
     char axis[64];
-    std::snprintf(axis, sizeof axis, "t = %.2f / %.2f s", s.playback.time, duration);
-    dl->AddText(ImVec2(a.x, b.y + 1), IM_COL32(170, 170, 180, 255), axis);
-    if (hovered || ImGui::IsItemActive()) {
-        if (vv.dragging && vv.dragKey < keys.size()) {
-            ImGui::SetTooltip("key %zu: v = %.3f u/s", vv.dragKey + 1, keys[vv.dragKey].velocity);
-        } else if (hot != campath::KeyframeList::npos) {
-            ImGui::SetTooltip("key %zu: t = %.3f s, v = %.3f u/s (drag to change)", hot + 1, s.path.keyframeTime(hot),
-                              keys[hot].velocity);
-        } else if (mouse.x >= a.x && mouse.x <= b.x) {
-            const double t = std::clamp((mouse.x - a.x) / w * duration, 0.0, duration);
-            ImGui::SetTooltip("t = %.3f s, v(t) = %.3f u/s", t, s.path.speedAt(t));
-        }
+    std::snprintf(axis, sizeof axis, "t = %.2f / %.2f s", s.playback.time, p.duration);
+    dl->AddText(ImVec2(p.a.x, p.b.y + 1), IM_COL32(170, 170, 180, 255), axis);
+    if (!hovered && !ImGui::IsItemActive()) return;
+    if (vv.dragging && vv.dragKey < keys.size()) {
+        ImGui::SetTooltip("key %zu: v = %.3f u/s", vv.dragKey + 1, keys[vv.dragKey].velocity);
+    } else if (hot != campath::KeyframeList::npos) {
+        ImGui::SetTooltip("key %zu: t = %.3f s, v = %.3f u/s (drag to change)", hot + 1, s.path.keyframeTime(hot),
+                          keys[hot].velocity);
+    } else if (mouse.x >= p.a.x && mouse.x <= p.b.x) {
+        const double t = p.tOf(mouse.x);
+        ImGui::SetTooltip("t = %.3f s, v(t) = %.3f u/s", t, s.path.speedAt(t));
     }
+}
+
+// v(t) (and s(t)) over the whole path with the key points, which can be dragged; a press elsewhere
+// scrubs.
+void velocityPlot(EditorState& s, ImVec2 size) {
+    ImGui::BeginChild("##plot", size, true, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float left = 38.0f, bottom = 16.0f;
+    PlotArea area;
+    area.a = ImVec2(p0.x + left, p0.y + 2);
+    area.b = ImVec2(p0.x + avail.x - 4, p0.y + avail.y - bottom);
+    area.w = std::max(1.0f, area.b.x - area.a.x);
+    area.h = std::max(1.0f, area.b.y - area.a.y);
+    area.duration = s.path.duration();
+    area.top = s.velocityView.maxVelocity;
+    ImGui::InvisibleButton("##plotarea", avail);
+    const bool hovered = ImGui::IsItemHovered();
+
+    drawGrid(dl, area, p0);
+    if (area.duration <= 0.0) {
+        dl->AddText(ImVec2(area.a.x + 8, area.a.y + 8), IM_COL32(220, 220, 220, 255),
+                    s.document.keyframes.size() < 2 ? "v(t): needs at least two keyframes"
+                                                    : "v(t): the path has duration 0");
+        ImGui::EndChild();
+        return;
+    }
+    // v(t) and s(t) sampled every 3 pixels (s by the trapezoid rule over the same samples), and
+    // the key times.
+    const VelocityPlotSamples& sampled = plotSamples(s, std::max(2, static_cast<int>(area.w / 3.0f)));
+    drawCurves(dl, area, sampled, s);
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    const std::size_t hot = drawKeyPoints(dl, area, sampled, s.document.keyframes, mouse);
+    handlePlotInput(s, area, hot, mouse);
+    drawPlayhead(dl, area, s, hot, mouse, hovered);
     ImGui::EndChild();
 }
 
