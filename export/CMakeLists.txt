@@ -8,6 +8,8 @@ add_library(campath_export STATIC
   src/nerfstudio_export.cpp
 )
 add_library(campath::export ALIAS campath_export)
+# PIC like campath: the Python module links both into a shared object.
+set_target_properties(campath_export PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(campath_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(campath_export PUBLIC campath::campath PRIVATE TinyGLTF::TinyGLTF)
 target_compile_options(campath_export PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -1,0 +1,69 @@
+// campath.Settings: the settings of a whole path (campath/path_settings.h), enumerations as the
+// scene file's names ("linear", "catmullRom", ...).
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "bindings.h"
+#include "diagnostic_error.h"
+#include "field_class.h"
+
+#include "campath/path_settings.h"
+
+namespace campath_python {
+namespace {
+
+using campath::PathSettings;
+
+// Getter and setter of the enumeration member `member` as its scene-file name; an unknown name
+// raises campath.Error (code unknown_value, field "settings.FILEKEY") with the accepted names.
+template <class E>
+void enumProperty(FieldClass<PathSettings>& cls, const char* name, const char* fileKey, E PathSettings::*member,
+                  std::optional<E> (*parse)(std::string_view), std::string (*names)(), const char* doc) {
+    cls.property(
+        name, [member](const PathSettings& s) { return std::string(campath::settingName(s.*member)); },
+        [member, parse, names, fileKey](PathSettings& s, const std::string& value) {
+            const std::optional<E> parsed = parse(value);
+            if (!parsed)
+                throw DiagnosticError(campath::Diagnostic::atField(
+                    campath::Diagnostic::Severity::Error, campath::Diagnostic::Code::UnknownValue,
+                    std::string("settings.") + fileKey,
+                    "unknown value \"" + value + "\" (expected one of " + names() + ")"));
+            s.*member = *parsed;
+        },
+        doc);
+}
+
+}  // namespace
+
+void bindSettings(pybind11::module_& m) {
+    FieldClass<PathSettings> cls(m, "Settings",
+                                 "Settings of a whole path (the \"settings\" object of a scene file). Document.settings\n"
+                                 "is a live view: setting its attributes changes the document.");
+    cls.field("ease_fraction", &PathSettings::easeFraction,
+              "Fraction of a segment's duration spent at constant speed at each end, in [0, 0.5].");
+    enumProperty(cls, "speed_profile", "speedProfile", &PathSettings::speedProfile, &campath::parseSpeedProfile,
+                 &campath::speedProfileNames,
+                 "Ramp between the keys' speeds: \"linear\" or \"sine\" (zero acceleration at both ends).");
+    enumProperty(cls, "tangent_mode", "tangentMode", &PathSettings::tangentMode, &campath::parseTangentMode,
+                 &campath::tangentModeNames,
+                 "Tangent direction: \"view\" (the view direction) or \"catmullRom\" (towards the next key).");
+    enumProperty(cls, "view_interpolation", "viewInterpolation", &PathSettings::viewInterpolation,
+                 &campath::parseViewInterpolation, &campath::viewInterpolationNames,
+                 "\"slerp\" (per segment) or \"smooth\" (spherical cubic Bezier, no jump in turn rate at keys).");
+    enumProperty(cls, "arc_length", "arcLength", &PathSettings::arcLength, &campath::parseArcLengthMethod,
+                 &campath::arcLengthMethodNames,
+                 "How arc length is measured and inverted: \"accurate\" (the default), \"table\", \"tableLerp\",\n"
+                 "\"midpoint\" or \"variance\".");
+    cls.field("arc_length_samples", &PathSettings::arcLengthSamples,
+              "Number of equal u-steps per segment for \"table\" and \"tableLerp\", in [1, 100000].");
+    cls.field("midpoint_tolerance", &PathSettings::midpointTolerance,
+              "\"midpoint\": split a piece while its midpoint is farther than this from the chord (scene\n"
+              "units), in (0, 1e9].");
+    cls.field("variance_tolerance", &PathSettings::varianceTolerance,
+              "\"variance\": split a piece while the integral of |C(u) - chord(u)|^2 du over it exceeds this\n"
+              "(scene units squared), in (0, 1e18].");
+    cls.finish();
+}
+
+}  // namespace campath_python
