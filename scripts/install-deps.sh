@@ -7,6 +7,7 @@ PKGS=(
   libglfw3-dev libimgui-dev libepoxy-dev libglm-dev nlohmann-json3-dev doctest-dev libstb-dev fonts-dejavu-core
   libbenchmark-dev libtinygltf-dev libboost-dev ffmpeg
   xvfb xauth xdotool libgl1-mesa-dri x11-utils python3
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
   clang-14 libclang-rt-14-dev
 )
 missing=()

@@ -37,11 +37,15 @@ run_ctest() {
 step() { echo; echo "=== $* ==="; }
 
 step "1/3 Release build and tests"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null && cmake --build build -j "$jobs" || exit 1
+# Debian's interpreter: apt's pybind11, NumPy and pytest belong to it (not to a python earlier on PATH).
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null &&
+  cmake --build build -j "$jobs" || exit 1
 run_ctest --test-dir build -j "$jobs"
 
 step "2/3 AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+# No Python module here: an ASan-built extension cannot load into an uninstrumented python3.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAMERA_EDITOR_BUILD_BENCHMARKS=OFF \
+  -DCAMERA_EDITOR_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null && cmake --build build-asan -j "$jobs" || exit 1
 # Mesa unloads its DRI driver (dlclose) before LeakSanitizer's check at exit, which leaves the
@@ -56,7 +60,7 @@ UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 
 step "3/3 libFuzzer (clang-14) over the scene loader and the path"
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCAMERA_EDITOR_FUZZ=ON -DCAMERA_EDITOR_BUILD_APP=OFF -DCAMERA_EDITOR_BUILD_BENCHMARKS=OFF \
+  -DCAMERA_EDITOR_FUZZ=ON -DCAMERA_EDITOR_BUILD_APP=OFF -DCAMERA_EDITOR_BUILD_BENCHMARKS=OFF -DCAMERA_EDITOR_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" >/dev/null \
   && cmake --build build-fuzz -j "$jobs" --target fuzz_scene || exit 1
 run_ctest --test-dir build-fuzz -L fuzz

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <string>
 
-#include <pybind11/operators.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -107,10 +106,11 @@ void bindDocument(py::module_& m) {
              }),
              py::arg("keyframes") = std::vector<Keyframe>{}, py::arg("settings") = campath::PathSettings{},
              "A document of the given keys (copied) and settings.")
+        // keep_alive on the getter's own cpp_function: def_property would drop it silently.
         .def_property(
-            "keyframes", [](Document& d) { return Keyframes{&d}; },
-            [](Document& d, const std::vector<Keyframe>& keys) { d.keyframes = campath::KeyframeList(keys); },
-            py::keep_alive<0, 1>(), "The keyframes (a list-like view); assign a list of Keyframe to replace them.")
+            "keyframes", py::cpp_function([](Document& d) { return Keyframes{&d}; }, py::keep_alive<0, 1>()),
+            py::cpp_function([](Document& d, const std::vector<Keyframe>& keys) { d.keyframes = campath::KeyframeList(keys); }),
+            "The keyframes (a list-like view); assign a list of Keyframe to replace them.")
         .def_property(
             "settings", [](Document& d) -> campath::PathSettings& { return d.settings; },
             [](Document& d, const campath::PathSettings& s) { d.settings = s; }, py::return_value_policy::reference_internal,
@@ -127,7 +127,12 @@ void bindDocument(py::module_& m) {
              "kept as PATH.bak; never a half-written file. A failed write raises OSError.")
         .def("to_json", [](const Document& d) { return campath::serializeScene(d); },
              "The scene file text: JSON with \"version\" and every setting, 2-space indented, final newline.")
-        .def(py::self == py::self)
+        .def(
+            "__eq__",
+            [](const Document& a, const Document& b) {
+                return a.settings == b.settings && a.keyframes.keys() == b.keyframes.keys();
+            },
+            "Same settings and keys (the editor's current key is not compared).")
         .def("__copy__", [](const Document& d) { return d; })
         .def("__deepcopy__", [](const Document& d, const py::dict&) { return d; })
         .def("__repr__", [](const py::object& self) {

@@ -55,11 +55,7 @@ std::size_t exportSource(const py::object& source, const std::filesystem::path& 
                                 " fps exceeds " + std::to_string(campath::kMaxExportFrames) + " frames");
 
     const campath::ExportOptions options{*parsed, fps, width, height};
-    campath::ExportResult result;
-    {
-        py::gil_scoped_release unlocked;
-        result = campath::exportPath(baked->path, options, out.string());
-    }
+    const campath::ExportResult result = campath::exportPath(baked->path, options, out.string());
     if (!result.ok) raiseOSError(result.message);
     return result.frames;
 }

@@ -46,7 +46,7 @@ void putRow(double* rows, std::size_t i, const glm::dvec3& v) {
 }
 
 // The poses at the frame times of `camera-editor sample` (campath::frameTimes) as a dict of
-// arrays, filled in C++ with the GIL released.
+// arrays, filled in C++.
 py::dict sample(const BakedPath& baked, double fps) {
     checkFps(baked.path, fps);
     const std::vector<double> times = campath::frameTimes(baked.path, fps);
@@ -59,17 +59,15 @@ py::dict sample(const BakedPath& baked, double fps) {
     double* forwardOut = forward.mutable_data();
     double* upOut = up.mutable_data();
     double* fovOut = fov.mutable_data();
-    {
-        py::gil_scoped_release unlocked;
-        for (std::size_t i = 0; i < times.size(); ++i) {
-            const CameraPose pose = baked.path.evaluate(times[i]);
-            timeOut[i] = times[i];
-            putRow(positionOut, i, pose.position);
-            putRow(lookAtOut, i, pose.lookAt);
-            putRow(forwardOut, i, pose.frame.forward);
-            putRow(upOut, i, pose.frame.up);
-            fovOut[i] = pose.fov;
-        }
+    // The GIL stays held: another thread's update_keyframe cannot change the path meanwhile.
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const CameraPose pose = baked.path.evaluate(times[i]);
+        timeOut[i] = times[i];
+        putRow(positionOut, i, pose.position);
+        putRow(lookAtOut, i, pose.lookAt);
+        putRow(forwardOut, i, pose.frame.forward);
+        putRow(upOut, i, pose.frame.up);
+        fovOut[i] = pose.fov;
     }
     py::dict out;
     out["time"] = time;

@@ -36,3 +36,7 @@ add_test(NAME bench.arc_length_report.quick
          COMMAND arc_length_report --quick --csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-quick.csv
                  --view-csv ${CMAKE_CURRENT_BINARY_DIR}/arc-length-view-quick.csv)
 set_tests_properties(bench.arc_length_report.quick PROPERTIES LABELS bench TIMEOUT 300)
+
+# The C++ side of the Python module's speed check (python_sample_bench.py, issue 20).
+add_executable(sample_timing sample_timing.cpp)
+target_link_libraries(sample_timing PRIVATE campath::campath)
