@@ -46,19 +46,20 @@ void putRow(double* rows, std::size_t i, const glm::dvec3& v) {
 }
 
 // The poses at the frame times of `camera-editor sample` (campath::frameTimes) as a dict of
-// arrays, filled in C++.
+// arrays, filled in C++. All six are C-contiguous views into one block of 14 n doubles: one
+// allocation, which the C allocator reuses from call to call (six separate ones are returned to
+// the system and page-faulted in again each time, which made sampling 4x slower than in C++).
 py::dict sample(const BakedPath& baked, double fps) {
     checkFps(baked.path, fps);
     const std::vector<double> times = campath::frameTimes(baked.path, fps);
     const auto n = static_cast<py::ssize_t>(times.size());
-    py::array_t<double> time(n), position({n, py::ssize_t{3}}), lookAt({n, py::ssize_t{3}}),
-        forward({n, py::ssize_t{3}}), up({n, py::ssize_t{3}}), fov(n);
-    double* timeOut = time.mutable_data();
-    double* positionOut = position.mutable_data();
-    double* lookAtOut = lookAt.mutable_data();
-    double* forwardOut = forward.mutable_data();
-    double* upOut = up.mutable_data();
-    double* fovOut = fov.mutable_data();
+    py::array_t<double> block(14 * n);
+    double* const timeOut = block.mutable_data();
+    double* const positionOut = timeOut + n;
+    double* const lookAtOut = positionOut + 3 * n;
+    double* const forwardOut = lookAtOut + 3 * n;
+    double* const upOut = forwardOut + 3 * n;
+    double* const fovOut = upOut + 3 * n;
     // The GIL stays held: another thread's update_keyframe cannot change the path meanwhile.
     for (std::size_t i = 0; i < times.size(); ++i) {
         const CameraPose pose = baked.path.evaluate(times[i]);
@@ -69,13 +70,15 @@ py::dict sample(const BakedPath& baked, double fps) {
         putRow(upOut, i, pose.frame.up);
         fovOut[i] = pose.fov;
     }
+    const auto column = [&](double* data) { return py::array_t<double>({n}, data, block); };
+    const auto rows = [&](double* data) { return py::array_t<double>({n, py::ssize_t{3}}, data, block); };
     py::dict out;
-    out["time"] = time;
-    out["position"] = position;
-    out["look_at"] = lookAt;
-    out["forward"] = forward;
-    out["up"] = up;
-    out["fov"] = fov;
+    out["time"] = column(timeOut);
+    out["position"] = rows(positionOut);
+    out["look_at"] = rows(lookAtOut);
+    out["forward"] = rows(forwardOut);
+    out["up"] = rows(upOut);
+    out["fov"] = column(fovOut);
     return out;
 }
 

@@ -56,7 +56,7 @@ def test_sample_is_evaluate_at_the_frame_times():
     assert s["time"][0] == 0.0 and s["time"][-1] == path.duration
     assert np.array_equal(s["time"][:-1], np.arange(n - 1) / 24.0)
     for name, shape in (("position", (n, 3)), ("look_at", (n, 3)), ("forward", (n, 3)), ("up", (n, 3)), ("fov", (n,))):
-        assert s[name].shape == shape and s[name].dtype == np.float64
+        assert s[name].shape == shape and s[name].dtype == np.float64 and s[name].flags.c_contiguous
     for i in (0, 7, n // 2, n - 1):
         pose = path.evaluate(s["time"][i])
         assert tuple(s["position"][i]) == pose.position and tuple(s["look_at"][i]) == pose.look_at
