@@ -274,13 +274,13 @@ class Path:
         a segment that would never arrive raises campath.Error and leaves the path unchanged."""
 
 def export(
-    source: Document | Path,
+    document_or_path: Document | Path,
     out: StrPath,
     format: Literal["gltf", "nerfstudio", "csv"] = "gltf",
     fps: float = 30.0,
     size: tuple[int, int] = (1920, 1080),
 ) -> int:
-    """Bakes source at fps (the frames of Path.sample) and writes out in format: "gltf" (.glb
+    """Bakes document_or_path at fps (the frames of Path.sample) and writes out in format: "gltf" (.glb
     when out ends with .glb, else .gltf with an embedded buffer), "nerfstudio"
     (camera_path.json) or "csv". size (width, height), each in [1, 65536], gives the aspect
     ratio. Written atomically. Returns the number of frames. Bad arguments raise campath.Error

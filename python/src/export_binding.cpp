@@ -47,7 +47,7 @@ std::size_t exportSource(const py::object& source, const std::filesystem::path& 
         fromDocument.emplace(source.cast<campath::Document>());
         baked = &*fromDocument;
     } else {
-        throw py::type_error("export: source must be a campath.Document or campath.Path");
+        throw py::type_error("export: document_or_path must be a campath.Document or campath.Path");
     }
     if (!campath::estimatedFrameCount(baked->path, fps))
         throw argumentError(Diagnostic::Code::TooMany, "fps",
@@ -63,9 +63,9 @@ std::size_t exportSource(const py::object& source, const std::filesystem::path& 
 }  // namespace
 
 void bindExport(py::module_& m) {
-    m.def("export", &exportSource, py::arg("source"), py::arg("out"), py::arg("format") = "gltf", py::arg("fps") = 30.0,
+    m.def("export", &exportSource, py::arg("document_or_path"), py::arg("out"), py::arg("format") = "gltf", py::arg("fps") = 30.0,
           py::arg("size") = std::pair<int, int>{1920, 1080},
-          "Bakes source (a Document, checked like Path(document), or a Path) at fps frames per second\n"
+          "Bakes document_or_path (a Document, checked like Path(document), or a Path) at fps frames per second\n"
           "(the frames of Path.sample) and writes out in format: \"gltf\" (.glb when out ends with .glb,\n"
           "else .gltf text with an embedded buffer), \"nerfstudio\" (camera_path.json) or \"csv\".\n"
           "size (width, height) in pixels, each in [1, 65536], gives the camera's aspect ratio.\n"
