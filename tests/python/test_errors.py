@@ -3,6 +3,8 @@ crash: the bad-input scenes of tests/core/test_scene_file.cpp, bad values set fr
 arguments."""
 
 import math
+import random
+import warnings
 
 import pytest
 
@@ -193,3 +195,28 @@ def test_failed_writes_raise_oserror(tmp_path):
         campath.export(doc, tmp_path / "no-such-folder" / "x.gltf")
     with pytest.raises(TypeError):
         campath.export("not a document", tmp_path / "x.gltf")
+
+
+def test_mangled_scenes_load_or_raise_error_never_crash():
+    good = support.orbit(keys=4).to_json()
+    rng = random.Random(20)
+    texts = [good[:n] for n in range(0, len(good), 7)]
+    for _ in range(300):
+        chars = list(good)
+        for _ in range(rng.randint(1, 4)):
+            chars[rng.randrange(len(chars))] = rng.choice('{}[]",:-0e9.ax \n')
+        texts.append("".join(chars))
+    loaded = 0
+    warnings.simplefilter("ignore", UserWarning)  # mangled keys are unknown keys; pytest restores filters
+    for text in texts:
+        try:
+            doc = campath.parse(text, "m.json")
+        except campath.Error as e:
+            assert str(e) and e.code
+            continue
+        loaded += 1
+        try:
+            campath.Path(doc).sample(5)
+        except campath.Error as e:
+            assert e.segment is not None or e.keyframe is not None or e.field
+    assert 0 < loaded < len(texts)
