@@ -132,7 +132,7 @@ void bindDocument(py::module_& m) {
             [](const Document& a, const Document& b) {
                 return a.settings == b.settings && a.keyframes.keys() == b.keyframes.keys();
             },
-            "Same settings and keys (the editor's current key is not compared).")
+            py::is_operator(), "Same settings and keys (the editor's current key is not compared).")
         .def("__copy__", [](const Document& d) { return d; })
         .def("__deepcopy__", [](const Document& d, const py::dict&) { return d; })
         .def("__repr__", [](const py::object& self) {

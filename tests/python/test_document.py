@@ -84,6 +84,7 @@ def test_save_load_and_parse_round_trip(tmp_path):
     assert campath.load(file) == doc
     assert campath.load(str(file)) == doc
     assert campath.parse(doc.to_json()) == doc
+    assert doc != campath.Document() and doc != "a document" and campath.Keyframe() != 0
     doc.save(file)
     assert (tmp_path / "orbit.json.bak").exists()
 
