@@ -54,7 +54,7 @@ void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, s
     BakedKey& b = keys_[i];
     b.position = k.position;
     b.direction = viewDirection(keys, local);
-    b.tangent = tangent(keys, local, settings_.tangentMode);
+    b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension);
     b.lookDistance = lookDistance(k);
     b.velocity = k.velocity;
     b.fov = k.fov;
@@ -88,6 +88,7 @@ void CameraPath::bakeFrames(std::size_t i) {
 void CameraPath::rebuild(const Document& document) {
     settings_ = document.settings;
     settings_.easeFraction = std::isfinite(settings_.easeFraction) ? std::clamp(settings_.easeFraction, 0.0, 0.5) : 0.25;
+    settings_.tension = std::isfinite(settings_.tension) ? std::clamp(settings_.tension, -1.0, 1.0) : 0.0;
     settings_.arcLengthSamples = std::clamp(settings_.arcLengthSamples, 1, kMaxArcLengthSamples);
     const PathSettings defaults;
     if (!(settings_.midpointTolerance > 0.0 && settings_.midpointTolerance <= kMaxMidpointTolerance))

@@ -39,6 +39,8 @@ Diagnostics validateDocument(const Document& document) {
         error(out, "settings.midpointTolerance", "must be in (0, 1e9]");
     if (!std::isfinite(s.varianceTolerance) || !(s.varianceTolerance > 0.0) || s.varianceTolerance > kMaxVarianceTolerance)
         error(out, "settings.varianceTolerance", "must be in (0, 1e18]");
+    if (!std::isfinite(s.tension) || s.tension < -1.0 || s.tension > 1.0)
+        error(out, "settings.tension", "must be in [-1, 1]");
     const auto& keys = document.keyframes.keys();
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Keyframe& k = keys[i];

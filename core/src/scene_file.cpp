@@ -168,7 +168,7 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
         return;
     }
     r.unknownKeys(j, settings, {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength",
-                                "arcLengthSamples", "midpointTolerance", "varianceTolerance"});
+                                "arcLengthSamples", "midpointTolerance", "varianceTolerance", "tension"});
     if (const auto it = j.find("easeFraction"); it != j.end()) {
         double v = 0.0;
         if (r.number(*it, settings / "easeFraction", v)) {
@@ -201,6 +201,13 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
     };
     positive("midpointTolerance", kMaxMidpointTolerance, "(0, 1e9]", s.midpointTolerance);
     positive("varianceTolerance", kMaxVarianceTolerance, "(0, 1e18]", s.varianceTolerance);
+    if (const auto it = j.find("tension"); it != j.end()) {
+        double v = 0.0;
+        if (r.number(*it, settings / "tension", v)) {
+            if (v < -1.0 || v > 1.0) r.error(settings / "tension", Code::OutOfRange, "must be in [-1, 1]");
+            else s.tension = v;
+        }
+    }
 }
 
 void readKeyframe(Reader& r, const json& j, std::size_t index, Keyframe& k) {
@@ -341,6 +348,9 @@ json sceneToJson(const Document& document) {
                      {"arcLengthSamples", s.arcLengthSamples},
                      {"midpointTolerance", s.midpointTolerance},
                      {"varianceTolerance", s.varianceTolerance}};
+    // Keys added after version 1's first release are written only when they differ from their
+    // defaults, so a file that does not use them is saved exactly as before.
+    if (s.tension != 0.0) settings["tension"] = s.tension;
     json keys = json::array();
     for (const Keyframe& k : document.keyframes.keys()) {
         keys.push_back({{"position", {k.position.x, k.position.y, k.position.z}},

@@ -22,28 +22,32 @@ double lookDistance(const Keyframe& key) {
     return glm::length(key.lookAt - key.position);
 }
 
-glm::dvec3 catmullRomDirection(const std::vector<Keyframe>& keys, std::size_t i) {
+glm::dvec3 catmullRomDirection(const std::vector<Keyframe>& keys, std::size_t i, bool closed) {
     assert(i < keys.size());
-    const std::size_t prev = i == 0 ? 0 : i - 1;
-    const std::size_t next = std::min(i + 1, keys.size() - 1);
+    const std::size_t n = keys.size();
+    const std::size_t prev = i == 0 ? (closed ? n - 1 : 0) : i - 1;
+    const std::size_t next = i + 1 < n ? i + 1 : (closed ? 0 : n - 1);
     return directionOrZero(keys[next].position - keys[prev].position);
 }
 
-glm::dvec3 viewDirection(const std::vector<Keyframe>& keys, std::size_t i) {
+glm::dvec3 viewDirection(const std::vector<Keyframe>& keys, std::size_t i, bool closed) {
     assert(i < keys.size());
     glm::dvec3 d = directionOrZero(keys[i].lookAt - keys[i].position);
-    if (d == glm::dvec3(0.0)) d = catmullRomDirection(keys, i);
+    if (d == glm::dvec3(0.0)) d = catmullRomDirection(keys, i, closed);
     if (d == glm::dvec3(0.0)) d = glm::dvec3(0.0, 0.0, -1.0);
     return d;
 }
 
-glm::dvec3 tangent(const std::vector<Keyframe>& keys, std::size_t i, TangentMode mode) {
+glm::dvec3 tangent(const std::vector<Keyframe>& keys, std::size_t i, TangentMode mode, double tension, bool closed) {
     assert(i < keys.size());
     const double lambda = keys[i].tangentLength;
     if (!(lambda > 0.0) || !std::isfinite(lambda)) return glm::dvec3(0.0);
-    glm::dvec3 dir(0.0);
-    if (mode == TangentMode::View) dir = directionOrZero(keys[i].lookAt - keys[i].position);
-    if (dir == glm::dvec3(0.0)) dir = catmullRomDirection(keys, i);
+    if (mode == TangentMode::CatmullRom) {
+        const double scale = std::isfinite(tension) ? 1.0 - std::clamp(tension, -1.0, 1.0) : 1.0;
+        return (lambda * scale) * catmullRomDirection(keys, i, closed);
+    }
+    glm::dvec3 dir = directionOrZero(keys[i].lookAt - keys[i].position);
+    if (dir == glm::dvec3(0.0)) dir = catmullRomDirection(keys, i, closed);
     return lambda * dir;
 }
 

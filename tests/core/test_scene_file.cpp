@@ -161,6 +161,8 @@ TEST_CASE("scene file: every class of bad input is refused with a message that n
         {R"({"version": 1, "settings": [], "keyframes": []})", "settings: must be an object, not an array"},
         {R"({"version": 1, "settings": {"midpointTolerance": 0}, "keyframes": []})", "settings.midpointTolerance: must be in (0, 1e9]"},
         {R"({"version": 1, "settings": {"varianceTolerance": -1}, "keyframes": []})", "settings.varianceTolerance: must be in (0, 1e18]"},
+        {R"({"version": 1, "settings": {"tension": 1.5}, "keyframes": []})", "settings.tension: must be in [-1, 1]"},
+        {R"({"version": 1, "settings": {"tension": "high"}, "keyframes": []})", "settings.tension: must be a number, not a string"},
         {std::string(40, '[') + std::string(40, ']'), "bad.json: JSON is nested deeper than 32 levels; refused"},
     };
     for (const Case& c : cases) {

@@ -30,6 +30,9 @@ struct PathSettings {
     // Variance: split a piece while integral |C(u) - chord(u)|^2 du over it exceeds this
     // (scene units squared), in (0, 1e18].
     double varianceTolerance = 1e-10;
+    // Kochanek-Bartels tension for TangentMode::CatmullRom, in [-1, 1]: the tangent is scaled by
+    // (1 - tension) (see tangents.h); 0 = plain Catmull-Rom, 1 = zero tangents, -1 = doubled.
+    double tension = 0.0;
 
     friend bool operator==(const PathSettings&, const PathSettings&) = default;
 };

@@ -9,22 +9,30 @@
 
 namespace campath {
 
+// In all functions below keys must be non-empty and i < keys.size(). Neighbour indices i - 1 and
+// i + 1 are clamped to [0, n-1], or wrap around (mod n) when `closed` (a closed loop's list).
+
 // Unit view direction D_i = normalize(lookAt - position) of key i. Where lookAt == position the
-// direction is undefined; it then falls back to the path direction normalize(P_{i+1} - P_{i-1})
-// (indices clamped), and to -Z when that is zero too. keys must be non-empty, i < keys.size().
-glm::dvec3 viewDirection(const std::vector<Keyframe>& keys, std::size_t i);
+// direction is undefined; it then falls back to the path direction normalize(P_{i+1} - P_{i-1}),
+// and to -Z when that is zero too.
+glm::dvec3 viewDirection(const std::vector<Keyframe>& keys, std::size_t i, bool closed = false);
 
 // Look distance d_i = |lookAt - position| of key i (scene units, >= 0).
 double lookDistance(const Keyframe& key);
 
-// Unit path direction normalize(P_{i+1} - P_{i-1}) with indices clamped to [0, n-1]; the zero
-// vector when those points coincide (or n == 1).
-glm::dvec3 catmullRomDirection(const std::vector<Keyframe>& keys, std::size_t i);
+// Unit path direction normalize(P_{i+1} - P_{i-1}); the zero vector when those points coincide
+// (or n == 1).
+glm::dvec3 catmullRomDirection(const std::vector<Keyframe>& keys, std::size_t i, bool closed = false);
 
 // Hermite tangent T_i (scene units per unit u):
 //  TangentMode::View:       lambda_i * normalize(B_i - P_i);
-//  TangentMode::CatmullRom: lambda_i * normalize(P_{i+1} - P_{i-1}).
-// An undefined (zero) direction falls back to the catmullRom direction, then to T_i = 0.
-glm::dvec3 tangent(const std::vector<Keyframe>& keys, std::size_t i, TangentMode mode);
+//  TangentMode::CatmullRom: (1 - tension) * lambda_i * normalize(P_{i+1} - P_{i-1}).
+// An undefined (zero) view direction falls back to the catmullRom direction (without tension),
+// then to T_i = 0. tension in [-1, 1] (clamped; non-finite counts as 0). With tension 0 the
+// tangent is bit for bit the plain lambda_i * direction. Kochanek-Bartels' tangent
+// (1 - tension) / 2 * (P_{i+1} - P_{i-1}) is this one with lambda_i = |P_{i+1} - P_{i-1}| / 2
+// (how an import of such a path sets tangentLength).
+glm::dvec3 tangent(const std::vector<Keyframe>& keys, std::size_t i, TangentMode mode, double tension = 0.0,
+                   bool closed = false);
 
 }  // namespace campath
