@@ -31,6 +31,7 @@ add_library(campath STATIC
   src/segment_time_index.cpp
   src/speed_ramp.cpp
   src/tangents.cpp
+  src/timing_solve.cpp
   src/view_direction.cpp
 )
 add_library(campath::campath ALIAS campath)

@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "campath/detail/timing_solve.h"
 #include "campath/tangents.h"
 
 namespace campath {
@@ -20,6 +21,9 @@ constexpr double kAmbiguousTurnDegrees = 179.0;
 
 // Segments slower than this count as never arriving (keeps every sum of durations finite).
 constexpr double kMaxSegmentDuration = 1e12;  // seconds, ~31,700 years
+
+// A pinned duration or hold as baked: finite and in (0, kMaxDuration], else 0 (not set).
+double sanitizedSeconds(double v) { return std::isfinite(v) && v > 0.0 ? std::min(v, kMaxDuration) : 0.0; }
 
 double clampedNonNegative(double v, double max) { return std::isfinite(v) && v > 0.0 ? std::min(v, max) : 0.0; }
 
@@ -43,40 +47,162 @@ std::vector<Keyframe> sanitizedKeys(const std::vector<Keyframe>& in, std::size_t
         k.tangentLength = clampedNonNegative(k.tangentLength, kMaxTangentLength);
         k.fov = sanitizedFov(k.fov);
         k.roll = std::isfinite(k.roll) ? std::clamp(k.roll, -kMaxRollDegrees, kMaxRollDegrees) : 0.0;
+        k.duration = k.duration ? std::optional<double>(sanitizedSeconds(*k.duration)) : std::nullopt;
+        if (k.duration == 0.0) k.duration.reset();
+        k.hold = sanitizedSeconds(k.hold);
     }
     return out;
 }
 
 }  // namespace
 
-void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i) {
+void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i, bool wrap) {
     const Keyframe& k = keys[local];
     BakedKey& b = keys_[i];
     b.position = k.position;
-    b.direction = viewDirection(keys, local);
-    b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension);
+    b.direction = viewDirection(keys, local, wrap);
+    b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension, wrap);
     b.lookDistance = lookDistance(k);
-    b.velocity = k.velocity;
+    b.userVelocity = k.velocity;
+    b.hold = k.hold;
+    b.velocity = k.hold > 0.0 ? 0.0 : k.velocity;
+    b.solved = b.velocity != b.userVelocity;
     b.fov = k.fov;
     b.roll = k.roll;
+    if (i < segments_.size()) segments_[i].pinned = k.duration.value_or(0.0);
 }
 
-void CameraPath::bakeSegment(std::size_t i) {
+void CameraPath::bakeGeometry(std::size_t i) {
+    const std::size_t n = keys_.size();
     const BakedKey& k0 = keys_[i];
-    const BakedKey& k1 = keys_[i + 1];
+    const BakedKey& k1 = keys_[nextKey(i)];
     BakedSegment& s = segments_[i];
     s.curve = HermiteSegment(k0.position, k1.position, k0.tangent, k1.tangent);
     s.arc.assign(s.curve, settings_);
     tableHints_[i] = s.arc.memoryHint();
-    s.ramp = SpeedRamp(k0.velocity, k1.velocity, settings_.easeFraction, settings_.speedProfile);
-    const glm::dvec3& before = i == 0 ? k0.direction : keys_[i - 1].direction;
-    const glm::dvec3& after = i + 2 < keys_.size() ? keys_[i + 2].direction : k1.direction;
+    const glm::dvec3& before = settings_.closed ? keys_[(i + n - 1) % n].direction : i == 0 ? k0.direction : keys_[i - 1].direction;
+    const glm::dvec3& after = settings_.closed ? keys_[(i + 2) % n].direction : i + 2 < n ? keys_[i + 2].direction : k1.direction;
     s.view = ViewCurve(settings_.viewInterpolation, before, k0.direction, k1.direction, after);
+}
+
+void CameraPath::bakeTiming(std::size_t i) {
+    const BakedKey& k0 = keys_[i];
+    const BakedKey& k1 = keys_[nextKey(i)];
+    BakedSegment& s = segments_[i];
+    s.ramp = SpeedRamp(k0.velocity, k1.velocity, settings_.easeFraction, settings_.speedProfile);
     const double mean = s.ramp.meanSpeed();
     const double duration = (s.arc.length() > 0.0 && mean > 0.0) ? s.arc.length() / mean : 0.0;
     s.neverArrives = mean <= 0.0 || !(duration <= kMaxSegmentDuration);
     s.duration = s.neverArrives ? 0.0 : duration;
     s.inverseDuration = s.duration > 0.0 ? 1.0 / s.duration : 0.0;
+    s.lead = k0.hold;
+    s.tail = !settings_.closed && i + 1 == segments_.size() ? k1.hold : 0.0;
+}
+
+void CameraPath::solveRuns(std::size_t first, std::size_t last) {
+    const std::size_t count = segments_.size();
+    // A closed path's runs may wrap around the seam: start after an unpinned segment.
+    std::size_t start = first;
+    if (settings_.closed && first == 0 && last == count) {
+        std::size_t free = 0;
+        while (free < count && segments_[free].pinned > 0.0) ++free;
+        if (free == count) {  // every segment pinned: the loop has as many constraints as keys
+            for (BakedSegment& s : segments_) {
+                s.conflictEnd = 0;
+                s.pinFailed = true;
+            }
+            segments_[0].conflictEnd = count;
+            return;
+        }
+        start = free + 1;
+    }
+    const std::size_t span = last - first;
+    for (std::size_t step = 0; step < span;) {
+        const std::size_t j0 = (start - first + step) % span + first;
+        segments_[j0].conflictEnd = 0;
+        segments_[j0].pinFailed = false;
+        if (!(segments_[j0].pinned > 0.0)) {
+            ++step;
+            continue;
+        }
+        std::size_t m = 0;
+        while (step + m < span && segments_[(start - first + step + m) % span + first].pinned > 0.0) ++m;
+        PinnedRun run;
+        run.easeFraction = settings_.easeFraction;
+        std::size_t zeroLength = m;
+        for (std::size_t r = 0; r <= m; ++r) {
+            const BakedKey& k = keys_[(j0 + r) % keys_.size()];
+            run.velocity.push_back(k.userVelocity);
+            run.stop.push_back(k.hold > 0.0 || k.userVelocity == 0.0);
+            if (r < m) {
+                const BakedSegment& s = segments_[(j0 + r) % count];
+                if (!(s.arc.length() > 0.0) && zeroLength == m) zeroLength = r;
+                run.meanSpeed.push_back(s.arc.length() / s.pinned);
+            }
+        }
+        RunSolution solution;
+        if (zeroLength < m) {
+            solution.conflictBegin = zeroLength;
+            solution.conflictEnd = zeroLength + 1;
+        } else {
+            solution = solvePinnedRun(run);
+        }
+        for (std::size_t r = 0; r <= m; ++r) {
+            BakedKey& k = keys_[(j0 + r) % keys_.size()];
+            k.velocity = solution.feasible ? solution.velocity[r] : (k.hold > 0.0 ? 0.0 : k.userVelocity);
+            k.solved = k.velocity != k.userVelocity;
+            if (r < m) {
+                segments_[(j0 + r) % count].conflictEnd = 0;
+                segments_[(j0 + r) % count].pinFailed = !solution.feasible;
+            }
+        }
+        if (!solution.feasible)
+            segments_[(j0 + solution.conflictBegin) % count].conflictEnd =
+                (j0 + solution.conflictBegin) % count + (solution.conflictEnd - solution.conflictBegin);
+        step += m;
+    }
+}
+
+void CameraPath::bakeAllTiming() {
+    const std::size_t count = segments_.size();
+    for (BakedKey& k : keys_) {
+        k.velocity = k.hold > 0.0 ? 0.0 : k.userVelocity;
+        k.solved = k.velocity != k.userVelocity;
+    }
+    if (count > 0) solveRuns(0, count);
+    totalDurationInfeasible_ = false;
+    if (settings_.duration && count > 0) {
+        // Free keys: not next to a pinned segment, not stopped. Their velocities scale by s.
+        std::vector<std::uint8_t> fixed(keys_.size(), 0);
+        for (std::size_t j = 0; j < count; ++j)
+            if (segments_[j].pinned > 0.0) fixed[j] = fixed[nextKey(j)] = 1;
+        double holds = 0.0;
+        for (const BakedKey& k : keys_) holds += k.hold;
+        std::vector<ScaledSegment> parts(count);
+        for (std::size_t j = 0; j < count; ++j) {
+            const BakedKey& k0 = keys_[j];
+            const BakedKey& k1 = keys_[nextKey(j)];
+            const MeanSpeedCoefficients c = meanSpeedCoefficients(k0.velocity == 0.0, k1.velocity == 0.0, settings_.easeFraction);
+            parts[j].length = segments_[j].arc.length();
+            (fixed[j] ? parts[j].a : parts[j].b) += c.c0 * k0.velocity;
+            (fixed[nextKey(j)] ? parts[j].a : parts[j].b) += c.c1 * k1.velocity;
+        }
+        const std::optional<double> scale = solveSpeedScale(parts, *settings_.duration - holds);
+        totalDurationInfeasible_ = !scale;
+        for (std::size_t i = 0; scale && i < keys_.size(); ++i) {
+            if (fixed[i]) continue;
+            keys_[i].velocity *= *scale;
+            keys_[i].solved = keys_[i].velocity != keys_[i].userVelocity;
+        }
+    }
+    std::vector<double> durations(count);
+    std::vector<std::uint8_t> flips(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        bakeTiming(i);
+        durations[i] = segments_[i].lead + segments_[i].duration + segments_[i].tail;
+        flips[i] = segments_[i].frames.flips();
+    }
+    times_.assign(durations, flips);
 }
 
 void CameraPath::bakeFrames(std::size_t i) {
@@ -89,6 +215,8 @@ void CameraPath::rebuild(const Document& document) {
     settings_ = document.settings;
     settings_.easeFraction = std::isfinite(settings_.easeFraction) ? std::clamp(settings_.easeFraction, 0.0, 0.5) : 0.25;
     settings_.tension = std::isfinite(settings_.tension) ? std::clamp(settings_.tension, -1.0, 1.0) : 0.0;
+    if (settings_.duration && !(sanitizedSeconds(*settings_.duration) > 0.0)) settings_.duration.reset();
+    if (settings_.duration) settings_.duration = sanitizedSeconds(*settings_.duration);
     settings_.arcLengthSamples = std::clamp(settings_.arcLengthSamples, 1, kMaxArcLengthSamples);
     const PathSettings defaults;
     if (!(settings_.midpointTolerance > 0.0 && settings_.midpointTolerance <= kMaxMidpointTolerance))
@@ -98,25 +226,26 @@ void CameraPath::rebuild(const Document& document) {
     const std::vector<Keyframe> keys = sanitizedKeys(document.keyframes.keys(), 0, document.keyframes.size());
     const std::size_t n = keys.size();
     // resize, not assign: a re-bake reuses the segments' arc-length tables and their memory
-    // (bakeKey, bakeSegment and bakeFrames set every field).
+    // (bakeKey, bakeGeometry, bakeTiming, solveRuns and bakeFrames set every field).
     keys_.resize(n);
-    segments_.resize(n > 1 ? n - 1 : 0);
+    segments_.resize(n > 1 ? (settings_.closed ? n : n - 1) : 0);
     tableHints_.resize(segments_.size());
-    for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i);
-    std::vector<double> durations(segments_.size());
-    std::vector<std::uint8_t> flips(segments_.size());
+    for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i, settings_.closed);
     for (std::size_t i = 0; i < segments_.size(); ++i) {
-        bakeSegment(i);
+        bakeGeometry(i);
         bakeFrames(i);
-        durations[i] = segments_[i].duration;
-        flips[i] = segments_[i].frames.flips();
     }
-    times_.assign(durations, flips);
+    bakeAllTiming();
 }
 
 void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     const std::size_t n = keys_.size();
     assert(document.keyframes.size() == n && k < n);
+    // A closed path's keys near the seam read neighbours across it: bake it all.
+    if (settings_.closed && (k < 3 || k + 3 >= n)) {
+        rebuild(document);
+        return;
+    }
     // Keys whose derived data (direction and tangent fall back to neighbours) may change.
     const std::size_t keyBegin = k == 0 ? 0 : k - 1;
     const std::size_t keyEnd = std::min(k + 2, n);
@@ -132,18 +261,41 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     const std::size_t segBegin = keyBegin >= 2 ? keyBegin - 2 : 0;
     const std::size_t segEnd = std::min(keyEnd + 1, segCount);
     for (std::size_t j = segBegin; j < segEnd; ++j) {
-        bakeSegment(j);
+        bakeGeometry(j);
         bakeFrames(j);
-        times_.set(j, segments_[j].duration, segments_[j].frames.flips());
     }
     // A segment that starts looking straight up continues the previous one's frame: carry the
     // change on while keys stay vertical (usually not at all).
+    std::size_t frameEnd = segEnd;
     for (std::size_t j = segEnd; j < segCount && inVerticalZone(keys_[j].direction); ++j) {
         const glm::dvec3 before = segments_[j].frames.exitRight();
         const bool flipBefore = segments_[j].frames.flips();
         bakeFrames(j);
-        times_.set(j, segments_[j].duration, segments_[j].frames.flips());
+        frameEnd = j + 1;
         if (segments_[j].frames.exitRight() == before && segments_[j].frames.flips() == flipBefore) break;
+    }
+    // The total duration couples every free velocity, a closed path's runs may wrap: re-time all
+    // (no arc-length table is rebuilt).
+    if (settings_.duration || settings_.closed) {
+        bakeAllTiming();
+        return;
+    }
+    // Whole runs of pinned segments that touch a changed key or segment: re-solved, and the
+    // segments that read their keys' velocities re-timed.
+    std::size_t runBegin = segBegin, runEnd = segEnd;
+    while (runBegin > 0 && segments_[runBegin - 1].pinned > 0.0) --runBegin;
+    while (runEnd < segCount && segments_[runEnd].pinned > 0.0) ++runEnd;
+    // Keys runBegin..runEnd may change velocity: reset them (bakeKey did so for the window).
+    for (std::size_t i = runBegin; i <= std::min(runEnd, n - 1); ++i) {
+        keys_[i].velocity = keys_[i].hold > 0.0 ? 0.0 : keys_[i].userVelocity;
+        keys_[i].solved = keys_[i].velocity != keys_[i].userVelocity;
+    }
+    solveRuns(runBegin, runEnd);
+    const std::size_t timeBegin = runBegin > 0 ? runBegin - 1 : 0;
+    const std::size_t timeEnd = std::max(std::min(runEnd + 1, segCount), frameEnd);
+    for (std::size_t j = timeBegin; j < timeEnd; ++j) {
+        bakeTiming(j);
+        times_.set(j, segments_[j].lead + segments_[j].duration + segments_[j].tail, segments_[j].frames.flips());
     }
 }
 
@@ -153,7 +305,11 @@ SegmentInfo CameraPath::segment(std::size_t i) const {
     SegmentInfo info;
     info.length = s.arc.length();
     info.duration = s.duration;
-    info.startTime = times_.startTime(i);
+    info.hold = s.lead;
+    info.startTime = times_.startTime(i) + s.lead;
+    info.pinned = s.pinned > 0.0 && !s.pinFailed;
+    info.v0 = keys_[i].velocity;
+    info.v1 = keys_[nextKey(i)].velocity;
     info.viewTurnDegrees = s.view.turnAngle() * (180.0 / std::numbers::pi);
     info.neverArrives = s.neverArrives;
     info.ambiguousTurn = settings_.viewInterpolation == ViewInterpolation::Slerp &&
@@ -163,7 +319,8 @@ SegmentInfo CameraPath::segment(std::size_t i) const {
 
 double CameraPath::keyframeTime(std::size_t i) const {
     assert(i < keys_.size());
-    return times_.startTime(std::min(i, segments_.size()));
+    if (i < segments_.size()) return times_.startTime(i);
+    return times_.total() - (segments_.empty() ? 0.0 : segments_.back().tail);
 }
 
 CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
@@ -182,7 +339,9 @@ CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
     const BakedSegment& s = segments_[where.segment];
     if (withParameter) ArcLengthTable::prefetch(tableHints_[where.segment]);
     if (!(s.duration > 0.0)) return place;
-    place.tau = std::clamp((t - where.start) * s.inverseDuration, 0.0, 1.0);
+    // Before the motion (the hold of the segment's first key) tau clamps to 0, after it (the last
+    // key's hold) to 1.
+    place.tau = std::clamp((t - where.start - s.lead) * s.inverseDuration, 0.0, 1.0);
     if (withParameter) place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));
     return place;
 }
@@ -208,7 +367,7 @@ CameraPose CameraPath::evaluate(double t) const {
     const double u = at.u;
     const BakedSegment& s = segments_[at.segment];
     const BakedKey& k0 = keys_[at.segment];
-    const BakedKey& k1 = keys_[at.segment + 1];
+    const BakedKey& k1 = keys_[nextKey(at.segment)];
     CameraPose pose;
     pose.segment = at.segment;
     pose.u = u;
@@ -247,16 +406,33 @@ double CameraPath::speedAt(double t) const {
 
 Diagnostics CameraPath::diagnostics() const {
     Diagnostics out;
+    if (totalDurationInfeasible_)
+        out.push_back(Diagnostic::atField(Diagnostic::Severity::Error, Diagnostic::Code::InfeasibleDuration, "settings.duration",
+                                          "cannot be reached by scaling the free velocities (too short for the pinned "
+                                          "durations and holds, or no free velocity); the keys' velocities are used"));
     for (std::size_t i = 0; i < segments_.size(); ++i) {
         const SegmentInfo info = segment(i);
+        if (const std::size_t end = segments_[i].conflictEnd; end > 0) {
+            std::string names;
+            for (std::size_t j = i; j < end; ++j)
+                names += (j == i ? "" : j + 1 == end ? " and " : ", ") + ("keyframes[" + std::to_string(j % segments_.size()) + "].duration");
+            Diagnostic d = Diagnostic::atKeyframe(
+                Diagnostic::Severity::Error, Diagnostic::Code::InfeasibleDuration, i, "duration",
+                (end - i == 1 ? std::string("cannot hold") : "conflicts: " + names + " cannot all hold") +
+                    " with velocities >= 0 (a segment of length 0 or between two stops, velocity 0 or a hold, has "
+                    "no duration to pin); the keys' velocities are used");
+            d.segment = i;
+            out.push_back(std::move(d));
+        }
         if (info.neverArrives) {
             const bool stopped = segments_[i].ramp.meanSpeed() <= 0.0;
+            const std::string pair = "keyframes " + std::to_string(i) + " and " + std::to_string(nextKey(i));
             out.push_back(Diagnostic::atSegment(
                 Diagnostic::Severity::Error, stopped ? Diagnostic::Code::SegmentNeverArrives : Diagnostic::Code::SegmentTooSlow, i,
-                stopped ? "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                              " both have velocity 0: the camera would never arrive"
-                        : "keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                              " are so slow that the segment would last over 1e12 s"));
+                stopped ? pair + ((keys_[i].hold > 0.0 || keys_[nextKey(i)].hold > 0.0) ? " both stop (velocity 0 or a hold)"
+                                                                                         : " both have velocity 0") +
+                              ": the camera would never arrive"
+                        : pair + " are so slow that the segment would last over 1e12 s"));
         }
         if (info.ambiguousTurn) {
             char angle[32];

@@ -41,6 +41,11 @@ Diagnostics validateDocument(const Document& document) {
         error(out, "settings.varianceTolerance", "must be in (0, 1e18]");
     if (!std::isfinite(s.tension) || s.tension < -1.0 || s.tension > 1.0)
         error(out, "settings.tension", "must be in [-1, 1]");
+    if (s.duration) {
+        if (!std::isfinite(*s.duration)) error(out, "settings.duration", "must be finite");
+        else if (!(*s.duration > 0.0)) error(out, "settings.duration", "must be > 0");
+        else if (*s.duration > kMaxDuration) error(out, "settings.duration", "must be <= 1e12");
+    }
     const auto& keys = document.keyframes.keys();
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const Keyframe& k = keys[i];
@@ -58,6 +63,14 @@ Diagnostics validateDocument(const Document& document) {
             keyError(out, i, "fov", "must be in (0, 180) degrees");
         if (!std::isfinite(k.roll)) keyError(out, i, "roll", "must be finite");
         else if (std::abs(k.roll) > kMaxRollDegrees) keyError(out, i, "roll", "must be within +-1e6 degrees");
+        if (k.duration) {
+            if (!std::isfinite(*k.duration)) keyError(out, i, "duration", "must be finite");
+            else if (!(*k.duration > 0.0)) keyError(out, i, "duration", "must be > 0");
+            else if (*k.duration > kMaxDuration) keyError(out, i, "duration", "must be <= 1e12");
+        }
+        if (!std::isfinite(k.hold)) keyError(out, i, "hold", "must be finite");
+        else if (k.hold < 0.0) keyError(out, i, "hold", "must be >= 0");
+        else if (k.hold > kMaxDuration) keyError(out, i, "hold", "must be <= 1e12");
     }
     return out;
 }

@@ -168,7 +168,8 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
         return;
     }
     r.unknownKeys(j, settings, {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength",
-                                "arcLengthSamples", "midpointTolerance", "varianceTolerance", "tension"});
+                                "arcLengthSamples", "midpointTolerance", "varianceTolerance", "tension", "duration",
+                                "closed"});
     if (const auto it = j.find("easeFraction"); it != j.end()) {
         double v = 0.0;
         if (r.number(*it, settings / "easeFraction", v)) {
@@ -208,6 +209,19 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
             else s.tension = v;
         }
     }
+    if (const auto it = j.find("duration"); it != j.end()) {
+        double v = 0.0;
+        if (r.number(*it, settings / "duration", v)) {
+            if (!(v > 0.0)) r.error(settings / "duration", Code::OutOfRange, "must be > 0");
+            else s.duration = v;
+        }
+    }
+    if (const auto it = j.find("closed"); it != j.end()) {
+        if (!it->is_boolean())
+            r.error(settings / "closed", Code::WrongType, std::string("must be a boolean, not ") + Reader::typeName(*it));
+        else
+            s.closed = it->get<bool>();
+    }
 }
 
 void readKeyframe(Reader& r, const json& j, std::size_t index, Keyframe& k) {
@@ -216,7 +230,7 @@ void readKeyframe(Reader& r, const json& j, std::size_t index, Keyframe& k) {
         r.error(key, Code::WrongType, std::string("must be an object, not ") + Reader::typeName(j));
         return;
     }
-    r.unknownKeys(j, key, {"position", "lookAt", "velocity", "tangentLength", "fov", "roll"});
+    r.unknownKeys(j, key, {"position", "lookAt", "velocity", "tangentLength", "fov", "roll", "duration", "hold"});
     const auto required = [&](const char* name) -> const json* {
         const auto it = j.find(name);
         if (it == j.end()) {
@@ -235,6 +249,15 @@ void readKeyframe(Reader& r, const json& j, std::size_t index, Keyframe& k) {
     if (const auto it = j.find("fov"); it != j.end() && r.number(*it, key / "fov", k.fov) && (k.fov <= 0.0 || k.fov >= 180.0))
         r.error(key / "fov", Code::OutOfRange, "must be in (0, 180) degrees");
     if (const auto it = j.find("roll"); it != j.end()) r.number(*it, key / "roll", k.roll);
+    if (const auto it = j.find("duration"); it != j.end()) {
+        double v = 0.0;
+        if (r.number(*it, key / "duration", v)) {
+            if (!(v > 0.0)) r.error(key / "duration", Code::OutOfRange, "must be > 0");
+            else k.duration = v;
+        }
+    }
+    if (const auto it = j.find("hold"); it != j.end() && r.number(*it, key / "hold", k.hold) && k.hold < 0.0)
+        r.error(key / "hold", Code::OutOfRange, "must be >= 0");
 }
 
 }  // namespace
@@ -351,6 +374,8 @@ json sceneToJson(const Document& document) {
     // Keys added after version 1's first release are written only when they differ from their
     // defaults, so a file that does not use them is saved exactly as before.
     if (s.tension != 0.0) settings["tension"] = s.tension;
+    if (s.duration) settings["duration"] = *s.duration;
+    if (s.closed) settings["closed"] = true;
     json keys = json::array();
     for (const Keyframe& k : document.keyframes.keys()) {
         keys.push_back({{"position", {k.position.x, k.position.y, k.position.z}},
@@ -359,6 +384,8 @@ json sceneToJson(const Document& document) {
                         {"tangentLength", k.tangentLength},
                         {"fov", k.fov},
                         {"roll", k.roll}});
+        if (k.duration) keys.back()["duration"] = *k.duration;
+        if (k.hold != 0.0) keys.back()["hold"] = k.hold;
     }
     json root;
     root["version"] = kSceneFileVersion;

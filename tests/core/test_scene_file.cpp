@@ -71,6 +71,31 @@ TEST_CASE("scene file: JSON round trip is exact") {
     const auto j = nlohmann::json::parse(campath::serializeScene(doc));
     CHECK(j["version"].get<int>() == 1);
     CHECK(j["settings"]["viewInterpolation"].get<std::string>() == "smooth");
+    // Files without the timing keys are written without them (saved exactly as before).
+    CHECK_FALSE(j["settings"].contains("duration"));
+    CHECK_FALSE(j["settings"].contains("closed"));
+    CHECK_FALSE(j["keyframes"][0].contains("duration"));
+    CHECK_FALSE(j["keyframes"][0].contains("hold"));
+}
+
+TEST_CASE("scene file: timing keys (duration, hold, settings.duration, closed) round trip exactly") {
+    std::mt19937_64 rng(9);
+    campath::PathSettings s;
+    s.duration = 12.5;
+    s.closed = true;
+    s.tension = -0.25;
+    campath::Document doc = testing::randomDocument(rng, 5, s);
+    std::vector<campath::Keyframe> keys = doc.keyframes.keys();
+    keys[1].duration = 0.1 + 1.0 / 3.0;
+    keys[2].hold = 2.0 / 7.0;
+    doc.keyframes = campath::KeyframeList(keys);
+    const LoadResult back = parseScene(campath::serializeScene(doc), "rt.json");
+    REQUIRE(back.document);
+    CHECK(back.diagnostics.empty());
+    CHECK(*back.document == doc);
+    CHECK(back.document->keyframes[1].duration == 0.1 + 1.0 / 3.0);
+    CHECK_FALSE(back.document->keyframes[0].duration.has_value());
+    CHECK(back.document->keyframes[2].hold == 2.0 / 7.0);
 }
 
 TEST_CASE("scene file: unknown keys warn but load") {
@@ -163,6 +188,14 @@ TEST_CASE("scene file: every class of bad input is refused with a message that n
         {R"({"version": 1, "settings": {"varianceTolerance": -1}, "keyframes": []})", "settings.varianceTolerance: must be in (0, 1e18]"},
         {R"({"version": 1, "settings": {"tension": 1.5}, "keyframes": []})", "settings.tension: must be in [-1, 1]"},
         {R"({"version": 1, "settings": {"tension": "high"}, "keyframes": []})", "settings.tension: must be a number, not a string"},
+        {R"({"version": 1, "settings": {"duration": 0}, "keyframes": []})", "settings.duration: must be > 0"},
+        {R"({"version": 1, "settings": {"duration": 1e13}, "keyframes": []})", "settings.duration: must be <= 1e12"},
+        {R"({"version": 1, "settings": {"closed": 1}, "keyframes": []})", "settings.closed: must be a boolean, not a number"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "duration": 0})"), "keyframes[1].duration: must be > 0"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "duration": -2})"), "keyframes[1].duration: must be > 0"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "duration": "2s"})"), "keyframes[1].duration: must be a number, not a string"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "hold": -1})"), "keyframes[1].hold: must be >= 0"},
+        {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "hold": 2e12})"), "keyframes[1].hold: must be <= 1e12"},
         {std::string(40, '[') + std::string(40, ']'), "bad.json: JSON is nested deeper than 32 levels; refused"},
     };
     for (const Case& c : cases) {

@@ -35,8 +35,11 @@ struct CameraPose {
 // Baked facts about one segment, for display and the CLI.
 struct SegmentInfo {
     double length = 0.0;     // arc length L_i (scene units)
-    double duration = 0.0;   // T_i = L_i / m_i (seconds); 0 when L_i == 0 or both speeds are 0
-    double startTime = 0.0;  // start_i (seconds)
+    double duration = 0.0;   // T_i = L_i / m_i (seconds), the motion only; 0 when L_i == 0 or both speeds are 0
+    double startTime = 0.0;  // when the camera leaves key i (seconds): its arrival there plus hold
+    double hold = 0.0;       // rest at key i before the motion (seconds, >= 0)
+    bool pinned = false;     // keyframes[i].duration is set and holds (false in a conflicting run)
+    double v0 = 0.0, v1 = 0.0;  // the velocities the ramp uses at its ends, as solved (units/s)
     double viewTurnDegrees = 0.0;  // angle between D_i and D_{i+1}
     bool neverArrives = false;     // both velocities 0 (or a duration over 1e12 s): an error
     bool ambiguousTurn = false;    // Slerp turn of ~180 degrees: a warning
@@ -44,8 +47,12 @@ struct SegmentInfo {
 
 // A baked camera path: immutable tables (tangents, arc length, speed ramps, segment times) made
 // from a Document, evaluated in O(log n) by the const, allocation-free evaluate(). n keyframes
-// give n - 1 segments; n == 0 is an empty path (evaluate returns a default pose at the origin
-// looking down -Z), n == 1 a still camera of duration 0. Time t is clamped to [0, duration()].
+// give n - 1 segments, or n for a closed path (settings.closed, n >= 2: segment n - 1 runs from
+// the last key back to the first); n == 0 is an empty path (evaluate returns a default pose at
+// the origin looking down -Z), n == 1 a still camera of duration 0 (closed or not). Time t is
+// clamped to [0, duration()]; a closed path's duration() is one period.
+// Timing (docs/timing.md): the velocities are solved at bake time from the pinned segment
+// durations, holds and the total duration (timing_solve.h); evaluate uses the solved ones.
 // Input is sanitised, never trusted: non-finite values count as 0, values are clamped into the
 // ranges of keyframe.h, fov into (0, 180); validateDocument() reports such values.
 class CameraPath {
@@ -68,8 +75,15 @@ public:
 
     // Segment facts; i < segmentCount().
     SegmentInfo segment(std::size_t i) const;
-    // Start time of key i (i < keyframeCount()): start_i, and duration() for the last key.
+    // When the camera arrives at key i (i < keyframeCount()), before its hold: start_i, and
+    // duration() minus the last key's hold for the last key of an open path.
     double keyframeTime(std::size_t i) const;
+    // The rest at key i (seconds, >= 0; i < keyframeCount()), as baked.
+    double keyframeHold(std::size_t i) const { return keys_[i].hold; }
+    // The velocity evaluate uses at key i (units/s, >= 0): the user's, or the one solved for
+    // pinned durations, the total duration or a hold (then velocitySolved(i) is true).
+    double solvedVelocity(std::size_t i) const { return keys_[i].velocity; }
+    bool velocitySolved(std::size_t i) const { return keys_[i].solved; }
 
     // The pose at time t (seconds).
     CameraPose evaluate(double t) const;
@@ -82,8 +96,10 @@ public:
     // Hermite tangent T_i of key i, as baked.
     glm::dvec3 keyTangent(std::size_t i) const { return keys_[i].tangent; }
 
-    // Errors (a segment whose camera never arrives) and warnings (ambiguous view turns), each
-    // addressed as "segments[i]".
+    // Errors (a segment whose camera never arrives, pinned durations that cannot hold: code
+    // InfeasibleDuration, addressed to the first conflicting segment and naming all of them; a
+    // settings.duration that cannot be reached) and warnings (ambiguous view turns), each
+    // addressed as "segments[i]" or the setting.
     Diagnostics diagnostics() const;
 
 private:
@@ -92,9 +108,12 @@ private:
         glm::dvec3 direction{0.0, 0.0, -1.0};  // D_i
         glm::dvec3 tangent{0.0};               // T_i
         double lookDistance = 0.0;
-        double velocity = 0.0;
+        double velocity = 0.0;      // as solved (what the ramps use)
+        double userVelocity = 0.0;  // as given (sanitised)
+        double hold = 0.0;          // seconds
         double fov = 60.0;
         double roll = 0.0;
+        bool solved = false;        // velocity != userVelocity
     };
     struct BakedSegment {
         HermiteSegment curve;
@@ -104,13 +123,30 @@ private:
         FrameTrack frames;  // right vector along the segment, relative to its entry sign
         double duration = 0.0;
         double inverseDuration = 0.0;  // 1 / duration (0 when the duration is 0)
+        double lead = 0.0;   // key i's hold before the motion (seconds)
+        double tail = 0.0;   // the last key's hold after the motion (last segment of an open path)
+        double pinned = 0.0; // the pinned duration (seconds), 0 when not pinned
+        // On the first segment of a run whose pins conflict: one past its last conflicting
+        // segment (the run then uses the user's velocities); else 0.
+        std::size_t conflictEnd = 0;
+        bool pinFailed = false;  // pinned, in a run that conflicts: the duration follows the velocities
         bool neverArrives = false;
     };
 
-    // Bake key i from keys[local] and its neighbours in `keys` (a window of the list).
-    void bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i);
-    // Curve, arc length, ramp and view of segment i (not its frames).
-    void bakeSegment(std::size_t i);
+    // Bake key i from keys[local] and its neighbours in `keys` (a window of the list, or the
+    // whole list when `wrap`: a closed path's neighbours wrap around).
+    void bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i, bool wrap = false);
+    // The key after key i along the path (0 after the last key of a closed path).
+    std::size_t nextKey(std::size_t i) const { return i + 1 < keys_.size() ? i + 1 : 0; }
+    // Curve, arc length and view of segment i (not its timing or frames).
+    void bakeGeometry(std::size_t i);
+    // Ramp, duration and holds of segment i from its keys' solved velocities.
+    void bakeTiming(std::size_t i);
+    // Velocities of the keys of the runs of pinned segments within [first, last) (whole runs:
+    // segments first - 1 and last are not pinned), solved; a conflicting run keeps the user's.
+    void solveRuns(std::size_t first, std::size_t last);
+    // All timing from the geometry: velocities (runs, holds, total duration), ramps, the index.
+    void bakeAllTiming();
     // The frame track of segment i, from the previous segment's exit when key i is vertical.
     void bakeFrames(std::size_t i);
     // Where time t falls: segment, curve parameter u, normalised time tau, and the sign of the
@@ -125,6 +161,8 @@ private:
     CameraPose stillPose(std::size_t key) const;
 
     PathSettings settings_;
+    // settings.duration could not be reached (the free velocities keep the user's values).
+    bool totalDurationInfeasible_ = false;
     std::vector<BakedKey> keys_;
     std::vector<BakedSegment> segments_;
     // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()

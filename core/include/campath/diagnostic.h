@@ -35,6 +35,7 @@ struct Diagnostic {
         SegmentNeverArrives, // both keys' velocity 0: the segment never ends
         SegmentTooSlow,      // the segment would last over 1e12 s
         AmbiguousTurn,       // the view turns ~180 degrees in a segment: direction ambiguous
+        InfeasibleDuration,  // pinned durations (or settings.duration) no velocities >= 0 can meet
     };
 
     Severity severity = Severity::Error;

@@ -33,6 +33,13 @@ struct PathSettings {
     // Kochanek-Bartels tension for TangentMode::CatmullRom, in [-1, 1]: the tangent is scaled by
     // (1 - tension) (see tangents.h); 0 = plain Catmull-Rom, 1 = zero tangents, -1 = doubled.
     double tension = 0.0;
+    // Total duration of the path (seconds), in (0, kMaxDuration]; std::nullopt: the sum of the
+    // segments' durations and holds. When set, every free velocity (a key not in a run of
+    // pinned segments, not a stop) is scaled by one factor so that the path lasts exactly this.
+    std::optional<double> duration;
+    // A closed loop: one more segment from the last key back to the first, continuous across
+    // the seam (position, tangent, speed, view); needs >= 2 keys to have any effect.
+    bool closed = false;
 
     friend bool operator==(const PathSettings&, const PathSettings&) = default;
 };
