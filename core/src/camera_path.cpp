@@ -63,13 +63,14 @@ void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, s
     b.direction = viewDirection(keys, local, wrap);
     b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension, wrap);
     b.lookDistance = lookDistance(k);
-    b.userVelocity = k.velocity;
-    b.hold = k.hold;
+    KeyTiming& timing = keyTiming_[i];
+    timing.userVelocity = k.velocity;
+    timing.hold = k.hold;
     b.velocity = k.hold > 0.0 ? 0.0 : k.velocity;
-    b.solved = b.velocity != b.userVelocity;
+    timing.solved = b.velocity != timing.userVelocity;
     b.fov = k.fov;
     b.roll = k.roll;
-    if (i < segments_.size()) segments_[i].pinned = k.duration.value_or(0.0);
+    if (i < segments_.size()) segmentTiming_[i].pinned = k.duration.value_or(0.0);
 }
 
 void CameraPath::bakeGeometry(std::size_t i) {
@@ -95,8 +96,8 @@ void CameraPath::bakeTiming(std::size_t i) {
     s.neverArrives = mean <= 0.0 || !(duration <= kMaxSegmentDuration);
     s.duration = s.neverArrives ? 0.0 : duration;
     s.inverseDuration = s.duration > 0.0 ? 1.0 / s.duration : 0.0;
-    s.lead = k0.hold;
-    s.tail = !settings_.closed && i + 1 == segments_.size() ? k1.hold : 0.0;
+    s.lead = keyTiming_[i].hold;
+    segmentTiming_[i].tail = !settings_.closed && i + 1 == segments_.size() ? keyTiming_[nextKey(i)].hold : 0.0;
 }
 
 void CameraPath::solveRuns(std::size_t first, std::size_t last) {
@@ -105,13 +106,13 @@ void CameraPath::solveRuns(std::size_t first, std::size_t last) {
     std::size_t start = first;
     if (settings_.closed && first == 0 && last == count) {
         std::size_t free = 0;
-        while (free < count && segments_[free].pinned > 0.0) ++free;
+        while (free < count && segmentTiming_[free].pinned > 0.0) ++free;
         if (free == count) {  // every segment pinned: the loop has as many constraints as keys
-            for (BakedSegment& s : segments_) {
+            for (SegmentTiming& s : segmentTiming_) {
                 s.conflictEnd = 0;
                 s.pinFailed = true;
             }
-            segments_[0].conflictEnd = count;
+            segmentTiming_[0].conflictEnd = count;
             return;
         }
         start = free + 1;
@@ -119,25 +120,26 @@ void CameraPath::solveRuns(std::size_t first, std::size_t last) {
     const std::size_t span = last - first;
     for (std::size_t step = 0; step < span;) {
         const std::size_t j0 = (start - first + step) % span + first;
-        segments_[j0].conflictEnd = 0;
-        segments_[j0].pinFailed = false;
-        if (!(segments_[j0].pinned > 0.0)) {
+        segmentTiming_[j0].conflictEnd = 0;
+        segmentTiming_[j0].pinFailed = false;
+        if (!(segmentTiming_[j0].pinned > 0.0)) {
             ++step;
             continue;
         }
         std::size_t m = 0;
-        while (step + m < span && segments_[(start - first + step + m) % span + first].pinned > 0.0) ++m;
+        while (step + m < span && segmentTiming_[(start - first + step + m) % span + first].pinned > 0.0) ++m;
         PinnedRun run;
         run.easeFraction = settings_.easeFraction;
         std::size_t zeroLength = m;
         for (std::size_t r = 0; r <= m; ++r) {
-            const BakedKey& k = keys_[(j0 + r) % keys_.size()];
+            const KeyTiming& k = keyTiming_[(j0 + r) % keys_.size()];
             run.velocity.push_back(k.userVelocity);
             run.stop.push_back(k.hold > 0.0 || k.userVelocity == 0.0);
             if (r < m) {
-                const BakedSegment& s = segments_[(j0 + r) % count];
-                if (!(s.arc.length() > 0.0) && zeroLength == m) zeroLength = r;
-                run.meanSpeed.push_back(s.arc.length() / s.pinned);
+                const std::size_t j = (j0 + r) % count;
+                const double length = segments_[j].arc.length();
+                if (!(length > 0.0) && zeroLength == m) zeroLength = r;
+                run.meanSpeed.push_back(length / segmentTiming_[j].pinned);
             }
         }
         RunSolution solution;
@@ -148,16 +150,17 @@ void CameraPath::solveRuns(std::size_t first, std::size_t last) {
             solution = solvePinnedRun(run);
         }
         for (std::size_t r = 0; r <= m; ++r) {
-            BakedKey& k = keys_[(j0 + r) % keys_.size()];
-            k.velocity = solution.feasible ? solution.velocity[r] : (k.hold > 0.0 ? 0.0 : k.userVelocity);
-            k.solved = k.velocity != k.userVelocity;
+            const std::size_t i = (j0 + r) % keys_.size();
+            const KeyTiming& k = keyTiming_[i];
+            keys_[i].velocity = solution.feasible ? solution.velocity[r] : (k.hold > 0.0 ? 0.0 : k.userVelocity);
+            keyTiming_[i].solved = keys_[i].velocity != k.userVelocity;
             if (r < m) {
-                segments_[(j0 + r) % count].conflictEnd = 0;
-                segments_[(j0 + r) % count].pinFailed = !solution.feasible;
+                segmentTiming_[(j0 + r) % count].conflictEnd = 0;
+                segmentTiming_[(j0 + r) % count].pinFailed = !solution.feasible;
             }
         }
         if (!solution.feasible)
-            segments_[(j0 + solution.conflictBegin) % count].conflictEnd =
+            segmentTiming_[(j0 + solution.conflictBegin) % count].conflictEnd =
                 (j0 + solution.conflictBegin) % count + (solution.conflictEnd - solution.conflictBegin);
         step += m;
     }
@@ -165,9 +168,9 @@ void CameraPath::solveRuns(std::size_t first, std::size_t last) {
 
 void CameraPath::bakeAllTiming() {
     const std::size_t count = segments_.size();
-    for (BakedKey& k : keys_) {
-        k.velocity = k.hold > 0.0 ? 0.0 : k.userVelocity;
-        k.solved = k.velocity != k.userVelocity;
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+        keys_[i].velocity = keyTiming_[i].hold > 0.0 ? 0.0 : keyTiming_[i].userVelocity;
+        keyTiming_[i].solved = keys_[i].velocity != keyTiming_[i].userVelocity;
     }
     if (count > 0) solveRuns(0, count);
     totalDurationInfeasible_ = false;
@@ -175,9 +178,9 @@ void CameraPath::bakeAllTiming() {
         // Free keys: not next to a pinned segment, not stopped. Their velocities scale by s.
         std::vector<std::uint8_t> fixed(keys_.size(), 0);
         for (std::size_t j = 0; j < count; ++j)
-            if (segments_[j].pinned > 0.0) fixed[j] = fixed[nextKey(j)] = 1;
+            if (segmentTiming_[j].pinned > 0.0) fixed[j] = fixed[nextKey(j)] = 1;
         double holds = 0.0;
-        for (const BakedKey& k : keys_) holds += k.hold;
+        for (const KeyTiming& k : keyTiming_) holds += k.hold;
         std::vector<ScaledSegment> parts(count);
         for (std::size_t j = 0; j < count; ++j) {
             const BakedKey& k0 = keys_[j];
@@ -192,14 +195,14 @@ void CameraPath::bakeAllTiming() {
         for (std::size_t i = 0; scale && i < keys_.size(); ++i) {
             if (fixed[i]) continue;
             keys_[i].velocity *= *scale;
-            keys_[i].solved = keys_[i].velocity != keys_[i].userVelocity;
+            keyTiming_[i].solved = keys_[i].velocity != keyTiming_[i].userVelocity;
         }
     }
     std::vector<double> durations(count);
     std::vector<std::uint8_t> flips(count);
     for (std::size_t i = 0; i < count; ++i) {
         bakeTiming(i);
-        durations[i] = segments_[i].lead + segments_[i].duration + segments_[i].tail;
+        durations[i] = segments_[i].lead + segments_[i].duration + segmentTiming_[i].tail;
         flips[i] = segments_[i].frames.flips();
     }
     times_.assign(durations, flips);
@@ -228,7 +231,9 @@ void CameraPath::rebuild(const Document& document) {
     // resize, not assign: a re-bake reuses the segments' arc-length tables and their memory
     // (bakeKey, bakeGeometry, bakeTiming, solveRuns and bakeFrames set every field).
     keys_.resize(n);
+    keyTiming_.resize(n);
     segments_.resize(n > 1 ? (settings_.closed ? n : n - 1) : 0);
+    segmentTiming_.resize(segments_.size());
     tableHints_.resize(segments_.size());
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i, settings_.closed);
     for (std::size_t i = 0; i < segments_.size(); ++i) {
@@ -283,19 +288,19 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     // Whole runs of pinned segments that touch a changed key or segment: re-solved, and the
     // segments that read their keys' velocities re-timed.
     std::size_t runBegin = segBegin, runEnd = segEnd;
-    while (runBegin > 0 && segments_[runBegin - 1].pinned > 0.0) --runBegin;
-    while (runEnd < segCount && segments_[runEnd].pinned > 0.0) ++runEnd;
+    while (runBegin > 0 && segmentTiming_[runBegin - 1].pinned > 0.0) --runBegin;
+    while (runEnd < segCount && segmentTiming_[runEnd].pinned > 0.0) ++runEnd;
     // Keys runBegin..runEnd may change velocity: reset them (bakeKey did so for the window).
     for (std::size_t i = runBegin; i <= std::min(runEnd, n - 1); ++i) {
-        keys_[i].velocity = keys_[i].hold > 0.0 ? 0.0 : keys_[i].userVelocity;
-        keys_[i].solved = keys_[i].velocity != keys_[i].userVelocity;
+        keys_[i].velocity = keyTiming_[i].hold > 0.0 ? 0.0 : keyTiming_[i].userVelocity;
+        keyTiming_[i].solved = keys_[i].velocity != keyTiming_[i].userVelocity;
     }
     solveRuns(runBegin, runEnd);
     const std::size_t timeBegin = runBegin > 0 ? runBegin - 1 : 0;
     const std::size_t timeEnd = std::max(std::min(runEnd + 1, segCount), frameEnd);
     for (std::size_t j = timeBegin; j < timeEnd; ++j) {
         bakeTiming(j);
-        times_.set(j, segments_[j].lead + segments_[j].duration + segments_[j].tail, segments_[j].frames.flips());
+        times_.set(j, segments_[j].lead + segments_[j].duration + segmentTiming_[j].tail, segments_[j].frames.flips());
     }
 }
 
@@ -307,7 +312,7 @@ SegmentInfo CameraPath::segment(std::size_t i) const {
     info.duration = s.duration;
     info.hold = s.lead;
     info.startTime = times_.startTime(i) + s.lead;
-    info.pinned = s.pinned > 0.0 && !s.pinFailed;
+    info.pinned = segmentTiming_[i].pinned > 0.0 && !segmentTiming_[i].pinFailed;
     info.v0 = keys_[i].velocity;
     info.v1 = keys_[nextKey(i)].velocity;
     info.viewTurnDegrees = s.view.turnAngle() * (180.0 / std::numbers::pi);
@@ -320,7 +325,7 @@ SegmentInfo CameraPath::segment(std::size_t i) const {
 double CameraPath::keyframeTime(std::size_t i) const {
     assert(i < keys_.size());
     if (i < segments_.size()) return times_.startTime(i);
-    return times_.total() - (segments_.empty() ? 0.0 : segments_.back().tail);
+    return times_.total() - (segments_.empty() ? 0.0 : segmentTiming_.back().tail);
 }
 
 CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
@@ -412,7 +417,7 @@ Diagnostics CameraPath::diagnostics() const {
                                           "durations and holds, or no free velocity); the keys' velocities are used"));
     for (std::size_t i = 0; i < segments_.size(); ++i) {
         const SegmentInfo info = segment(i);
-        if (const std::size_t end = segments_[i].conflictEnd; end > 0) {
+        if (const std::size_t end = segmentTiming_[i].conflictEnd; end > 0) {
             std::string names;
             for (std::size_t j = i; j < end; ++j)
                 names += (j == i ? "" : j + 1 == end ? " and " : ", ") + ("keyframes[" + std::to_string(j % segments_.size()) + "].duration");
@@ -429,7 +434,7 @@ Diagnostics CameraPath::diagnostics() const {
             const std::string pair = "keyframes " + std::to_string(i) + " and " + std::to_string(nextKey(i));
             out.push_back(Diagnostic::atSegment(
                 Diagnostic::Severity::Error, stopped ? Diagnostic::Code::SegmentNeverArrives : Diagnostic::Code::SegmentTooSlow, i,
-                stopped ? pair + ((keys_[i].hold > 0.0 || keys_[nextKey(i)].hold > 0.0) ? " both stop (velocity 0 or a hold)"
+                stopped ? pair + ((keyTiming_[i].hold > 0.0 || keyTiming_[nextKey(i)].hold > 0.0) ? " both stop (velocity 0 or a hold)"
                                                                                          : " both have velocity 0") +
                               ": the camera would never arrive"
                         : pair + " are so slow that the segment would last over 1e12 s"));

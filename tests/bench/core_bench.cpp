@@ -159,13 +159,23 @@ struct EditFixture {
 
 constexpr std::size_t kEditCount = 1 << 12;
 
-EditFixture& editFixture(ArcLengthMethod method, int samples, std::size_t n) {
-    static std::map<std::tuple<int, int, std::size_t>, std::unique_ptr<EditFixture>> cache;
-    auto& slot = cache[{static_cast<int>(method), samples, n}];
+// runLength > 0: segments are pinned (to 0.8..1.25 times their free duration) in runs of
+// runLength consecutive segments with one free segment between runs.
+EditFixture& editFixture(ArcLengthMethod method, int samples, std::size_t n, std::size_t runLength = 0) {
+    static std::map<std::tuple<int, int, std::size_t, std::size_t>, std::unique_ptr<EditFixture>> cache;
+    auto& slot = cache[{static_cast<int>(method), samples, n, runLength}];
     if (!slot) {
         slot = std::make_unique<EditFixture>();
         EditFixture& fx = *slot;
         fx.doc = campath_bench::randomDocument(n, kPathSeed, campath_bench::settingsFor(method, samples));
+        if (runLength > 0) {
+            const CameraPath free(fx.doc);
+            campath_bench::Random pr(kPathSeed + 3);
+            std::vector<campath::Keyframe> keys = fx.doc.keyframes.keys();
+            for (std::size_t i = 0; i + 1 < n; ++i)
+                if (i % (runLength + 1) != runLength) keys[i].duration = free.segment(i).duration * pr.uniform(0.8, 1.25);
+            fx.doc.keyframes = campath::KeyframeList(std::move(keys));
+        }
         fx.original = fx.doc.keyframes.keys();
         fx.path.rebuild(fx.doc);
         campath_bench::Random r(kPathSeed + 2);
@@ -187,9 +197,10 @@ EditFixture& editFixture(ArcLengthMethod method, int samples, std::size_t n) {
     return *slot;
 }
 
-void BM_EditKeyframe(benchmark::State& state, ArcLengthMethod method, int samples) {
+// range(0) keys; runLength: the runs of pinned segments (editFixture), 0 for none.
+void BM_EditKeyframe(benchmark::State& state, ArcLengthMethod method, int samples, std::size_t runLength = 0) {
     const std::size_t n = static_cast<std::size_t>(state.range(0));
-    EditFixture& fx = editFixture(method, samples, n);
+    EditFixture& fx = editFixture(method, samples, n, runLength);
     // Each call is timed too, for the latency distribution (the mean hides rare slow edits).
     std::vector<double> latency;
     latency.reserve(1 << 20);
@@ -242,5 +253,12 @@ BENCHMARK_CAPTURE(BM_EditKeyframe, accurate, ArcLengthMethod::Accurate, 10)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_EditKeyframe, table10, ArcLengthMethod::Table, 10)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+// Pinned durations: an edit re-solves the run of pinned segments it touches (O(run length)).
+BENCHMARK_CAPTURE(BM_EditKeyframe, accurate_pinned_runs10, ArcLengthMethod::Accurate, 10, 10)
+    ->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EditKeyframe, accurate_pinned_runs100, ArcLengthMethod::Accurate, 10, 100)
+    ->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EditKeyframe, accurate_pinned_runs1000, ArcLengthMethod::Accurate, 10, 1000)
+    ->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -79,11 +79,11 @@ public:
     // duration() minus the last key's hold for the last key of an open path.
     double keyframeTime(std::size_t i) const;
     // The rest at key i (seconds, >= 0; i < keyframeCount()), as baked.
-    double keyframeHold(std::size_t i) const { return keys_[i].hold; }
+    double keyframeHold(std::size_t i) const { return keyTiming_[i].hold; }
     // The velocity evaluate uses at key i (units/s, >= 0): the user's, or the one solved for
     // pinned durations, the total duration or a hold (then velocitySolved(i) is true).
     double solvedVelocity(std::size_t i) const { return keys_[i].velocity; }
-    bool velocitySolved(std::size_t i) const { return keys_[i].solved; }
+    bool velocitySolved(std::size_t i) const { return keyTiming_[i].solved; }
 
     // The pose at time t (seconds).
     CameraPose evaluate(double t) const;
@@ -108,12 +108,16 @@ private:
         glm::dvec3 direction{0.0, 0.0, -1.0};  // D_i
         glm::dvec3 tangent{0.0};               // T_i
         double lookDistance = 0.0;
-        double velocity = 0.0;      // as solved (what the ramps use)
-        double userVelocity = 0.0;  // as given (sanitised)
-        double hold = 0.0;          // seconds
+        double velocity = 0.0;  // as solved (what the ramps use)
         double fov = 60.0;
         double roll = 0.0;
-        bool solved = false;        // velocity != userVelocity
+    };
+    // What the timing solve reads and reports about key i; apart from BakedKey, which evaluate
+    // reads (keeps its cache footprint as before).
+    struct KeyTiming {
+        double userVelocity = 0.0;  // as given (sanitised)
+        double hold = 0.0;          // seconds
+        bool solved = false;        // BakedKey::velocity != userVelocity
     };
     struct BakedSegment {
         HermiteSegment curve;
@@ -123,14 +127,17 @@ private:
         FrameTrack frames;  // right vector along the segment, relative to its entry sign
         double duration = 0.0;
         double inverseDuration = 0.0;  // 1 / duration (0 when the duration is 0)
-        double lead = 0.0;   // key i's hold before the motion (seconds)
-        double tail = 0.0;   // the last key's hold after the motion (last segment of an open path)
-        double pinned = 0.0; // the pinned duration (seconds), 0 when not pinned
+        double lead = 0.0;  // key i's hold before the motion (seconds)
+        bool neverArrives = false;
+    };
+    // The timing solve's facts about segment i (not read by evaluate).
+    struct SegmentTiming {
+        double tail = 0.0;    // the last key's hold after the motion (last segment of an open path)
+        double pinned = 0.0;  // the pinned duration (seconds), 0 when not pinned
         // On the first segment of a run whose pins conflict: one past its last conflicting
         // segment (the run then uses the user's velocities); else 0.
         std::size_t conflictEnd = 0;
         bool pinFailed = false;  // pinned, in a run that conflicts: the duration follows the velocities
-        bool neverArrives = false;
     };
 
     // Bake key i from keys[local] and its neighbours in `keys` (a window of the list, or the
@@ -164,7 +171,9 @@ private:
     // settings.duration could not be reached (the free velocities keep the user's values).
     bool totalDurationInfeasible_ = false;
     std::vector<BakedKey> keys_;
+    std::vector<KeyTiming> keyTiming_;  // parallel to keys_
     std::vector<BakedSegment> segments_;
+    std::vector<SegmentTiming> segmentTiming_;  // parallel to segments_
     // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()
     // prefetches the table before the segment's own cache lines have arrived.
     std::vector<ArcLengthTable::MemoryHint> tableHints_;
