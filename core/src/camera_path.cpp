@@ -298,10 +298,14 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     solveRuns(runBegin, runEnd);
     const std::size_t timeBegin = runBegin > 0 ? runBegin - 1 : 0;
     const std::size_t timeEnd = std::max(std::min(runEnd + 1, segCount), frameEnd);
+    std::vector<double> durations(timeEnd - timeBegin);
+    std::vector<std::uint8_t> flips(timeEnd - timeBegin);
     for (std::size_t j = timeBegin; j < timeEnd; ++j) {
         bakeTiming(j);
-        times_.set(j, segments_[j].lead + segments_[j].duration + segmentTiming_[j].tail, segments_[j].frames.flips());
+        durations[j - timeBegin] = segments_[j].lead + segments_[j].duration + segmentTiming_[j].tail;
+        flips[j - timeBegin] = segments_[j].frames.flips();
     }
+    times_.setRange(timeBegin, durations, flips);
 }
 
 SegmentInfo CameraPath::segment(std::size_t i) const {

@@ -64,6 +64,19 @@ void SegmentTimeIndex::set(std::size_t i, double duration, bool flip) {
     }
 }
 
+void SegmentTimeIndex::setRange(std::size_t begin, std::span<const double> durations, std::span<const std::uint8_t> flips) {
+    assert(durations.size() == flips.size() && begin + durations.size() <= durations_.size());
+    if (durations.empty()) return;
+    std::copy(durations.begin(), durations.end(), durations_.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::copy(flips.begin(), flips.end(), flips_.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::size_t lo = begin, hi = begin + durations.size() - 1;  // inclusive child range
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+        lo >>= kFanoutBits;
+        hi >>= kFanoutBits;
+        for (std::size_t g = lo; g <= hi; ++g) rebuildGroup(l, g);
+    }
+}
+
 double SegmentTimeIndex::startTime(std::size_t i) const {
     assert(i <= durations_.size());
     if (i >= durations_.size()) return total();

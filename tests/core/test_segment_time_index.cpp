@@ -61,3 +61,32 @@ TEST_CASE("segment time index: empty") {
     CHECK(where.start == 0.0);
     CHECK_FALSE(index.flipsBefore(0));
 }
+
+TEST_CASE("segment time index: setRange gives the same index as set() on each segment") {
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> dur(0.0, 3.0);
+    for (std::size_t n : {1u, 31u, 33u, 1025u, 33000u}) {
+        std::vector<double> d(n);
+        std::vector<std::uint8_t> f(n);
+        for (std::size_t i = 0; i < n; ++i) d[i] = dur(rng);
+        SegmentTimeIndex one, range;
+        one.assign(d, f);
+        range.assign(d, f);
+        for (int edit = 0; edit < 20; ++edit) {
+            const std::size_t begin = rng() % n, count = std::min<std::size_t>(n - begin, rng() % 100);
+            std::vector<double> nd(count);
+            std::vector<std::uint8_t> nf(count);
+            for (std::size_t j = 0; j < count; ++j) {
+                nd[j] = dur(rng);
+                nf[j] = rng() % 3 == 0;
+                one.set(begin + j, nd[j], nf[j] != 0);
+            }
+            range.setRange(begin, nd, nf);
+            for (std::size_t i = 0; i <= n; i += 1 + n / 50) {
+                CHECK(range.startTime(i) == one.startTime(i));
+                CHECK(range.flipsBefore(i) == one.flipsBefore(i));
+            }
+            CHECK(range.total() == one.total());
+        }
+    }
+}

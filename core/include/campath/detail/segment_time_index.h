@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace campath {
@@ -21,6 +22,10 @@ public:
     void assign(const std::vector<double>& durations, const std::vector<std::uint8_t>& flips);
     // Set the duration and flip bit of segment i (< size()); O(log n).
     void set(std::size_t i, double duration, bool flip);
+    // Set segments begin .. begin + durations.size() - 1 (<= size(); durations and flips of one
+    // length) at once: O(count + log n), each group on the way up recomputed once. The same
+    // result as set() on each.
+    void setRange(std::size_t begin, std::span<const double> durations, std::span<const std::uint8_t> flips);
 
     std::size_t size() const { return durations_.size(); }
     double duration(std::size_t i) const { return durations_[i]; }
