@@ -10,6 +10,7 @@ add_executable(core_tests
   test_sin_cos.cpp
   test_speed_ramp.cpp
   test_timing.cpp
+  test_timing_reference.cpp
   test_view_direction.cpp
 )
 target_link_libraries(core_tests PRIVATE campath::campath doctest::doctest)
