@@ -100,6 +100,29 @@ void CameraPath::bakeTiming(std::size_t i) {
     segmentTiming_[i].tail = !settings_.closed && i + 1 == segments_.size() ? keyTiming_[nextKey(i)].hold : 0.0;
 }
 
+double CameraPath::smoothRate(std::size_t k, bool fov) const {
+    if (keyTiming_[k].hold > 0.0) return 0.0;
+    const std::size_t n = keys_.size(), count = segments_.size();
+    const auto value = [&](std::size_t key) { return fov ? keys_[key].fov : keys_[key].roll; };
+    const bool hasBefore = settings_.closed || k > 0, hasAfter = k < count;
+    const std::size_t before = (k + n - 1) % n;  // the segment into key k starts at key k - 1
+    const double tBefore = hasBefore ? segments_[before].duration : 0.0;
+    const double tAfter = hasAfter ? segments_[k].duration : 0.0;
+    const double xBefore = hasBefore ? value(before) : value(k);
+    const double xAfter = hasAfter ? value(nextKey(k)) : value(k);
+    const double span = tBefore + tAfter;
+    return span > 0.0 ? (xAfter - xBefore) / span : 0.0;
+}
+
+void CameraPath::bakeSmoothRates(std::size_t i) {
+    const double duration = segments_[i].duration;
+    SmoothRates& r = smoothRates_[i];
+    r.roll0 = duration * smoothRate(i, false);
+    r.roll1 = duration * smoothRate(nextKey(i), false);
+    r.fov0 = duration * smoothRate(i, true);
+    r.fov1 = duration * smoothRate(nextKey(i), true);
+}
+
 void CameraPath::solveRuns(std::size_t first, std::size_t last) {
     const std::size_t count = segments_.size();
     // A closed path's runs may wrap around the seam: start after an unpinned segment.
@@ -206,6 +229,7 @@ void CameraPath::bakeAllTiming() {
         flips[i] = segments_[i].frames.flips();
     }
     times_.assign(durations, flips);
+    for (std::size_t i = 0; i < smoothRates_.size(); ++i) bakeSmoothRates(i);
 }
 
 void CameraPath::bakeFrames(std::size_t i) {
@@ -234,6 +258,7 @@ void CameraPath::rebuild(const Document& document) {
     keyTiming_.resize(n);
     segments_.resize(n > 1 ? (settings_.closed ? n : n - 1) : 0);
     segmentTiming_.resize(segments_.size());
+    smoothRates_.assign(settings_.viewInterpolation == ViewInterpolation::Smooth ? segments_.size() : 0, SmoothRates{});
     tableHints_.resize(segments_.size());
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i, settings_.closed);
     for (std::size_t i = 0; i < segments_.size(); ++i) {
@@ -306,6 +331,9 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
         flips[j - timeBegin] = segments_[j].frames.flips();
     }
     times_.setRange(timeBegin, durations, flips);
+    // Smooth roll and fov rates read the durations of the segments either side.
+    for (std::size_t j = timeBegin > 0 ? timeBegin - 1 : 0; j < std::min(timeEnd + 1, smoothRates_.size()); ++j)
+        bakeSmoothRates(j);
 }
 
 SegmentInfo CameraPath::segment(std::size_t i) const {
@@ -381,8 +409,18 @@ CameraPose CameraPath::evaluate(double t) const {
     pose.segment = at.segment;
     pose.u = u;
     pose.position = s.curve.position(u);
-    pose.fov = (1.0 - u) * k0.fov + u * k1.fov;
-    pose.roll = (1.0 - u) * k0.roll + u * k1.roll;
+    if (s.view.isSlerp()) {
+        pose.fov = (1.0 - u) * k0.fov + u * k1.fov;
+        pose.roll = (1.0 - u) * k0.roll + u * k1.roll;
+    } else {
+        // Cubic Hermite in tau (C1 in time across keys, see smoothRate).
+        const double tau = at.tau, rest = 1.0 - tau;
+        const double h00 = (1.0 + 2.0 * tau) * rest * rest, h01 = tau * tau * (3.0 - 2.0 * tau);
+        const double h10 = tau * rest * rest, h11 = -tau * tau * rest;
+        const SmoothRates& r = smoothRates_[at.segment];
+        pose.fov = h00 * k0.fov + h01 * k1.fov + h10 * r.fov0 + h11 * r.fov1;
+        pose.roll = h00 * k0.roll + h01 * k1.roll + h10 * r.roll0 + h11 * r.roll1;
+    }
     pose.speed = s.ramp.speedAt(at.tau);
     glm::dvec3 forward;
     if (s.view.isSlerp() && s.frames.isLevel()) {

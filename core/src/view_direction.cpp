@@ -94,8 +94,12 @@ ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm
                      const glm::dvec3& end, const glm::dvec3& after)
     : mode_(mode), startToEnd_(start, end), start_(start) {
     if (mode_ != ViewInterpolation::Smooth) return;
-    const glm::dvec3 x = normalizedOr(start + (end - before) / 6.0, start);
-    const glm::dvec3 y = normalizedOr(end - (after - start) / 6.0, end);
+    // The offsets are projected onto the tangent planes at the keys, so that the control points
+    // either side of a key (Y of the segment before, X of the one after) sit at the same angle in
+    // opposite directions: the angular velocity dD/du is continuous across keys (C1).
+    const auto tangential = [](const glm::dvec3& d, const glm::dvec3& w) { return w - glm::dot(w, d) * d; };
+    const glm::dvec3 x = normalizedOr(start + tangential(start, (end - before) / 6.0), start);
+    const glm::dvec3 y = normalizedOr(end - tangential(end, (after - start) / 6.0), end);
     legs_ = {GreatCircleArc(start, x), GreatCircleArc(x, y), GreatCircleArc(y, end)};
 }
 

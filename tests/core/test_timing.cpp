@@ -409,3 +409,64 @@ TEST_CASE("updateKeyframe with pins, holds, total duration and closed paths equa
         }
     }
 }
+
+TEST_CASE("smooth mode: view direction, roll and fov are C1 in time at every key (finite differences at 1 us)") {
+    struct Case {
+        const char* name;
+        double alpha;
+        campath::SpeedProfile profile;
+        bool pins, closed;
+    };
+    const Case cases[] = {{"linear ramps", 0.25, campath::SpeedProfile::Linear, false, false},
+                          {"no constant phase (ramps meet at keys)", 0.0, campath::SpeedProfile::Linear, false, false},
+                          {"sine, pinned durations", 0.1, campath::SpeedProfile::Sine, true, false},
+                          {"closed", 0.25, campath::SpeedProfile::Linear, false, true}};
+    std::mt19937_64 rng(616);
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        PathSettings s;
+        s.viewInterpolation = campath::ViewInterpolation::Smooth;
+        s.easeFraction = c.alpha;
+        s.speedProfile = c.profile;
+        s.closed = c.closed;
+        Document doc = testing::randomDocument(rng, 7, s);
+        std::vector<Keyframe> keys = doc.keyframes.keys();
+        if (c.pins) {
+            const CameraPath free(doc);
+            keys[2].duration = free.segment(2).duration * 0.8;
+            keys[3].duration = free.segment(3).duration * 1.1;
+        }
+        doc.keyframes = campath::KeyframeList(keys);
+        const CameraPath path(doc);
+        REQUIRE(path.diagnostics().empty());
+        const double h = 1e-6;
+        // Second-order one-sided differences of f at t from the left and from the right.
+        const auto sides = [&](auto f, double t) {
+            const auto left = (3.0 * f(t) - 4.0 * f(t - h) + f(t - 2 * h)) / (2 * h);
+            const auto right = (-3.0 * f(t) + 4.0 * f(t + h) - f(t + 2 * h)) / (2 * h);
+            return std::pair{left, right};
+        };
+        const std::size_t last = c.closed ? keys.size() : keys.size() - 1;
+        for (std::size_t i = 1; i < last; ++i) {
+            CAPTURE(i);
+            const double t = path.keyframeTime(i);
+            const auto [fl, fr] = sides([&](double x) { return path.evaluate(x).frame.forward; }, t);
+            CHECK(glm::length(fl - fr) <= 1e-6 * std::max(glm::length(fl), 1e-3));
+            const auto [rl, rr] = sides([&](double x) { return path.evaluate(x).roll; }, t);
+            CHECK(std::abs(rl - rr) <= 1e-6 * std::max(std::abs(rl), 1e-3));
+            const auto [vl, vr] = sides([&](double x) { return path.evaluate(x).fov; }, t);
+            CHECK(std::abs(vl - vr) <= 1e-6 * std::max(std::abs(vl), 1e-3));
+        }
+    }
+    // A hold: roll and fov rest with the key (rate 0 on both sides).
+    PathSettings s;
+    s.viewInterpolation = campath::ViewInterpolation::Smooth;
+    std::vector<Keyframe> keys = sCurve();
+    keys[1].roll = 20.0;
+    keys[1].hold = 1.0;
+    const CameraPath held(testing::documentOf(keys, s));
+    const double arrive = held.keyframeTime(1);
+    CHECK(held.evaluate(arrive + 0.5).roll == 20.0);
+    CHECK(std::abs(held.evaluate(arrive - 1e-6).roll - 20.0) < 1e-9);
+    CHECK(std::abs(held.evaluate(arrive + 1.0 + 1e-6).roll - 20.0) < 1e-9);
+}

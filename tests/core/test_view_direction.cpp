@@ -65,7 +65,7 @@ TEST_CASE("slerp: angle ~ 0 stays put, angle 180 turns about world up and is fla
     for (double u = 0; u <= 1.0; u += 0.05) CHECK(testing::finite(overTheTop.at(u)));
 }
 
-TEST_CASE("smooth view interpolation passes through the keys and is G1 across them, C1 where the turns are even") {
+TEST_CASE("smooth view interpolation passes through the keys and is C1 across them") {
     std::mt19937_64 rng(5);
     for (int trial = 0; trial < 100; ++trial) {
         glm::dvec3 d[5];
@@ -78,31 +78,15 @@ TEST_CASE("smooth view interpolation passes through the keys and is G1 across th
         CHECK(glm::length(s1.at(1.0) - d[2]) < 1e-15);
         CHECK(glm::length(s2.at(0.0) - d[2]) < 1e-15);
         for (double u = 0.05; u < 1.0; u += 0.1) CHECK(glm::length(s1.at(u)) == doctest::Approx(1.0).epsilon(1e-12));
-        // dD/du at the shared key from both sides (one-sided differences, second order).
+        // dD/du at the shared key from both sides (one-sided differences, second order): equal.
+        // (Before issue 16 the control points were normalize(D +- delta) without projecting delta
+        // onto the tangent plane, and the angular speeds differed by atan2(perp, 1 + along) /
+        // atan2(perp, 1 - along).)
         const double h = 1e-5;
         const glm::dvec3 left = (3.0 * s1.at(1.0) - 4.0 * s1.at(1.0 - h) + s1.at(1.0 - 2 * h)) / (2 * h);
         const glm::dvec3 right = (-3.0 * s2.at(0.0) + 4.0 * s2.at(h) - s2.at(2 * h)) / (2 * h);
-        // The tangent direction is continuous (G1) ...
-        CHECK(glm::length(glm::normalize(left) - glm::normalize(right)) < 1e-4);
-        // ... and the angular speeds differ only by the part of (D_{i+2} - D_i)/6 along D_{i+1}:
-        // the contract's control points X = normalize(D + delta), Y = normalize(D - delta) sit at
-        // angles atan(|delta_perp| / (1 +- delta.D)) from D. Equal neighbouring turns give C1.
-        const glm::dvec3 delta = (d[3] - d[1]) / 6.0;
-        const double along = glm::dot(delta, d[2]);
-        const double perp = glm::length(delta - along * d[2]);
-        const double expectedRatio = std::atan2(perp, 1.0 + along) / std::atan2(perp, 1.0 - along);
-        CHECK(glm::length(right) / glm::length(left) == doctest::Approx(expectedRatio).epsilon(1e-4));
+        CHECK(glm::length(left - right) <= 1e-6 * glm::length(left));
     }
-    // Evenly spaced turns about one axis: exactly C1.
-    glm::dvec3 even[5];
-    for (int i = 0; i < 5; ++i) even[i] = {std::cos(0.4 * i), 0.3, std::sin(0.4 * i)};
-    for (glm::dvec3& e : even) e = glm::normalize(e);
-    const ViewCurve a(ViewInterpolation::Smooth, even[0], even[1], even[2], even[3]);
-    const ViewCurve b(ViewInterpolation::Smooth, even[1], even[2], even[3], even[4]);
-    const double h = 1e-5;
-    const glm::dvec3 left = (3.0 * a.at(1.0) - 4.0 * a.at(1.0 - h) + a.at(1.0 - 2 * h)) / (2 * h);
-    const glm::dvec3 right = (-3.0 * b.at(0.0) + 4.0 * b.at(h) - b.at(2 * h)) / (2 * h);
-    CHECK(glm::length(left - right) < 1e-6);
 }
 
 TEST_CASE("slerp view interpolation is only C0 at keys: its angular velocity jumps (the thesis' chapter 6)") {

@@ -22,7 +22,10 @@ struct CameraPose {
     // position + look distance * forward: the interpolated center of interest.
     glm::dvec3 lookAt{0.0, 0.0, -1.0};
     CameraFrame frame;
-    // Vertical field of view (degrees) and roll (degrees), interpolated linearly in u.
+    // Vertical field of view (degrees) and roll (degrees): linear in u per segment in slerp view
+    // mode; in smooth mode a cubic Hermite in the segment's normalised time tau whose rates at
+    // the keys are (x_{i+1} - x_{i-1}) / (T_{i-1} + T_i) (one-sided at an open path's ends, 0 at
+    // a hold or where the durations are 0), so they are C1 in time across keys.
     double fov = 60.0;
     double roll = 0.0;
     // Speed of the camera along the path (scene units per second) from the speed profile.
@@ -140,6 +143,16 @@ private:
         bool pinFailed = false;  // pinned, in a run that conflicts: the duration follows the velocities
     };
 
+    // Smooth view mode: roll and fov of segment i as cubic Hermite data in tau (seconds folded
+    // in: the rates at the ends times the segment's duration).
+    struct SmoothRates {
+        double roll0 = 0.0, roll1 = 0.0, fov0 = 0.0, fov1 = 0.0;
+    };
+    // Rate (per second) of key k's roll (or fov when `fov`) for the smooth mode, from the
+    // neighbouring keys and segment durations.
+    double smoothRate(std::size_t k, bool fov) const;
+    // smoothRates_[i] from the keys and the durations of segments i - 1 .. i + 1.
+    void bakeSmoothRates(std::size_t i);
     // Bake key i from keys[local] and its neighbours in `keys` (a window of the list, or the
     // whole list when `wrap`: a closed path's neighbours wrap around).
     void bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i, bool wrap = false);
@@ -174,6 +187,7 @@ private:
     std::vector<KeyTiming> keyTiming_;  // parallel to keys_
     std::vector<BakedSegment> segments_;
     std::vector<SegmentTiming> segmentTiming_;  // parallel to segments_
+    std::vector<SmoothRates> smoothRates_;       // parallel to segments_ in smooth mode, else empty
     // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()
     // prefetches the table before the segment's own cache lines have arrived.
     std::vector<ArcLengthTable::MemoryHint> tableHints_;

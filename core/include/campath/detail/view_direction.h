@@ -55,8 +55,11 @@ glm::dvec3 rotateMinimal(const glm::dvec3& v, const glm::dvec3& from, const glm:
 // (indices clamped by the caller: pass D_i for a missing D_{i-1}, D_{i+1} for a missing D_{i+2}).
 //  Slerp:  slerp(D_i, D_{i+1}; u).
 //  Smooth: spherical cubic Bezier D_i, X_i, Y_i, D_{i+1} by De Casteljau with slerp, where
-//          X_i = normalize(D_i + (D_{i+1} - D_{i-1}) / 6), Y_i = normalize(D_{i+1} - (D_{i+2} - D_i) / 6);
-//          it passes through every D_i and is C1 across keys.
+//          X_i = normalize(D_i + P_i (D_{i+1} - D_{i-1}) / 6), Y_i = normalize(D_{i+1} - P_{i+1} (D_{i+2} - D_i) / 6)
+//          with P_k w = w - (w . D_k) D_k the projection onto the tangent plane at D_k; it passes
+//          through every D_i and is C1 in u across keys (X_i and Y_{i-1} at equal angles atan(|P_i w|)
+//          on either side of D_i), hence C1 in time on a path (du/dt = v / |C'| is continuous at
+//          keys: both segments share the tangent T_i and the speed v_i).
 class ViewCurve {
 public:
     ViewCurve() = default;
