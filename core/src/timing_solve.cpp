@@ -118,7 +118,7 @@ std::optional<double> solveSpeedScale(const std::vector<ScaledSegment>& segments
     if (!anyFree || !(rest > 0.0) || (!unbounded && rest >= supremum)) return std::nullopt;
     // h(w) = sum L w / (a w + b) - rest over free segments: increasing, concave, h(0) = -rest.
     double lo = 0.0, hi = std::numeric_limits<double>::infinity(), w = 1.0;
-    for (int iteration = 0; iteration < 200; ++iteration) {
+    for (int iteration = 0; iteration < 100; ++iteration) {
         double h = -rest, slope = 0.0;
         for (const ScaledSegment& g : segments) {
             if (!(g.length > 0.0) || !(g.b > 0.0)) continue;
@@ -131,8 +131,10 @@ std::optional<double> solveSpeedScale(const std::vector<ScaledSegment>& segments
         else hi = w;
         double next = w - h / slope;
         if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * w;
-        if (std::abs(next - w) <= 1e-16 * w) break;
+        // Converged to a few ulps (Newton is quadratic here; the cap only guards rounding loops).
+        const bool done = std::abs(next - w) <= 4.0 * std::numeric_limits<double>::epsilon() * w;
         w = next;
+        if (done) break;
     }
     return 1.0 / w;
 }

@@ -470,3 +470,74 @@ TEST_CASE("smooth mode: view direction, roll and fov are C1 in time at every key
     CHECK(std::abs(held.evaluate(arrive - 1e-6).roll - 20.0) < 1e-9);
     CHECK(std::abs(held.evaluate(arrive + 1.0 + 1e-6).roll - 20.0) < 1e-9);
 }
+
+TEST_CASE("solveSpeedScale: sum L / (a + b s) == target") {
+    using campath::ScaledSegment;
+    const struct {
+        const char* name;
+        std::vector<ScaledSegment> segments;
+        double target;
+        bool feasible;
+    } cases[] = {
+        {"free only: s = sum (L / b) / target", {{10, 0, 2}, {6, 0, 3}}, 3.5, true},
+        {"mixed", {{10, 1, 2}, {6, 0, 3}, {4, 2, 0}}, 9.0, true},
+        {"mixed, very long", {{10, 0, 2}, {6, 1, 3}}, 1e6, true},
+        {"fixed part too long", {{10, 0, 2}, {4, 1, 0}}, 3.0, false},
+        {"only bounded free segments, target beyond their limit", {{10, 2, 1}}, 5.5, false},
+        {"no free velocity", {{10, 2, 0}}, 5.0, false},
+        {"zero-length segments count nothing", {{0, 0, 1}, {8, 0, 2}}, 2.0, true},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c.name);
+        const std::optional<double> s = campath::solveSpeedScale(c.segments, c.target);
+        REQUIRE(s.has_value() == c.feasible);
+        if (!s) continue;
+        double total = 0.0;
+        for (const ScaledSegment& g : c.segments)
+            if (g.length > 0.0) total += g.length / (g.a + g.b * *s);
+        CHECK(std::abs(total - c.target) <= 1e-13 * c.target);
+    }
+}
+
+TEST_CASE("solvePinnedRun: constraints, the minimal change, stops, conflicts") {
+    const struct {
+        const char* name;
+        std::vector<double> velocity;
+        std::vector<bool> stop;
+        std::vector<double> meanSpeed;
+        bool feasible;
+        std::size_t conflictBegin, conflictEnd;
+    } cases[] = {
+        {"one segment, both free: equal shifts", {1, 3}, {false, false}, {4}, true, 0, 0},
+        {"one segment from a stop", {0, 3}, {true, false}, {2}, true, 0, 0},
+        {"a velocity pushed below 0 becomes a stop", {1, 1, 1}, {false, false, false}, {5, 0.2}, true, 0, 0},
+        {"rest to rest", {0, 0}, {true, true}, {1}, false, 0, 1},
+        {"between two stops, consistent", {0, 5, 0}, {true, false, true}, {2.5, 2.5}, true, 0, 0},
+        {"between two stops, inconsistent", {0, 5, 0}, {true, false, true}, {2.5, 3.0}, false, 0, 2},
+        {"fast slow fast", {1, 1, 1, 1}, {false, false, false, false}, {0.5, 27, 0.5}, false, 0, 3},
+    };
+    const double alpha = 0.25;
+    for (const auto& c : cases) {
+        CAPTURE(c.name);
+        campath::PinnedRun run{c.velocity, c.stop, c.meanSpeed, alpha};
+        const campath::RunSolution r = campath::solvePinnedRun(run);
+        REQUIRE(r.feasible == c.feasible);
+        if (!r.feasible) {
+            CHECK(r.conflictBegin == c.conflictBegin);
+            CHECK(r.conflictEnd == c.conflictEnd);
+            continue;
+        }
+        for (std::size_t k = 0; k < r.velocity.size(); ++k) {
+            CHECK(r.velocity[k] >= 0.0);
+            if (c.stop[k]) CHECK(r.velocity[k] == 0.0);
+        }
+        for (std::size_t j = 0; j < c.meanSpeed.size(); ++j) {
+            const campath::SpeedRamp ramp(r.velocity[j], r.velocity[j + 1], alpha, campath::SpeedProfile::Linear);
+            CHECK(ramp.meanSpeed() == doctest::Approx(c.meanSpeed[j]).epsilon(1e-14));
+        }
+    }
+    // Equal shifts for one free segment: (1 + d, 3 + d) with mean 4 -> d = 2.
+    const campath::RunSolution one = campath::solvePinnedRun({{1, 3}, {false, false}, {4}, alpha});
+    CHECK(one.velocity[0] == doctest::Approx(3.0).epsilon(1e-15));
+    CHECK(one.velocity[1] == doctest::Approx(5.0).epsilon(1e-15));
+}
