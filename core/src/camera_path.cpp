@@ -304,17 +304,18 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
         frameEnd = j + 1;
         if (segments_[j].frames.exitRight() == before && segments_[j].frames.flips() == flipBefore) break;
     }
-    // The total duration couples every free velocity, a closed path's runs may wrap: re-time all
-    // (no arc-length table is rebuilt).
-    if (settings_.duration || settings_.closed) {
-        bakeAllTiming();
-        return;
-    }
     // Whole runs of pinned segments that touch a changed key or segment: re-solved, and the
     // segments that read their keys' velocities re-timed.
     std::size_t runBegin = segBegin, runEnd = segEnd;
     while (runBegin > 0 && segmentTiming_[runBegin - 1].pinned > 0.0) --runBegin;
     while (runEnd < segCount && segmentTiming_[runEnd].pinned > 0.0) ++runEnd;
+    // The total duration couples every free velocity; on a closed path a run, or the re-timed
+    // segments and their smooth rates, may reach across the seam: re-time all (no arc-length
+    // table is rebuilt).
+    if (settings_.duration || (settings_.closed && (runBegin < 2 || runEnd + 2 > segCount))) {
+        bakeAllTiming();
+        return;
+    }
     // Keys runBegin..runEnd may change velocity: reset them (bakeKey did so for the window).
     for (std::size_t i = runBegin; i <= std::min(runEnd, n - 1); ++i) {
         keys_[i].velocity = keyTiming_[i].hold > 0.0 ? 0.0 : keyTiming_[i].userVelocity;
