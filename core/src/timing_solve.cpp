@@ -117,7 +117,13 @@ std::optional<double> solveSpeedScale(const std::vector<ScaledSegment>& segments
     const double rest = target - fixed;
     if (!anyFree || !(rest > 0.0) || (!unbounded && rest >= supremum)) return std::nullopt;
     // h(w) = sum L w / (a w + b) - rest over free segments: increasing, concave, h(0) = -rest.
-    double lo = 0.0, hi = std::numeric_limits<double>::infinity(), w = 1.0;
+    // Start at the root of the upper bound sum L w / b (exact when no free segment has a fixed
+    // part): h <= 0 there, and Newton from the left of the root of a concave increasing function
+    // climbs monotonically (quadratically near it).
+    double inverseRate = 0.0;  // sum L / b
+    for (const ScaledSegment& g : segments)
+        if (g.length > 0.0 && g.b > 0.0) inverseRate += g.length / g.b;
+    double lo = 0.0, hi = std::numeric_limits<double>::infinity(), w = rest / inverseRate;
     for (int iteration = 0; iteration < 100; ++iteration) {
         double h = -rest, slope = 0.0;
         for (const ScaledSegment& g : segments) {
