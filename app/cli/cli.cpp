@@ -24,7 +24,11 @@ namespace {
 constexpr const char* kInfoHelp =
     "usage: camera-editor info FILE\n"
     "Prints the baked path of scene FILE as JSON:\n"
-    "  {\"duration\": S, \"segments\": [{\"length\": L, \"duration\": T}, ...]}\n"
+    "  {\"duration\": S, \"segments\": [{\"length\": L, \"duration\": T, \"pinned\": B,\n"
+    "                                  \"v0\": V, \"v1\": V}, ...],\n"
+    "   \"holds\": [{\"keyframe\": I, \"start\": S, \"duration\": H}, ...]}\n"
+    "T is the motion only (a hold at key i comes before segment i's motion); v0, v1 the solved\n"
+    "velocities at the segment's ends; pinned: its duration was pinned and holds.\n"
     "Lengths in scene units, times in seconds. Warnings go to stderr.\n";
 
 constexpr const char* kSampleHelp =
@@ -56,8 +60,13 @@ int runInfo(const std::vector<std::string>& args) {
     out["segments"] = nlohmann::json::array();
     for (std::size_t i = 0; i < path->segmentCount(); ++i) {
         const campath::SegmentInfo s = path->segment(i);
-        out["segments"].push_back({{"length", s.length}, {"duration", s.duration}});
+        out["segments"].push_back(
+            {{"length", s.length}, {"duration", s.duration}, {"pinned", s.pinned}, {"v0", s.v0}, {"v1", s.v1}});
     }
+    out["holds"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < path->keyframeCount(); ++i)
+        if (path->keyframeHold(i) > 0.0)
+            out["holds"].push_back({{"keyframe", i}, {"start", path->keyframeTime(i)}, {"duration", path->keyframeHold(i)}});
     std::cout << out.dump(2) << "\n";
     return 0;
 }

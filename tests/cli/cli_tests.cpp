@@ -84,10 +84,15 @@ TEST_CASE("info prints duration and per-segment length and duration as JSON") {
     for (std::size_t i = 0; i < path.segmentCount(); ++i) {
         CHECK(j["segments"][i]["length"].get<double>() == path.segment(i).length);
         CHECK(j["segments"][i]["duration"].get<double>() == path.segment(i).duration);
+        CHECK(j["segments"][i]["pinned"].get<bool>() == path.segment(i).pinned);
+        CHECK(j["segments"][i]["v0"].get<double>() == path.segment(i).v0);
+        CHECK(j["segments"][i]["v1"].get<double>() == path.segment(i).v1);
         sum += j["segments"][i]["duration"].get<double>();
     }
     CHECK(j["duration"].get<double>() == doctest::Approx(sum).epsilon(1e-13));
     CHECK(j["duration"].get<double>() == path.duration());
+    CHECK(j["holds"].is_array());  // the demo has no holds
+    CHECK(j["holds"].empty());
 }
 
 TEST_CASE("sample prints t = k/N rows, then t = duration, with the library's poses to 17 digits") {
