@@ -31,7 +31,9 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName);
 // Read and parse a file; errors name the file (unreadable, too large, and all parse errors).
 LoadResult loadSceneFile(const std::string& path);
 
-// The document as scene JSON (with "version" and every setting written out).
+// The document as scene JSON (with "version" and every setting written out, except the timing
+// keys settings.tension, settings.duration, settings.closed, keyframes[i].duration and
+// keyframes[i].hold, which are written only when they differ from their defaults).
 nlohmann::json sceneToJson(const Document& document);
 // sceneToJson pretty-printed with 2-space indentation and a final newline.
 std::string serializeScene(const Document& document);
