@@ -152,7 +152,8 @@ std::vector<double> randomTimes(double duration, std::size_t count, std::uint64_
 }
 
 // ---------------------------------------------------------------------------------------------
-ReferencePath::ReferencePath(const campath::Document& document, int subintervals) : subintervals_(subintervals) {
+ReferencePath::ReferencePath(const campath::Document& document, int subintervals, const std::vector<double>* velocities)
+    : subintervals_(subintervals) {
     const campath::PathSettings& st = document.settings;
     if (st.tangentMode != campath::TangentMode::View)
         throw std::invalid_argument("reference: only the \"view\" tangent mode is implemented");
@@ -173,21 +174,25 @@ ReferencePath::ReferencePath(const campath::Document& document, int subintervals
         for (int c = 0; c < 3; ++c) tangents[i][c] = static_cast<long double>(keys[i].tangentLength) * d[c] / len;
     }
 
-    segments_.resize(n - 1);
-    durations_.resize(n - 1);
-    starts_.resize(n);
+    const std::size_t count = st.closed ? n : n - 1;
+    const auto velocity = [&](std::size_t k) -> long double { return velocities ? (*velocities)[k] : keys[k].velocity; };
+    segments_.resize(count);
+    durations_.resize(count);
+    holds_.resize(count);
+    starts_.resize(count + 1);
     starts_[0] = 0.0L;
     const GaussLegendre& gl = gaussLegendre();
-    for (std::size_t i = 0; i + 1 < n; ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t j = (i + 1) % n;
         Segment& s = segments_[i];
         for (int c = 0; c < 3; ++c) {
             s.p0[c] = keys[i].position[c];
-            s.p1[c] = keys[i + 1].position[c];
+            s.p1[c] = keys[j].position[c];
             s.t0[c] = tangents[i][c];
-            s.t1[c] = tangents[i + 1][c];
+            s.t1[c] = tangents[j][c];
         }
-        s.va = keys[i].velocity;
-        s.vb = keys[i + 1].velocity;
+        s.va = velocity(i);
+        s.vb = velocity(j);
         s.a = s.va == 0.0L ? 0.0L : alpha;
         s.b = s.vb == 0.0L ? 1.0L : 1.0L - alpha;
         s.mean = s.va * s.a + (s.va + s.vb) * (s.b - s.a) / 2.0L + s.vb * (1.0L - s.b);
@@ -208,7 +213,9 @@ ReferencePath::ReferencePath(const campath::Document& document, int subintervals
         if (sum > 0.0L) selfCheck_ = std::max(selfCheck_, std::fabs(sum - coarseSum) / sum);
 
         durations_[i] = sum / s.mean;
-        starts_[i + 1] = starts_[i] + durations_[i];
+        holds_[i] = keys[i].hold;
+        const long double tail = !st.closed && i + 1 == count ? static_cast<long double>(keys[j].hold) : 0.0L;
+        starts_[i + 1] = starts_[i] + holds_[i] + durations_[i] + tail;
     }
     (void)gl;
 }
@@ -325,7 +332,7 @@ void ReferencePath::positionAtTime(long double t, long double out[3], std::size_
     std::size_t i = static_cast<std::size_t>(it - starts_.begin());
     i = i == 0 ? 0 : i - 1;
     i = std::min(i, segments_.size() - 1);
-    const long double tau = durations_[i] > 0.0L ? (t - starts_[i]) / durations_[i] : 0.0L;
+    const long double tau = durations_[i] > 0.0L ? (t - starts_[i] - holds_[i]) / durations_[i] : 0.0L;
     positionAtDistance(i, distanceFraction(i, tau) * length(i), out);
     if (segment) *segment = i;
 }

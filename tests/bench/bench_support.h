@@ -50,13 +50,20 @@ campath::PathSettings settingsFor(campath::ArcLengthMethod method, int samples);
 // "exact").
 class ReferencePath {
 public:
-    // `subintervals` equal pieces of u per segment, 8-point Gauss-Legendre on each.
-    ReferencePath(const campath::Document& document, int subintervals = 2048);
+    // `subintervals` equal pieces of u per segment, 8-point Gauss-Legendre on each. `velocities`
+    // (one per key) replaces the keys' velocities, e.g. by a CameraPath's solved ones (the
+    // reference does not solve pinned durations; it checks them). Holds (keyframes[i].hold) rest
+    // at key i before segment i (after the last segment at the last key of an open path);
+    // settings.closed adds the segment from the last key to the first.
+    ReferencePath(const campath::Document& document, int subintervals = 2048,
+                  const std::vector<double>* velocities = nullptr);
 
     std::size_t segmentCount() const { return segments_.size(); }
     long double length(std::size_t i) const { return segments_[i].cumulative.back(); }
     long double duration(std::size_t i) const { return durations_[i]; }
+    // When the camera arrives at key i (before its hold).
     long double startTime(std::size_t i) const { return starts_[i]; }
+    long double hold(std::size_t i) const { return holds_[i]; }
     long double totalDuration() const { return starts_.back(); }
     // Largest |L(2048 pieces) - L(subintervals / 8 pieces)| / L over the segments: how well the
     // reference quadrature has converged (the reference is trusted only when this is tiny).
@@ -102,6 +109,7 @@ private:
 
     std::vector<Segment> segments_;
     std::vector<long double> durations_, starts_;
+    std::vector<long double> holds_;  // per segment: the hold of its first key
     int subintervals_;
     bool sine_ = false;  // speed profile: w(x) = x (linear) or (1 - cos(pi x)) / 2 (sine)
     long double selfCheck_ = 0.0L;

@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "bench_support.h"
+#include "campath/camera_path.h"
 
 int main(int argc, char** argv) {
     std::size_t keys = 1000;
@@ -89,6 +92,63 @@ int main(int argc, char** argv) {
                 "path turns by <= %.2f rad in 4 ms; ds/dt = reference arc length at pose.u, differenced, vs "
                 "the contract profile.\n%s\n",
                 campath_bench::kMaxFdTurn, samplesLine.c_str());
+    // Timing (issue 16, docs/timing.md): every third segment pinned to 0.8..1.25 times its free
+    // duration, a hold of 1.5 s at (about) every 50th key, open and closed; the reference rebuilds the
+    // timeline (lengths, holds, the closing segment) from the solved velocities and checks the
+    // pins with its own arc lengths.
+    std::printf("\n| timing (accurate) | max pinned duration err (rel) | total duration err (rel) | max pos err / L at t |\n"
+                "|---|---|---|---|\n");
+    for (const bool closed : {false, true}) {
+        campath::Document timed = doc;
+        timed.settings.closed = closed;
+        const campath::CameraPath free(timed);
+        std::vector<campath::Keyframe> keysTimed = timed.keyframes.keys();
+        campath_bench::Random r(seed + 16);
+        for (std::size_t i = 0; i < free.segmentCount(); ++i)
+            if (i % 3 == 1) keysTimed[i].duration = free.segment(i).duration * r.uniform(0.8, 1.25);
+        // (Not next to a pinned segment or a key of velocity 0: a segment between two stops never ends.)
+        const std::size_t n = keysTimed.size();
+        for (std::size_t i = 0; i < n; i += 50)
+            if (!keysTimed[i].duration && !keysTimed[(i + n - 1) % n].duration && keysTimed[(i + n - 1) % n].velocity > 0.0 &&
+                keysTimed[(i + 1) % n].velocity > 0.0)
+                keysTimed[i].hold = 1.5;
+        timed.keyframes = campath::KeyframeList(keysTimed);
+        const campath::CameraPath path(timed);
+        if (campath::hasErrors(path.diagnostics())) {
+            failures.push_back(std::string("timing: the ") + (closed ? "closed" : "open") + " test path has errors");
+            continue;
+        }
+        std::vector<double> solved(keysTimed.size());
+        for (std::size_t i = 0; i < solved.size(); ++i) solved[i] = path.solvedVelocity(i);
+        const campath_bench::ReferencePath timedRef(timed, 2048, &solved);
+        double pinErr = 0.0, posErr = 0.0;
+        for (std::size_t i = 0; i < timedRef.segmentCount(); ++i)
+            if (keysTimed[i].duration)
+                pinErr = std::max(pinErr, static_cast<double>(std::fabs(timedRef.duration(i) - *keysTimed[i].duration) /
+                                                              *keysTimed[i].duration));
+        const double totalErr =
+            static_cast<double>(std::fabs(timedRef.totalDuration() - path.duration()) / timedRef.totalDuration());
+        for (int k = 0; k < 20000; ++k) {
+            const double t = r.uniform() * path.duration();
+            long double q[3];
+            std::size_t seg = 0;
+            timedRef.positionAtTime(t, q, &seg);
+            const glm::dvec3 p = path.positionAt(t);
+            long double d2 = 0.0L;
+            for (int c = 0; c < 3; ++c) d2 += (p[c] - q[c]) * (p[c] - q[c]);
+            posErr = std::max(posErr, static_cast<double>(std::sqrt(d2) / timedRef.length(seg)));
+        }
+        std::printf("| %s | %.2e | %.2e | %.2e |\n", closed ? "closed" : "open", pinErr, totalErr, posErr);
+        char line[200];
+        if (!(pinErr <= 1e-12)) {
+            std::snprintf(line, sizeof line, "timing: pinned duration error %.3e > 1e-12", pinErr);
+            failures.push_back(line);
+        }
+        if (!(totalErr <= 1e-12) || !(posErr <= 1e-9)) {
+            std::snprintf(line, sizeof line, "timing: total duration error %.3e or position error %.3e L", totalErr, posErr);
+            failures.push_back(line);
+        }
+    }
     if (!(ref.selfCheck() <= 1e-12)) {
         std::fprintf(stderr, "reference did not converge (self-check %.3e): the check is not trustworthy\n",
                      static_cast<double>(ref.selfCheck()));
