@@ -129,7 +129,7 @@ TEST_CASE("sample and info on 0 and 1 keyframes") {
         R"({"version": 1, "keyframes": [{"position": [1,2,3], "lookAt": [1,2,4], "velocity": 1, "tangentLength": 1}]})");
     Run r = run({"info", none.string()});
     CHECK(r.exitCode == 0);
-    CHECK(nlohmann::json::parse(r.out) == nlohmann::json::parse(R"({"duration": 0.0, "segments": []})"));
+    CHECK(nlohmann::json::parse(r.out) == nlohmann::json::parse(R"({"duration": 0.0, "segments": [], "holds": []})"));
     r = run({"sample", none.string(), "--fps", "30"});
     CHECK(r.exitCode == 0);
     CHECK(r.out == "time,px,py,pz,lx,ly,lz\n");
