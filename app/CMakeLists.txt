@@ -4,7 +4,8 @@
 #   gfx     GL programs, scene, path and viewport renderers           model + GL loader
 #   render  the offscreen flythrough, the ffmpeg pipe                 gfx + GLFW (hidden window)
 #   ui      panels, dialogs, window, shortcuts (Dear ImGui)           model, gfx, render, export
-#   cli     headless commands (info, sample, export, render)          campath, export, render
+#   scene   loading the user's model or point cloud (SceneModel)     campath + Assimp + stb_image, no GL/ImGui
+#   cli     headless commands (info, sample, export, render)          campath, export, render, scene
 #   main.cpp  init, loop, shutdown
 find_package(Threads REQUIRED)
 set(CAMERA_EDITOR_WARNINGS -Wall -Wextra)
@@ -28,6 +29,20 @@ add_library(editor_model STATIC
 target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_model PUBLIC campath::campath Threads::Threads)
 target_compile_options(editor_model PRIVATE ${CAMERA_EDITOR_WARNINGS})
+
+# The user's scene: meshes through Assimp, point clouds and splats through our own PLY reader.
+find_package(assimp REQUIRED)
+add_library(editor_scene STATIC
+  scene/assimp_import.cpp
+  scene/ply_reader.cpp
+  scene/scene_load.cpp
+  scene/scene_model.cpp
+  scene/scene_placement.cpp
+  scene/texture_image.cpp
+)
+target_include_directories(editor_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(editor_scene PUBLIC campath::campath PRIVATE assimp::assimp stb::stb)
+target_compile_options(editor_scene PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_gfx STATIC
   gfx/gl_program.cpp
@@ -76,7 +91,7 @@ add_library(editor_cli STATIC
   cli/render_command.cpp
 )
 target_include_directories(editor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(editor_cli PUBLIC campath::campath campath::export editor_render glfw)
+target_link_libraries(editor_cli PUBLIC campath::campath campath::export editor_render editor_scene glfw)
 target_compile_options(editor_cli PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_executable(camera-editor main.cpp)

@@ -1,0 +1,17 @@
+# The scene loader (app/scene): every format and every bad input, with files the tests write.
+add_library(scene_test_files STATIC model_files.cpp)
+# campath brings GLM and nlohmann-json.
+target_link_libraries(scene_test_files PUBLIC campath::campath PRIVATE stb::stb)
+
+add_executable(scene_tests scene_tests.cpp)
+target_link_libraries(scene_tests PRIVATE editor_scene scene_test_files doctest::doctest)
+target_compile_options(scene_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(scene_tests TEST_PREFIX "scene: ")
+
+# make_big_scene DIR: a 1,000,000-triangle .glb and a 3,000,000-point splat PLY for the load benchmark.
+add_executable(make_big_scene make_big_scene.cpp)
+target_link_libraries(make_big_scene PRIVATE scene_test_files)
+
+# scene_load_bench FILE...: load each file (as the editor would) and print the time.
+add_executable(scene_load_bench scene_load_bench.cpp)
+target_link_libraries(scene_load_bench PRIVATE editor_scene)
