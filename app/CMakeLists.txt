@@ -34,6 +34,7 @@ target_compile_options(editor_model PRIVATE ${CAMERA_EDITOR_WARNINGS})
 find_package(assimp REQUIRED)
 add_library(editor_scene STATIC
   scene/assimp_import.cpp
+  scene/gltf_reader.cpp
   scene/ply_reader.cpp
   scene/scene_load.cpp
   scene/scene_model.cpp

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "scene/assimp_import.h"
+#include "scene/gltf_reader.h"
 #include "scene/ply_reader.h"
 #include "scene/scene_placement.h"
 
@@ -91,6 +92,9 @@ SceneLoadResult loadScene(const std::string& path, const SceneLoadOptions& optio
             model->droppedSplats = points->dropped;
             model->bounds = placePoints(model->points, placement);
         }
+    } else if (ext == ".gltf" || ext == ".glb") {
+        // Our own glTF reader: Assimp 5.2 takes ~3 s for 1M triangles and drops out-of-range faces.
+        model = readGltf(path, placement, options, progress, cancel, &cancelled, &why, &warnings);
     } else {
         if (!ply && !assimpReadsExtension(path))
             return failure(path, Diagnostic::Code::Invalid,

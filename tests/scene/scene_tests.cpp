@@ -297,15 +297,15 @@ TEST_CASE("bad input is one line naming the file and what is wrong, never a cras
              writeGlb(t / "q.glb", gridSpec(20, 20));
              return truncated(t / "q.glb", 0.5);
          },
-         "cannot be read"},
-        {"a glb cut inside its header", [](const TempDir& t) { writeGlb(t / "q.glb", quad()); return truncated(t / "q.glb", 0.05); }, "cannot be read"},
+         "truncated"},
+        {"a glb cut inside its header", [](const TempDir& t) { writeGlb(t / "q.glb", quad()); return truncated(t / "q.glb", 0.05); }, "truncated"},
         {"a glb of garbage",
          [](const TempDir& t) { writeText(t / "g.glb", std::string("glTF\x02\0\0\0garbage garbage garbage", 31)); return t / "g.glb"; },
-         "cannot be read"},
-        {"a gltf of broken JSON", [](const TempDir& t) { writeText(t / "b.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [ {"); return t / "b.gltf"; }, "cannot be read"},
+         "truncated"},
+        {"a gltf of broken JSON", [](const TempDir& t) { writeText(t / "b.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [ {"); return t / "b.gltf"; }, "malformed"},
         {"a gltf whose .bin is missing",
          [](const TempDir& t) { writeGltf(t / "q.gltf", quad(), "missing.bin", false); return t / "q.gltf"; },
-         "cannot be read"},
+         "'missing.bin' not found"},
         {"a glb with an index out of range",
          [](const TempDir& t) {
              GltfSpec s = quad();
