@@ -90,6 +90,7 @@ add_library(editor_cli STATIC
   cli/command_line.cpp
   cli/export_command.cpp
   cli/render_command.cpp
+  cli/scene_info_command.cpp
 )
 target_include_directories(editor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_cli PUBLIC campath::campath campath::export editor_render editor_scene glfw)

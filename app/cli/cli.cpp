@@ -17,6 +17,7 @@
 #include "campath/scene_file.h"
 #include "cli/export_command.h"
 #include "cli/render_command.h"
+#include "cli/scene_info_command.h"
 
 namespace app {
 namespace {
@@ -117,7 +118,7 @@ int runSample(const std::vector<std::string>& args) {
 
 bool isCommand(const std::vector<std::string>& args) {
     return !args.empty() && (args[0] == "info" || args[0] == "sample" || args[0] == "export" ||
-                              args[0] == "render");
+                              args[0] == "render" || args[0] == "scene-info");
 }
 
 std::string usage() {
@@ -128,6 +129,7 @@ std::string usage() {
            "                                            bake the path to glTF, nerfstudio JSON or CSV\n"
            "       camera-editor render FILE --fps N --size WxH -o DIR|OUT.mp4\n"
            "                                            render the flythrough to PNG frames or a video\n"
+           "       camera-editor scene-info MODEL       a model's meshes, triangles, points and bounds as JSON\n"
            "       camera-editor --screenshot OUT.png [--frames N] [--overview] FILE\n"
            "                                            render N frames (default 3), save the window as PNG\n"
            "       camera-editor ... [--look-through] [--time T] FILE\n"
@@ -144,6 +146,7 @@ int runCommand(const std::vector<std::string>& args) {
     if (args[0] == "sample") return runSample(args);
     if (args[0] == "export") return runExportCommand(args);
     if (args[0] == "render") return runRenderCommand(args);  // the only command that opens a GL context
+    if (args[0] == "scene-info") return runSceneInfoCommand(args);
     return usageError("unknown command '" + args[0] + "'", usage().c_str());
 }
 

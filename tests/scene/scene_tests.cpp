@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model_files.h"
 #include "scene/ply_reader.h"
 #include "scene/scene_load.h"
@@ -43,6 +45,38 @@ GltfSpec quad() {
     s.indices = {0, 1, 2, 0, 2, 3};
     s.baseColour = {0.25f, 0.5f, 1.0f, 1.0f};
     return s;
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Writes quad() as DIR/q.gltf with DIR/q.bin, then lets `patch` change the JSON.
+std::string patchedGltf(const TempDir& t, const std::function<void(nlohmann::json&)>& patch) {
+    writeGltf(t / "q.gltf", quad(), "q.bin");
+    nlohmann::json j = nlohmann::json::parse(slurp(t / "q.gltf"));
+    patch(j);
+    writeText(t / "q.gltf", j.dump());
+    return t / "q.gltf";
+}
+
+std::string base64(const std::string& bytes) {
+    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    std::size_t i = 0;
+    for (; i + 2 < bytes.size(); i += 3) {
+        const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
+        out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], k[v & 63]};
+    }
+    if (i + 1 == bytes.size()) {
+        const unsigned v = (unsigned char)bytes[i] << 16;
+        out += {k[v >> 18], k[(v >> 12) & 63], '=', '='};
+    } else if (i + 2 == bytes.size()) {
+        const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8;
+        out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], '='};
+    }
+    return out;
 }
 
 const std::vector<glm::vec3> kTetra = {{0, 0, 0}, {2, 0, 0}, {0, 3, 0}, {0, 0, 4}};
@@ -95,6 +129,52 @@ TEST_CASE("loadScene reads each format: counts and bounds after node transforms"
              return t / "grid.glb";
          },
          1, 100, 0, 0, {0, 0, 0}, {10, 0, 5}},
+        {"gltf with its buffer in a data: URI, a matrix node and a rotation",
+         [](const TempDir& t) {
+             patchedGltf(t, [&](nlohmann::json& j) {
+                 j["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(slurp(t / "q.bin"));
+                 j["nodes"][0].erase("translation");
+                 j["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1};  // translate (5, 6, 7)
+                 j["nodes"][1]["rotation"] = {0, 0, 0.70710678, 0.70710678};                   // 90 degrees about z
+             });
+             fs::remove(t / "q.bin");
+             return t / "q.gltf";
+         },
+         1, 2, 0, 0, {4, 6, 7}, {5, 7, 7}},
+        {"gltf with a triangle strip and point primitives",
+         [](const TempDir& t) {
+             return patchedGltf(t, [](nlohmann::json& j) {
+                 nlohmann::json strip = j["meshes"][0]["primitives"][0];
+                 strip.erase("indices");
+                 strip["mode"] = 5;  // 4 vertices: 2 triangles
+                 nlohmann::json points = strip;
+                 points["mode"] = 0;
+                 j["meshes"][0]["primitives"].push_back(strip);
+                 j["meshes"][0]["primitives"].push_back(points);
+             });
+         },
+         2, 4, 4, 0, {0, 0, 0}, {1, 1, 0}},
+        {"COLLADA (through Assimp)",
+         [](const TempDir& t) {
+             writeText(t / "tri.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="9">0 0 0 2 0 0 0 3 0</float_array>
+      <technique_common><accessor source="#pa" count="3" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><translate>1 1 1</translate>
+    <instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)");
+             return t / "tri.dae";
+         },
+         1, 1, 0, 0, {1, 1, 1}, {3, 4, 1}},
         {"OBJ with MTL (quads triangulated)",
          [](const TempDir& t) {
              writeObjCube(t / "cube.obj", "cube.mtl", {1, 0, 0});
@@ -394,6 +474,26 @@ TEST_CASE("bad input is one line naming the file and what is wrong, never a cras
              writePlyMesh(t / "m.ply", PlyEncoding::Ascii, kTetra, {0, 1, 2, 0, 1, 7});
              return t / "m.ply";
          }, ""},
+        {"a gltf accessor running past its bufferView",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["accessors"][0]["count"] = 1000; }); }, "run past the end"},
+        {"a gltf bufferView running past its buffer",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["bufferViews"][0]["byteLength"] = 1 << 20; }); }, "past the end of its buffer"},
+        {"a gltf .bin shorter than its byteLength",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["buffers"][0]["byteLength"] = 1 << 20; }); }, "shorter than its byteLength"},
+        {"a gltf naming a mesh that does not exist",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["nodes"][1]["mesh"] = 7; }); }, "meshes[7]"},
+        {"a gltf whose nodes form a cycle",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["nodes"][1]["children"] = {0}; }); }, "cycle"},
+        {"a gltf needing Draco",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }); }, "KHR_draco_mesh_compression"},
+        {"a gltf of version 1.0",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["asset"]["version"] = "1.0"; }); }, "version"},
+        {"a gltf with a string where a number belongs",
+         [](const TempDir& t) { return patchedGltf(t, [](nlohmann::json& j) { j["accessors"][0]["count"] = "four"; }); }, "non-negative integer"},
+        {"a gltf whose JSON is an array", [](const TempDir& t) { writeText(t / "a.gltf", "[1, 2]"); return t / "a.gltf"; }, "not an object"},
+        {"a COLLADA file that is not XML", [](const TempDir& t) { writeText(t / "a.dae", "<COLLADA><oops"); return t / "a.dae"; }, "cannot be read"},
+        {"an FBX of garbage", [](const TempDir& t) { writeText(t / "a.fbx", std::string(200, 'x')); return t / "a.fbx"; }, "cannot be read"},
+        {"a binary STL cut short", [](const TempDir& t) { writeText(t / "a.stl", std::string(80, ' ') + std::string("\x10\0\0\0", 4) + std::string(20, '\0')); return t / "a.stl"; }, "cannot be read"},
         {"a PLY mesh cut short", [](const TempDir& t) {
              writePlyMesh(t / "m.ply", PlyEncoding::BinaryLittle, kTetra, kTetraFaces);
              return truncated(t / "m.ply", 0.8);
