@@ -28,6 +28,7 @@ add_library(campath STATIC
   src/keyframe_list.cpp
   src/path_settings.cpp
   src/scene_file.cpp
+  src/scene_reference.cpp
   src/segment_time_index.cpp
   src/speed_ramp.cpp
   src/tangents.cpp

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -230,6 +231,33 @@ void readKeyframe(Reader& r, const json& j, std::size_t index, Keyframe& k) {
     if (const auto it = j.find("roll"); it != j.end()) r.number(*it, key / "roll", k.roll);
 }
 
+// "scene": {"file": ..., "upAxis": "y"|"z", "scale": S, "translate": [x, y, z]}; only "file" is required.
+void readSceneReference(Reader& r, const json& j, std::optional<SceneReference>& out) {
+    const Where scene{std::nullopt, "scene"};
+    if (!j.is_object()) {
+        r.error(scene, Code::WrongType, std::string("must be an object, not ") + Reader::typeName(j));
+        return;
+    }
+    r.unknownKeys(j, scene, {"file", "upAxis", "scale", "translate"});
+    SceneReference ref;
+    const auto file = j.find("file");
+    if (file == j.end()) {
+        r.error(scene / "file", Code::Missing, "missing (required: the model file)");
+    } else if (!file->is_string() || file->get<std::string>().empty()) {
+        r.error(scene / "file", Code::WrongType, "must be a non-empty string (the model file)");
+    } else if (file->get<std::string>().size() > kMaxScenePathBytes) {
+        r.error(scene / "file", Code::OutOfRange, "is longer than 4096 bytes");
+    } else {
+        ref.file = file->get<std::string>();
+    }
+    r.enumeration(j, "upAxis", scene / "upAxis", &parseUpAxis, "\"y\", \"z\"", ref.upAxis);
+    if (const auto it = j.find("scale"); it != j.end() && r.number(*it, scene / "scale", ref.scale) &&
+                                         !(ref.scale > 0.0 && ref.scale <= kMaxSceneScale))
+        r.error(scene / "scale", Code::OutOfRange, "must be in (0, 1e9]");
+    if (const auto it = j.find("translate"); it != j.end()) r.vec3(*it, scene / "translate", ref.translate);
+    out = ref;
+}
+
 }  // namespace
 
 LoadResult parseScene(std::string_view text, std::string_view sourceName) {
@@ -268,7 +296,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         r.error(Where{}, Code::WrongType, std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
         return result;
     }
-    r.unknownKeys(root, Where{}, {"version", "settings", "keyframes"});
+    r.unknownKeys(root, Where{}, {"version", "settings", "keyframes", "scene"});
     if (const auto it = root.find("version"); it == root.end()) {
         r.warning(Where{std::nullopt, "version"}, Code::MissingVersion, "missing; reading as version 1");
     } else if (!it->is_number_integer() || it->get<long long>() != kSceneFileVersion) {
@@ -276,6 +304,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
     }
     Document doc;
     if (const auto it = root.find("settings"); it != root.end()) readSettings(r, *it, doc.settings);
+    if (const auto it = root.find("scene"); it != root.end()) readSceneReference(r, *it, doc.scene);
     std::vector<Keyframe> keys;
     const Where keyframes{std::nullopt, "keyframes"};
     if (const auto it = root.find("keyframes"); it == root.end()) {
@@ -325,6 +354,16 @@ LoadResult loadSceneFile(const std::string& path) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     result = parseScene(buffer.str(), path);
+    // A scene model that is not there is a warning, never a refusal: the path still opens.
+    if (result.document && result.document->scene) {
+        const std::string model = resolveScenePath(path, result.document->scene->file);
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(model, ec))
+            result.diagnostics.push_back(Diagnostic::atField(kWarning, Code::FileUnreadable, "scene.file",
+                                                             "the model '" + model + "' " +
+                                                                 (std::filesystem::exists(model, ec) ? "is not a file" : "does not exist") +
+                                                                 "; showing the test scene"));
+    }
     // Name the file in every message that is placed inside the JSON.
     for (Diagnostic& d : result.diagnostics)
         if (d.file.empty()) d.file = path;
@@ -354,6 +393,11 @@ json sceneToJson(const Document& document) {
     root["version"] = kSceneFileVersion;
     root["settings"] = std::move(settings);
     root["keyframes"] = std::move(keys);
+    if (const auto& scene = document.scene)
+        root["scene"] = {{"file", scene->file},
+                         {"upAxis", upAxisName(scene->upAxis)},
+                         {"scale", scene->scale},
+                         {"translate", {scene->translate.x, scene->translate.y, scene->translate.z}}};
     return root;
 }
 

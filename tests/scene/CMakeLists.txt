@@ -22,3 +22,9 @@ target_link_libraries(scene_cli_tests PRIVATE scene_test_files doctest::doctest)
 target_compile_definitions(scene_cli_tests PRIVATE CAMERA_EDITOR_BINARY="$<TARGET_FILE:camera-editor>")
 add_dependencies(scene_cli_tests camera-editor)
 doctest_discover_tests(scene_cli_tests TEST_PREFIX "scene cli: ")
+
+# The document's "scene" field (campath only).
+add_executable(scene_document_tests scene_document_tests.cpp)
+target_link_libraries(scene_document_tests PRIVATE campath::campath doctest::doctest)
+target_compile_options(scene_document_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(scene_document_tests TEST_PREFIX "scene document: ")
