@@ -324,6 +324,24 @@ std::optional<PlyHeader> readPlyHeader(const std::string& path, std::string* err
     return parsePlyHeader(text, error);
 }
 
+bool plyBodyCanHold(const PlyHeader& header, std::uint64_t bodyBytes, std::string* error) {
+    std::uint64_t left = bodyBytes;
+    for (const PlyElement& e : header.elements) {
+        std::uint64_t least = 0;
+        for (const PlyProperty& p : e.properties)
+            least += header.format == PlyFormat::Ascii ? 2 : typeBytes(p.isList ? p.countType : p.type);
+        if (least == 0) continue;
+        if (e.count > left / least) {
+            if (error)
+                *error = "PLY header claims " + std::to_string(e.count) + " " + e.name + " records but the file holds only " +
+                         std::to_string(bodyBytes) + " bytes after the header";
+            return false;
+        }
+        left -= e.count * least;
+    }
+    return true;
+}
+
 std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader& header, std::uint64_t fileBytes,
                                        const PlyPointOptions& options, const std::function<void(double)>& progress,
                                        const std::atomic<bool>* cancel, bool* cancelled, std::string* error) {

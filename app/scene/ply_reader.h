@@ -58,6 +58,12 @@ std::optional<PlyHeader> parsePlyHeader(const std::string& text, std::string* er
 // Reads the header of the file at `path`; nullopt and `error` when unreadable or malformed.
 std::optional<PlyHeader> readPlyHeader(const std::string& path, std::string* error);
 
+// True when a body of `bodyBytes` bytes can hold every record the header claims, counting the
+// least each record can take (binary: its scalars and list counts; ASCII: two bytes a value).
+// Checked before a PLY mesh goes to Assimp, which would allocate what the header says. Else
+// false and `error` names the element.
+bool plyBodyCanHold(const PlyHeader& header, std::uint64_t bodyBytes, std::string* error);
+
 // How readPlyPoints reads the vertices.
 struct PlyPointOptions {
     double splatMinOpacity = 0.05;      // splats with sigmoid(opacity) below are dropped; [0, 1]

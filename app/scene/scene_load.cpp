@@ -78,6 +78,8 @@ SceneLoadResult loadScene(const std::string& path, const SceneLoadOptions& optio
     if (ext == ".ply") {
         ply = readPlyHeader(path, &why);
         if (!ply) return failure(path, Diagnostic::Code::Invalid, why);
+        if (!plyBodyCanHold(*ply, bytes - std::min<std::uintmax_t>(bytes, ply->headerBytes), &why))
+            return failure(path, Diagnostic::Code::Invalid, why);
     }
     if (ply && !ply->hasFaces()) {
         // A point cloud or splats: our streaming reader (Assimp reads no splat fields).

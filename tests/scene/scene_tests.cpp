@@ -494,6 +494,24 @@ TEST_CASE("bad input is one line naming the file and what is wrong, never a cras
         {"a COLLADA file that is not XML", [](const TempDir& t) { writeText(t / "a.dae", "<COLLADA><oops"); return t / "a.dae"; }, "cannot be read"},
         {"an FBX of garbage", [](const TempDir& t) { writeText(t / "a.fbx", std::string(200, 'x')); return t / "a.fbx"; }, "cannot be read"},
         {"a binary STL cut short", [](const TempDir& t) { writeText(t / "a.stl", std::string(80, ' ') + std::string("\x10\0\0\0", 4) + std::string(20, '\0')); return t / "a.stl"; }, "cannot be read"},
+        {"a PLY mesh claiming 10^9 faces",
+         [](const TempDir& t) {
+             writePlyMesh(t / "m.ply", PlyEncoding::BinaryLittle, kTetra, kTetraFaces);
+             std::string text = slurp(t / "m.ply");
+             text.replace(text.find("face 4"), 6, "face 1000000000");
+             writeText(t / "m.ply", text);
+             return t / "m.ply";
+         },
+         "1000000000 face records but the file holds only"},
+        {"an ASCII PLY mesh claiming 10^12 faces",
+         [](const TempDir& t) {
+             writePlyMesh(t / "m.ply", PlyEncoding::Ascii, kTetra, kTetraFaces);
+             std::string text = slurp(t / "m.ply");
+             text.replace(text.find("face 4"), 6, "face 1000000000000");
+             writeText(t / "m.ply", text);
+             return t / "m.ply";
+         },
+         "face records but the file holds only"},
         {"a PLY mesh cut short", [](const TempDir& t) {
              writePlyMesh(t / "m.ply", PlyEncoding::BinaryLittle, kTetra, kTetraFaces);
              return truncated(t / "m.ply", 0.8);
