@@ -232,7 +232,9 @@ public:
         std::size_t triangles = 0;
         for (const Use& u : uses) {
             const json& mesh = arrayItem(root_, "meshes", u.mesh, "a node");
-            for (const json& prim : member(mesh, "primitives", "meshes[" + std::to_string(u.mesh) + "]")) {
+            const json& prims = member(mesh, "primitives", "meshes[" + std::to_string(u.mesh) + "]");
+            if (!prims.is_array()) fail("meshes[" + std::to_string(u.mesh) + "].primitives is not an array");
+            for (const json& prim : prims) {
                 const std::uint64_t mode = indexOr(prim, "mode", 4, "a primitive");
                 const std::uint64_t n = prim.contains("indices") ? accessorCount(asIndex(prim["indices"], "indices"))
                                                                  : accessorCount(asIndex(member(member(prim, "attributes", "a primitive"), "POSITION", "attributes"), "POSITION"));
@@ -478,8 +480,8 @@ private:
 
     SceneMesh triangles_(const json& prim, std::uint64_t mode, const glm::dmat4& xf, const std::string& where, SceneModel& model) {
         SceneMesh m;
-        const json& attributes = prim["attributes"];
         const Accessor pos = positions(prim, where);
+        const json& attributes = member(prim, "attributes", where);
         const glm::mat4 xff(xf);
         m.positions.resize(pos.count);
         glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -579,8 +581,9 @@ private:
         if (model.points.positions.size() + pos.count > options_.maxPoints) fail("over " + std::to_string(options_.maxPoints) + " points (the budget)");
         const glm::vec4 base = baseColour(prim);
         std::optional<Accessor> colours;
-        if (prim["attributes"].contains("COLOR_0")) {
-            colours = accessor(asIndex(prim["attributes"]["COLOR_0"], "COLOR_0"));
+        const json& attributes = member(prim, "attributes", where);
+        if (attributes.contains("COLOR_0")) {
+            colours = accessor(asIndex(attributes["COLOR_0"], "COLOR_0"));
             if ((colours->components != 3 && colours->components != 4) || colours->count != pos.count) fail(where + ": COLOR_0 does not match POSITION");
         }
         const glm::mat4 xff(xf);

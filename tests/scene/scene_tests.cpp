@@ -615,3 +615,51 @@ TEST_CASE("PLY header parser: formats, lists, limits") {
     CHECK_FALSE(app::parsePlyHeader(huge + "end_header\n", &error));
     CHECK(error.find("64 KiB") != std::string::npos);
 }
+
+TEST_CASE("mutated and truncated files of our own readers never crash (glb, gltf, PLY points, splats)") {
+    TempDir t;
+    GltfSpec s = quad();
+    s.embeddedPng = pngBytes(2, 2, {255, 0, 0, 255});
+    writeGlb(t / "q.glb", s);
+    writeGltf(t / "q.gltf", quad(), "q.bin");
+    writePlyPoints(t / "p.ply", PlyEncoding::BinaryBig, kCloud, kCloudColours);
+    writePlyPoints(t / "a.ply", PlyEncoding::Ascii, kCloud, kCloudColours);
+    writeSplatPly(t / "s.ply", {{{0, 0, 0}, {0, 0, 0}, 5.0f}, {{1, 2, 3}, {1, 1, 1}, 5.0f}});
+    std::uint64_t seed = 0x9E3779B97F4A7C15ull;
+    const auto next = [&] {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        return seed;
+    };
+    for (const std::string name : {"q.glb", "q.gltf", "p.ply", "a.ply", "s.ply"}) {
+        CAPTURE(name);
+        const std::string original = slurp(t / name);
+        const std::string ext = name.substr(name.find('.'));
+        std::size_t loaded = 0, refused = 0;
+        // Every truncation (in steps for the bigger files) and 300 random byte mutations.
+        for (std::size_t cut = 0; cut < original.size(); cut += 1 + original.size() / 200) {
+            writeText(t / ("cut" + ext), original.substr(0, cut));
+            const auto r = app::loadScene(t / ("cut" + ext));
+            (r.ok() ? loaded : refused)++;
+            if (!r.ok()) CHECK(r.errorText().find('\n') == std::string::npos);
+        }
+        for (int m = 0; m < 300; ++m) {
+            std::string bytes = original;
+            const int edits = 1 + static_cast<int>(next() % 4);
+            for (int e = 0; e < edits; ++e) bytes[next() % bytes.size()] = static_cast<char>(next() & 0xFF);
+            writeText(t / ("mut" + ext), bytes);
+            const auto r = app::loadScene(t / ("mut" + ext));
+            (r.ok() ? loaded : refused)++;
+            if (r.ok()) {
+                for (const app::SceneMesh& mesh : r.model->meshes)
+                    for (std::uint32_t i : mesh.indices) REQUIRE(i < mesh.positions.size());
+                for (const glm::vec3& p : r.model->points.positions) REQUIRE(std::isfinite(p.x + p.y + p.z));
+            } else {
+                CHECK(r.errorText().find('\n') == std::string::npos);
+            }
+        }
+        CHECK(refused > 0);
+        MESSAGE(name << ": " << loaded << " loaded, " << refused << " refused");
+    }
+}
