@@ -4,7 +4,8 @@
 #   gfx     GL programs, scene, path and viewport renderers           model + GL loader
 #   render  the offscreen flythrough, the ffmpeg pipe                 gfx + GLFW (hidden window)
 #   ui      panels, dialogs, window, shortcuts (Dear ImGui)           model, gfx, render, export
-#   cli     headless commands (info, sample, export, render)          campath, export, render
+#   scene   loading the user's model or point cloud (SceneModel)     campath + Assimp + stb_image, no GL/ImGui
+#   cli     headless commands (info, sample, export, render, scene-info)  campath, export, render, scene
 #   main.cpp  parse options, init window, load, loop, shutdown
 # Data flows one way: panels read EditorState and change the document only through
 # model/document_edits (undo, re-bake, PathRevision); renderers take const EditorState& and keep
@@ -32,6 +33,21 @@ add_library(editor_model STATIC
 target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_model PUBLIC campath::campath Threads::Threads)
 target_compile_options(editor_model PRIVATE ${CAMERA_EDITOR_WARNINGS})
+
+# The user's scene: meshes through Assimp, point clouds and splats through our own PLY reader.
+find_package(assimp REQUIRED)
+add_library(editor_scene STATIC
+  scene/assimp_import.cpp
+  scene/gltf_reader.cpp
+  scene/ply_reader.cpp
+  scene/scene_load.cpp
+  scene/scene_model.cpp
+  scene/scene_placement.cpp
+  scene/texture_image.cpp
+)
+target_include_directories(editor_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(editor_scene PUBLIC campath::campath PRIVATE assimp::assimp stb::stb)
+target_compile_options(editor_scene PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_gfx STATIC
   gfx/gl_program.cpp
@@ -78,9 +94,10 @@ add_library(editor_cli STATIC
   cli/command_line.cpp
   cli/export_command.cpp
   cli/render_command.cpp
+  cli/scene_info_command.cpp
 )
 target_include_directories(editor_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(editor_cli PUBLIC campath::campath campath::export editor_render glfw)
+target_link_libraries(editor_cli PUBLIC campath::campath campath::export editor_render editor_scene glfw)
 target_compile_options(editor_cli PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_executable(camera-editor main.cpp)
