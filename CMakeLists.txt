@@ -12,7 +12,7 @@ if(PROJECT_IS_TOP_LEVEL)
   endif()
 endif()
 
-option(CAMERA_EDITOR_BUILD_APP "Build the camera-editor executable (needs GLFW, ImGui, epoxy)" ON)
+option(CAMERA_EDITOR_BUILD_APP "Build the camera-editor executable (needs GLFW; Dear ImGui, ImPlot and glad are in third_party/)" ON)
 option(CAMERA_EDITOR_BUILD_EXPORT "Build campath::export, the format writers (needs tinygltf)" ON)
 option(CAMERA_EDITOR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 if(PROJECT_IS_TOP_LEVEL)

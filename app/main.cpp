@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -70,8 +70,8 @@ bool isBusy(const app::EditorState& state, const app::EditorWindow& window) {
     const ImGuiIO& io = ImGui::GetIO();
     bool mouseDown = false;
     for (bool down : io.MouseDown) mouseDown = mouseDown || down;
-    const bool flying = io.KeysDown[GLFW_KEY_W] || io.KeysDown[GLFW_KEY_A] || io.KeysDown[GLFW_KEY_S] ||
-                        io.KeysDown[GLFW_KEY_D] || io.KeysDown[GLFW_KEY_Q] || io.KeysDown[GLFW_KEY_E];
+    const bool flying = ImGui::IsKeyDown(ImGuiKey_W) || ImGui::IsKeyDown(ImGuiKey_A) || ImGui::IsKeyDown(ImGuiKey_S) ||
+                        ImGui::IsKeyDown(ImGuiKey_D) || ImGui::IsKeyDown(ImGuiKey_Q) || ImGui::IsKeyDown(ImGuiKey_E);
     return state.playback.playing || mouseDown || flying || glfwGetTime() - window.lastInputTime() < 0.5;
 }
 

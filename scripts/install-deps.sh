@@ -4,7 +4,7 @@
 set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config
-  libglfw3-dev libimgui-dev libepoxy-dev libglm-dev nlohmann-json3-dev doctest-dev libstb-dev fonts-dejavu-core
+  libglfw3-dev libglm-dev nlohmann-json3-dev doctest-dev libstb-dev fonts-dejavu-core
   libbenchmark-dev libtinygltf-dev libboost-dev ffmpeg
   xvfb xauth xdotool libgl1-mesa-dri x11-utils python3
   clang-14 libclang-rt-14-dev

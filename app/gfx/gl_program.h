@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 
 namespace app {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 

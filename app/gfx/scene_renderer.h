@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 

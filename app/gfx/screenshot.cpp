@@ -3,7 +3,7 @@
 #include <cstring>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #include <stb/stb_image_write.h>
 
 namespace app {

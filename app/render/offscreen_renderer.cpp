@@ -30,6 +30,18 @@ bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std:
         return false;
     }
     makeCurrent();
+    // glad's function pointers are process-wide; this context may be the only one (the CLI) or
+    // the editor's second. Both are Mesa's (or the same driver's) 3.3+ core, whose entry points
+    // do not depend on the context, so loading again after making this one current is safe.
+    if (!gladLoadGL(glfwGetProcAddress)) {
+        error = "cannot load the OpenGL functions of the hidden render window";
+        glfwMakeContextCurrent(nullptr);  // not close(): it calls GL
+        glfwDestroyWindow(window_);
+        window_ = nullptr;
+        glfwMakeContextCurrent(caller_);
+        caller_ = nullptr;
+        return false;
+    }
     GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);

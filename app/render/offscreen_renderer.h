@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #include <glm/mat4x4.hpp>
 
 #include "campath/camera_path.h"

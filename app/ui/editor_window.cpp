@@ -1,10 +1,8 @@
 #include "ui/editor_window.h"
 
-#include <algorithm>
-#include <cstdint>
 #include <filesystem>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -45,10 +43,6 @@ void EditorWindow::keyCallback(GLFWwindow* window, int key, int, int action, int
     self->lastInput_ = glfwGetTime();
     const bool repeatable = key == GLFW_KEY_PAGE_UP || key == GLFW_KEY_PAGE_DOWN || key == GLFW_KEY_Z || key == GLFW_KEY_Y;
     if (action == GLFW_PRESS || (action == GLFW_REPEAT && repeatable)) self->state_->keyPresses.push_back({key, mods});
-    if (action == GLFW_PRESS) self->pressedThisPoll_.push_back(key);
-    if (action == GLFW_RELEASE && std::find(self->pressedThisPoll_.begin(), self->pressedThisPoll_.end(), key) !=
-                                      self->pressedThisPoll_.end())
-        self->releaseNextPoll_.push_back(key);
 }
 
 void EditorWindow::inputCallback(GLFWwindow* window) {
@@ -71,6 +65,15 @@ bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, s
         return false;
     }
     glfwMakeContextCurrent(window_);
+    // glad's function pointers are process-wide: loaded after each context is made current (here,
+    // and in OffscreenRenderer::open for the hidden render window's context).
+    if (!gladLoadGL(glfwGetProcAddress)) {
+        error = "cannot load the OpenGL functions";
+        glfwDestroyWindow(window_);
+        window_ = nullptr;
+        glfwTerminate();
+        return false;
+    }
     glfwSwapInterval(vsync ? 1 : 0);
     glfwSetWindowUserPointer(window_, this);
     // Installed before ImGui's backend, which chains to them.
@@ -109,37 +112,36 @@ void EditorWindow::close() {
 }
 
 void EditorWindow::pollEvents(bool idle) {
-    ImGuiIO& io = ImGui::GetIO();
-    for (int key : releaseNextPoll_)
-        if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = false;
-    releaseNextPoll_.clear();
-    pressedThisPoll_.clear();
+    // A key pressed and released within one poll is still down for one frame: ImGui's input queue
+    // spreads such events over frames (io.ConfigInputTrickleEventQueue, on by default).
     if (idle) glfwWaitEventsTimeout(0.25);
     else glfwPollEvents();
-    for (int key : releaseNextPoll_)  // pressed and released within this poll: down for one frame
-        if (key >= 0 && key < IM_ARRAYSIZE(io.KeysDown)) io.KeysDown[key] = true;
 }
 
 void EditorWindow::beginFrame() {
     ImGui_ImplOpenGL3_NewFrame();
-    if (!fontFilterSet_) {
-        // Nearest filtering of the font atlas: text is drawn pixel-aligned, so it looks the same,
-        // and software GL (llvmpipe) samples it several times faster for every GUI pixel.
-        const GLuint texture = static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
-        if (texture) {
-            glBindTexture(GL_TEXTURE_2D, texture);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-            glBindTexture(GL_TEXTURE_2D, 0);
-            fontFilterSet_ = true;
-        }
-    }
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
 }
 
 void EditorWindow::renderGui(ImVec2 sceneMin, ImVec2 sceneMax) {
-    guiRenderer_.render(ImGui::GetDrawData(), sceneMin, sceneMax);
+    ImDrawData* data = ImGui::GetDrawData();
+    // ImGui 1.92 builds the font atlas as glyphs are needed and asks the renderer to create,
+    // update or replace its texture (ImGuiBackendFlags_RendererHasTextures). Done here, before
+    // drawing, so that each new atlas texture gets nearest filtering before it is first used: text
+    // is drawn pixel-aligned, so it looks the same, and software GL (llvmpipe) samples it several
+    // times faster for every GUI pixel. The backend then finds nothing left to update.
+    if (data->Textures)
+        for (ImTextureData* texture : *data->Textures) {
+            if (texture->Status == ImTextureStatus_OK) continue;
+            ImGui_ImplOpenGL3_UpdateTexture(texture);
+            if (texture->Status != ImTextureStatus_OK || texture->TexID == ImTextureID_Invalid) continue;
+            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(texture->TexID));
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glBindTexture(GL_TEXTURE_2D, 0);
+        }
+    guiRenderer_.render(data, sceneMin, sceneMax);
 }
 
 void EditorWindow::swapBuffers() { glfwSwapBuffers(window_); }

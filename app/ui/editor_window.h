@@ -48,12 +48,7 @@ private:
     std::string title_;
     double lastInput_ = 0.0;
     bool imgui_ = false;
-    bool fontFilterSet_ = false;
     GuiRenderer guiRenderer_;  // ImGui's draw data to GL, keeping the pixels of unchanged panels
-    // ImGui 1.86 reads key state once per frame, so a press and release within one poll would be
-    // lost: such keys are held down for one frame, then released.
-    std::vector<int> pressedThisPoll_;
-    std::vector<int> releaseNextPoll_;
 };
 
 }  // namespace app

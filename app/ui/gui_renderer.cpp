@@ -95,11 +95,20 @@ GuiRenderer::SeenList& GuiRenderer::entryFor(const char* owner) {
 
 void GuiRenderer::drawDirect(ImDrawData* data, int first, int last) {
     if (first >= last) return;
-    ImDrawData part = *data;
-    part.CmdLists = data->CmdLists + first;
-    part.CmdListsCount = last - first;
+    // ImDrawData holds its lists in an ImVector (1.92): a copy would allocate, so part_ keeps its
+    // storage from frame to frame. Its Textures are data's: the first part does the texture
+    // updates, if any are left, and the later parts find none.
+    ImDrawData& part = part_;
+    part.Valid = data->Valid;
+    part.DisplayPos = data->DisplayPos;
+    part.DisplaySize = data->DisplaySize;
+    part.FramebufferScale = data->FramebufferScale;
+    part.OwnerViewport = data->OwnerViewport;
+    part.Textures = data->Textures;
+    part.CmdLists.resize(0);
     part.TotalVtxCount = part.TotalIdxCount = 0;
     for (int i = first; i < last; ++i) {
+        part.CmdLists.push_back(data->CmdLists[i]);
         part.TotalVtxCount += data->CmdLists[i]->VtxBuffer.Size;
         part.TotalIdxCount += data->CmdLists[i]->IdxBuffer.Size;
     }
@@ -173,14 +182,14 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
     // Another set or order of lists (a window opened or closed): what is under a list may have
     // changed without any list showing it, so nothing kept is used this frame.
     owners_.clear();
-    for (int i = 0; i < data->CmdListsCount; ++i) owners_.push_back(data->CmdLists[i]->_OwnerName);
+    for (int i = 0; i < data->CmdLists.Size; ++i) owners_.push_back(data->CmdLists[i]->_OwnerName);
     const bool sameLists = owners_ == previousOwners_;
     previousOwners_.swap(owners_);
 
     // Which lists are the same as in the previous frame (then their pixels are too, over the same
     // pixels below them).
-    unchanged_.assign(static_cast<std::size_t>(data->CmdListsCount), false);
-    for (int i = 0; i < data->CmdListsCount; ++i) {
+    unchanged_.assign(static_cast<std::size_t>(data->CmdLists.Size), false);
+    for (int i = 0; i < data->CmdLists.Size; ++i) {
         const ImDrawList* list = data->CmdLists[i];
         if (!list->_OwnerName) continue;
         SeenList& seen = entryFor(list->_OwnerName);
@@ -205,7 +214,7 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
     }
 
     int pending = 0;  // first list not drawn yet
-    for (int i = 0; i < data->CmdListsCount; ++i) {
+    for (int i = 0; i < data->CmdLists.Size; ++i) {
         ImDrawList* list = data->CmdLists[i];
         // Kept: a big list, unchanged since the last frame, not over the 3D view, and over
         // nothing that changed since then.
@@ -244,7 +253,7 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
         pending = i + 1;
     }
     glViewport(0, 0, framebufferWidth, framebufferHeight);
-    drawDirect(data, pending, data->CmdListsCount);
+    drawDirect(data, pending, data->CmdLists.Size);
 
     // Forget windows that are gone (closed popups, renamed children).
     for (std::size_t k = 0; k < seen_.size();) {

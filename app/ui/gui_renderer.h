@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #include <imgui.h>
 
 namespace app {
@@ -56,6 +56,7 @@ private:
 
     std::vector<SeenList> seen_;
     int listsCopied_ = 0;
+    ImDrawData part_;                          // the lists drawDirect draws (reused storage)
     std::vector<bool> unchanged_;              // this frame, per list: the same as the frame before
     std::vector<const char*> previousOwners_;  // the lists of the frame before, in drawing order
     std::vector<const char*> owners_;          // this frame's (reused storage)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -37,6 +37,7 @@ struct GuiContext {
         window = glfwCreateWindow(kWidth, kHeight, "gui_renderer_tests", nullptr, nullptr);
         REQUIRE(window);
         glfwMakeContextCurrent(window);
+        REQUIRE(gladLoadGL(glfwGetProcAddress));
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;
         ImGui::GetIO().DisplaySize = ImVec2(kWidth, kHeight);

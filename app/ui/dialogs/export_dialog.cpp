@@ -185,7 +185,7 @@ void drawExportDialog(EditorState& s) {
         ImGui::ProgressBar(float(d.job.fraction()), ImVec2(ImGui::GetFontSize() * 31.0f, 0), overlay);
         ImGui::TextDisabled("%s", d.runningPath.c_str());
         if (ImGui::Button(d.job.cancelRequested() ? "Cancelling..." : "Cancel", ImVec2(110, 0)) ||
-            (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
+            (keys && ImGui::IsKeyPressed(ImGuiKey_Escape, false)))
             d.job.cancel();
     } else {
         if (!d.error.empty()) {
@@ -195,10 +195,10 @@ void drawExportDialog(EditorState& s) {
         }
         if (!d.note.empty()) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "%s", d.note.c_str());
         const bool typing = ImGui::GetIO().WantTextInput;
-        if (ImGui::Button("Export", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)))
+        if (ImGui::Button("Export", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(ImGuiKey_Enter, false)))
             startExport(s);
         ImGui::SameLine();
-        if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
+        if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(ImGuiKey_Escape, false)))
             ImGui::CloseCurrentPopup();
     }
 

@@ -87,7 +87,7 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
     if (ImGui::Checkbox("all files", &b.showAllFiles)) listFolder(b);
 
     const float footer = ImGui::GetFrameHeightWithSpacing() * 2.2f;
-    ImGui::BeginChild("##entries", ImVec2(0, -footer), true);
+    ImGui::BeginChild("##entries", ImVec2(0, -footer), ImGuiChildFlags_Borders);
     if (!b.listError.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", b.listError.c_str());
     std::optional<fs::path> enter;
     for (const FileBrowser::Entry& e : b.entries) {
@@ -122,7 +122,7 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
         }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (ImGui::Button("Cancel", ImVec2(90, 0)) || ImGui::IsKeyPressed(ImGuiKey_Escape)) {
         ImGui::CloseCurrentPopup();
         result.cancelled = true;
     }

@@ -3,8 +3,6 @@
 #include <filesystem>
 #include <string>
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "model/autosave.h"
@@ -15,7 +13,7 @@ namespace {
 
 const char* kPopup = "Recover unsaved changes##recovery";
 
-bool pressed(int glfwKey) { return ImGui::IsKeyPressed(glfwKey, false); }
+bool pressed(ImGuiKey key) { return ImGui::IsKeyPressed(key, false); }
 
 }  // namespace
 
@@ -48,13 +46,13 @@ void drawRecoveryPrompt(EditorState& s) {
 
     enum class Answer { None, Restore, Discard, Later } answer = Answer::None;
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    if (ImGui::Button("Restore", ImVec2(100, 0)) || pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER) ||
-        pressed(GLFW_KEY_R))
+    if (ImGui::Button("Restore", ImVec2(100, 0)) || pressed(ImGuiKey_Enter) || pressed(ImGuiKey_KeypadEnter) ||
+        pressed(ImGuiKey_R))
         answer = Answer::Restore;
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(100, 0)) || pressed(GLFW_KEY_D)) answer = Answer::Discard;
+    if (ImGui::Button("Discard", ImVec2(100, 0)) || pressed(ImGuiKey_D)) answer = Answer::Discard;
     ImGui::SameLine();
-    if (ImGui::Button("Later", ImVec2(100, 0)) || pressed(GLFW_KEY_ESCAPE) || pressed(GLFW_KEY_L)) answer = Answer::Later;
+    if (ImGui::Button("Later", ImVec2(100, 0)) || pressed(ImGuiKey_Escape) || pressed(ImGuiKey_L)) answer = Answer::Later;
     ImGui::TextDisabled("Enter: Restore   D: Discard   Esc: Later (ask again at the next start)");
 
     if (answer != Answer::None) {

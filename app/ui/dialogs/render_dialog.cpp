@@ -104,7 +104,7 @@ void drawProgress(EditorState& s, bool keys) {
     ImGui::ProgressBar(fraction, ImVec2(ImGui::GetFontSize() * 31.0f, 0), overlay);
     ImGui::TextDisabled("%s", d.runningPath.c_str());
     if (ImGui::Button(d.cancel ? "Cancelling..." : "Cancel", ImVec2(110, 0)) ||
-        (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
+        (keys && ImGui::IsKeyPressed(ImGuiKey_Escape, false)))
         d.cancel = true;
 }
 
@@ -154,10 +154,10 @@ void drawRenderDialog(EditorState& s) {
         }
         if (!d.note.empty()) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "%s", d.note.c_str());
         const bool typing = ImGui::GetIO().WantTextInput;
-        if (ImGui::Button("Render", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)))
+        if (ImGui::Button("Render", ImVec2(110, 0)) || (keys && !typing && ImGui::IsKeyPressed(ImGuiKey_Enter, false)))
             d.startRequested = validate(s);
         ImGui::SameLine();
-        if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)))
+        if (ImGui::Button("Close", ImVec2(110, 0)) || (keys && ImGui::IsKeyPressed(ImGuiKey_Escape, false)))
             ImGui::CloseCurrentPopup();
     }
 

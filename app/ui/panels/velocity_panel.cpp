@@ -36,7 +36,7 @@ void updateScale(EditorState& s) {
 }
 
 void sliderStrip(EditorState& s, ImVec2 size) {
-    ImGui::BeginChild("##sliders", size, true, ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::BeginChild("##sliders", size, ImGuiChildFlags_Borders, ImGuiWindowFlags_HorizontalScrollbar);
     const campath::KeyframeList& keys = s.document.keyframes;
     const float step = kSliderWidth + kSliderGap;
     const float height = std::max(30.0f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() -
@@ -98,7 +98,7 @@ const VelocityPlotSamples& plotSamples(EditorState& s, int samples) {
 }
 
 void velocityPlot(EditorState& s, ImVec2 size) {
-    ImGui::BeginChild("##plot", size, true, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    ImGui::BeginChild("##plot", size, ImGuiChildFlags_Borders, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -151,9 +151,9 @@ void velocityPlot(EditorState& s, ImVec2 size) {
     }
     if (s.velocityView.showDistance && distance > 0.0) {
         for (ImVec2& p : sLine) p.y = b.y - static_cast<float>(p.y / distance) * h;
-        dl->AddPolyline(sLine.data(), static_cast<int>(sLine.size()), IM_COL32(110, 170, 255, 160), 0, 1.0f);
+        dl->AddPolyline(sLine.data(), static_cast<int>(sLine.size()), IM_COL32(110, 170, 255, 160), 1.0f);
     }
-    dl->AddPolyline(vLine.data(), static_cast<int>(vLine.size()), IM_COL32(120, 225, 120, 255), 0, 2.0f);
+    dl->AddPolyline(vLine.data(), static_cast<int>(vLine.size()), IM_COL32(120, 225, 120, 255), 2.0f);
 
     // Key points; find the one under the mouse.
     const ImVec2 mouse = ImGui::GetIO().MousePos;

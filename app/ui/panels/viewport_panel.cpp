@@ -60,12 +60,12 @@ void handleKeyboardFlight(EditorState& s, double seconds) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput || io.KeyCtrl || io.KeySuper || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     glm::dvec3 move(0.0);
-    if (io.KeysDown[GLFW_KEY_W]) move.z += 1;
-    if (io.KeysDown[GLFW_KEY_S]) move.z -= 1;
-    if (io.KeysDown[GLFW_KEY_D]) move.x += 1;
-    if (io.KeysDown[GLFW_KEY_A]) move.x -= 1;
-    if (io.KeysDown[GLFW_KEY_E]) move.y += 1;
-    if (io.KeysDown[GLFW_KEY_Q]) move.y -= 1;
+    if (ImGui::IsKeyDown(ImGuiKey_W)) move.z += 1;
+    if (ImGui::IsKeyDown(ImGuiKey_S)) move.z -= 1;
+    if (ImGui::IsKeyDown(ImGuiKey_D)) move.x += 1;
+    if (ImGui::IsKeyDown(ImGuiKey_A)) move.x -= 1;
+    if (ImGui::IsKeyDown(ImGuiKey_E)) move.y += 1;
+    if (ImGui::IsKeyDown(ImGuiKey_Q)) move.y -= 1;
     if (move == glm::dvec3(0.0)) return;
     // Long frames (a loaded machine) still move, but never jump more than 0.1 s at once.
     const double dt = std::min(seconds, 0.1) * (io.KeyShift ? kShiftSpeedFactor : 1.0);
