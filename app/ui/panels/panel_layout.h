@@ -11,9 +11,9 @@ struct PanelRect {
     ImVec2 size{0, 0};
 };
 
-// The fixed regions of the editor window (Debian's ImGui has no docking): menu bar on top, then
-// the toolbar, the viewport with the keyframe sheet at its right, the velocity panel across the
-// bottom, and the status bar.
+// The fixed regions of the editor window (the vendored ImGui can dock, issue 14, but this layout
+// does not use it yet): menu bar on top, then the toolbar, the viewport with the keyframe sheet at
+// its right, the velocity panel across the bottom, and the status bar.
 struct PanelLayout {
     PanelRect toolbar, viewport, sheet, velocity, status;
     PanelRect sheetSplitter;     // vertical bar between viewport and sheet
