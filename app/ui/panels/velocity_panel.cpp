@@ -36,7 +36,7 @@ void updateScale(EditorState& s) {
 }
 
 void sliderStrip(EditorState& s, ImVec2 size) {
-    ImGui::BeginChild("##sliders", size, true, ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::BeginChild("##sliders", size, ImGuiChildFlags_Borders, ImGuiWindowFlags_HorizontalScrollbar);
     const campath::KeyframeList& keys = s.document.keyframes;
     const float step = kSliderWidth + kSliderGap;
     const float height = std::max(30.0f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() -
@@ -144,9 +144,9 @@ void drawCurves(ImDrawList* dl, const PlotArea& p, const VelocityPlotSamples& sa
     }
     if (s.velocityView.showDistance && distance > 0.0) {
         for (ImVec2& q : sLine) q.y = p.b.y - static_cast<float>(q.y / distance) * p.h;
-        dl->AddPolyline(sLine.data(), static_cast<int>(sLine.size()), IM_COL32(110, 170, 255, 160), 0, 1.0f);
+        dl->AddPolyline(sLine.data(), static_cast<int>(sLine.size()), IM_COL32(110, 170, 255, 160), 1.0f);
     }
-    dl->AddPolyline(vLine.data(), static_cast<int>(vLine.size()), IM_COL32(120, 225, 120, 255), 0, 2.0f);
+    dl->AddPolyline(vLine.data(), static_cast<int>(vLine.size()), IM_COL32(120, 225, 120, 255), 2.0f);
 }
 
 // The key points (thinned like the time lines, the current one highlighted). Returns the key whose
@@ -224,7 +224,7 @@ void drawPlayhead(ImDrawList* dl, const PlotArea& p, const EditorState& s, std::
 // v(t) (and s(t)) over the whole path with the key points, which can be dragged; a press elsewhere
 // scrubs.
 void velocityPlot(EditorState& s, ImVec2 size) {
-    ImGui::BeginChild("##plot", size, true, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    ImGui::BeginChild("##plot", size, ImGuiChildFlags_Borders, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
