@@ -102,7 +102,10 @@ void bindDocument(py::module_& m) {
     py::class_<Document>(m, "Document",
                          "What the user edits and a scene file stores: the keyframe list and the path settings.")
         .def(py::init([](const std::vector<Keyframe>& keyframes, const campath::PathSettings& settings) {
-                 return Document{settings, campath::KeyframeList(keyframes)};
+                 Document document;
+                 document.settings = settings;
+                 document.keyframes = campath::KeyframeList(keyframes);
+                 return document;
              }),
              py::arg("keyframes") = std::vector<Keyframe>{}, py::arg("settings") = campath::PathSettings{},
              "A document of the given keys (copied) and settings.")
