@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "campath/bake_budget.h"
 #include "campath/tangents.h"
 
 namespace campath {
@@ -94,6 +95,13 @@ void CameraPath::rebuild(const Document& document) {
         settings_.midpointTolerance = defaults.midpointTolerance;
     if (!(settings_.varianceTolerance > 0.0 && settings_.varianceTolerance <= kMaxVarianceTolerance))
         settings_.varianceTolerance = defaults.varianceTolerance;
+    // Over the bake budget: bake with as many table samples as the budget allows, report it.
+    const std::size_t segmentCount = document.keyframes.size() > 1 ? document.keyframes.size() - 1 : 0;
+    budget_.clear();
+    if (const auto overBudget = checkBakeBudget(settings_, segmentCount)) {
+        budget_.push_back(*overBudget);
+        settings_.arcLengthSamples = affordableArcLengthSamples(settings_, segmentCount);
+    }
     const std::vector<Keyframe> keys = sanitizedKeys(document.keyframes.keys(), 0, document.keyframes.size());
     const std::size_t n = keys.size();
     // resize, not assign: a re-bake reuses the segments' arc-length tables and their memory
@@ -245,7 +253,7 @@ double CameraPath::speedAt(double t) const {
 }
 
 Diagnostics CameraPath::diagnostics() const {
-    Diagnostics out;
+    Diagnostics out = budget_;
     for (std::size_t i = 0; i < segments_.size(); ++i) {
         const SegmentInfo info = segment(i);
         if (info.neverArrives) {

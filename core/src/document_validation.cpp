@@ -1,5 +1,7 @@
 #include "campath/document_validation.h"
 
+#include "campath/bake_budget.h"
+
 #include <cmath>
 #include <string>
 
@@ -35,6 +37,8 @@ Diagnostics validateDocument(const Document& document) {
         error(out, "settings.easeFraction", "must be in [0, 0.5]");
     if (s.arcLengthSamples < 1 || s.arcLengthSamples > kMaxArcLengthSamples)
         error(out, "settings.arcLengthSamples", "must be an integer in [1, " + std::to_string(kMaxArcLengthSamples) + "]");
+    else if (const auto overBudget = checkBakeBudget(s, document.keyframes.size() > 1 ? document.keyframes.size() - 1 : 0))
+        out.push_back(*overBudget);
     if (!std::isfinite(s.midpointTolerance) || !(s.midpointTolerance > 0.0) || s.midpointTolerance > kMaxMidpointTolerance)
         error(out, "settings.midpointTolerance", "must be in (0, 1e9]");
     if (!std::isfinite(s.varianceTolerance) || !(s.varianceTolerance > 0.0) || s.varianceTolerance > kMaxVarianceTolerance)

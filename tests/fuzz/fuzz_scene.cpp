@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "campath/bake_budget.h"
 #include "campath/camera_path.h"
 #include "campath/scene_file.h"
 
@@ -34,8 +35,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(loaded.document.has_value() != campath::hasErrors(loaded.diagnostics));
     if (!loaded.document) return 0;
     campath::Document doc = *loaded.document;
-    // Keep each execution fast; the loader's own limits are tested elsewhere.
-    if (doc.keyframes.size() > 256) return 0;
+    // Every accepted document fits the bake budget: a small input never demands gigabytes.
+    const std::size_t segments = doc.keyframes.size() > 1 ? doc.keyframes.size() - 1 : 0;
+    const double tableBytes = campath::estimatedTableBytes(doc.settings, segments);
+    check(tableBytes <= campath::kMaxBakeBytes);
+    // A cost budget keeps each execution fast (this target bakes three times): at most 4 MiB of
+    // arc-length table entries (a quarter million samples x segments) and 4,096 keyframes. Larger
+    // documents are still parsed and validated above, only not baked here.
+    if (tableBytes > 4.0 * 1024 * 1024 || doc.keyframes.size() > 4096) return 0;
 
     campath::CameraPath path(doc);
     const double duration = path.duration();

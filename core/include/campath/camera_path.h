@@ -82,8 +82,9 @@ public:
     // Hermite tangent T_i of key i, as baked.
     glm::dvec3 keyTangent(std::size_t i) const { return keys_[i].tangent; }
 
-    // Errors (a segment whose camera never arrives) and warnings (ambiguous view turns), each
-    // addressed as "segments[i]".
+    // Errors (a segment whose camera never arrives; settings over the bake budget, then baked
+    // with fewer table samples) and warnings (ambiguous view turns), addressed as "segments[i]"
+    // or "settings.arcLengthSamples".
     Diagnostics diagnostics() const;
 
 private:
@@ -125,6 +126,8 @@ private:
     CameraPose stillPose(std::size_t key) const;
 
     PathSettings settings_;
+    // The OverBudget error of the last rebuild (empty when the document fit the bake budget).
+    Diagnostics budget_;
     std::vector<BakedKey> keys_;
     std::vector<BakedSegment> segments_;
     // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()
