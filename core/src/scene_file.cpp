@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -112,6 +113,88 @@ public:
 
 private:
     Diagnostics& out_;
+};
+
+// "is a FIFO (named pipe)", "is a character device", ... for a file that is not a regular file.
+std::string fileKindName(mode_t mode) {
+    if (S_ISDIR(mode)) return "is a folder";
+    if (S_ISFIFO(mode)) return "is a FIFO (named pipe)";
+    if (S_ISCHR(mode)) return "is a character device";
+    if (S_ISBLK(mode)) return "is a block device";
+    if (S_ISSOCK(mode)) return "is a socket";
+    return "is not a regular file";
+}
+
+// True when `text` looks like UTF-16: a byte order mark (FF FE or FE FF), or a NUL in the first
+// two bytes (ASCII text in UTF-16 without a mark: "{" is 7B 00 or 00 7B).
+bool looksLikeUtf16(std::string_view text) {
+    if (text.size() >= 2) {
+        const auto b0 = static_cast<unsigned char>(text[0]), b1 = static_cast<unsigned char>(text[1]);
+        if ((b0 == 0xFF && b1 == 0xFE) || (b0 == 0xFE && b1 == 0xFF) || b0 == 0 || b1 == 0) return true;
+    }
+    return false;
+}
+
+// Finds keys given twice in one JSON object while nlohmann parses (its parser callback), and
+// reports each as a DuplicateKey warning at the duplicate's place ("keyframes[2].velocity").
+class DuplicateKeyFinder {
+public:
+    explicit DuplicateKeyFinder(Reader& reader) : r_(reader) {}
+
+    bool operator()(int, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start:
+            case json::parse_event_t::array_start:
+                countElement();
+                frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}});
+                break;
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                if (!frames_.empty()) frames_.pop_back();
+                break;
+            case json::parse_event_t::key:
+                if (parsed.is_string()) key(parsed.get_ref<const std::string&>());
+                break;
+            case json::parse_event_t::value:
+                countElement();
+                break;
+        }
+        return true;
+    }
+
+private:
+    struct Frame {
+        bool isArray = false;
+        std::size_t elements = 0;  // arrays: elements seen so far
+        std::string key;           // objects: the current key
+        std::set<std::string> keys;
+    };
+    void countElement() {
+        if (!frames_.empty() && frames_.back().isArray) ++frames_.back().elements;
+    }
+    void key(const std::string& name) {
+        if (frames_.empty() || frames_.back().isArray) return;
+        Frame& f = frames_.back();
+        f.key = name;
+        if (!f.keys.insert(name).second)
+            r_.warning(place() / name, Code::DuplicateKey, "key given twice in one object; the last value is used");
+    }
+    // The place of the innermost open object: a keyframe and a field relative to it when under
+    // keyframes[i], else a field from the root.
+    Where place() const {
+        Where where;
+        std::size_t first = 0;
+        if (frames_.size() >= 3 && !frames_[0].isArray && frames_[0].key == "keyframes" && frames_[1].isArray) {
+            where.keyframe = frames_[1].elements - 1;
+            first = 2;
+        }
+        for (std::size_t i = first; i + 1 < frames_.size(); ++i)
+            where = frames_[i].isArray ? where.at(frames_[i].elements - 1) : where / frames_[i].key;
+        return where;
+    }
+
+    Reader& r_;
+    std::vector<Frame> frames_;
 };
 
 // Depth of [ and { nesting outside strings, to refuse absurd nesting before parsing.
@@ -241,14 +324,22 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
             Code::FileTooLarge, source, "file is larger than 64 MiB (" + std::to_string(text.size()) + " bytes); refused"));
         return result;
     }
+    if (looksLikeUtf16(text)) {
+        result.diagnostics.push_back(
+            Diagnostic::atFile(Code::UnsupportedEncoding, source, "UTF-16 is not supported, save as UTF-8"));
+        return result;
+    }
     if (maxNesting(text) > kMaxJsonNesting) {
         result.diagnostics.push_back(Diagnostic::atFile(
             Code::NestingTooDeep, source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused"));
         return result;
     }
     json root;
+    Diagnostics duplicates;
     try {
-        root = json::parse(text.begin(), text.end());
+        Reader duplicateReader(duplicates);
+        DuplicateKeyFinder finder(duplicateReader);
+        root = json::parse(text.begin(), text.end(), std::ref(finder));
     } catch (const json::parse_error& e) {
         result.diagnostics.push_back(
             atPosition(source, lineAndColumn(text, e.byte), "malformed JSON: " + parseErrorReason(e.what())));
@@ -264,6 +355,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
                                                                 : "number out of range: " + literal + " (not a finite double)"));
         return result;
     }
+    result.diagnostics.insert(result.diagnostics.end(), duplicates.begin(), duplicates.end());
     if (!root.is_object()) {
         r.error(Where{}, Code::WrongType, std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
         return result;
@@ -303,28 +395,48 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
 
 LoadResult loadSceneFile(const std::string& path) {
     LoadResult result;
+    const auto refuse = [&](Code code, const std::string& message) {
+        result.diagnostics.push_back(Diagnostic::atFile(code, path, message));
+        return result;
+    };
     struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) {
-        result.diagnostics.push_back(Diagnostic::atFile(Code::FileUnreadable, path, std::string("cannot open: ") + std::strerror(errno)));
-        return result;
+    if (::stat(path.c_str(), &st) != 0) return refuse(Code::FileUnreadable, std::string("cannot open: ") + std::strerror(errno));
+    // Checked before opening: open() of a FIFO waits for a writer, a device never ends.
+    if (!S_ISREG(st.st_mode)) return refuse(Code::NotARegularFile, fileKindName(st.st_mode) + ", not a scene file; refused");
+    if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes)
+        return refuse(Code::FileTooLarge, "file is larger than 64 MiB (" + std::to_string(st.st_size) + " bytes); refused");
+    // O_NONBLOCK: should the path have been replaced by a FIFO since stat(), open() still returns.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+    if (fd < 0) return refuse(Code::FileUnreadable, std::string("cannot open: ") + std::strerror(errno));
+    struct stat opened {};
+    if (::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+        ::close(fd);
+        return refuse(Code::NotARegularFile, fileKindName(opened.st_mode) + ", not a scene file; refused");
     }
-    if (S_ISDIR(st.st_mode)) {
-        result.diagnostics.push_back(Diagnostic::atFile(Code::NotARegularFile, path, "is a folder, not a scene file"));
-        return result;
+    // A hard bound whatever the size said: at most one byte more than the limit is read.
+    std::string text;
+    text.resize(std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), kMaxSceneFileBytes) + 1);
+    std::size_t got = 0;
+    for (;;) {
+        if (got == text.size()) {
+            if (text.size() > kMaxSceneFileBytes) break;
+            text.resize(std::min(text.size() * 2, kMaxSceneFileBytes + 1));
+        }
+        const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int e = errno;
+            ::close(fd);
+            return refuse(Code::FileUnreadable, std::string("cannot read: ") + std::strerror(e));
+        }
+        if (n == 0) break;
+        got += static_cast<std::size_t>(n);
     }
-    if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes) {
-        result.diagnostics.push_back(Diagnostic::atFile(
-            Code::FileTooLarge, path, "file is larger than 64 MiB (" + std::to_string(st.st_size) + " bytes); refused"));
-        return result;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        result.diagnostics.push_back(Diagnostic::atFile(Code::FileUnreadable, path, std::string("cannot open: ") + std::strerror(errno)));
-        return result;
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    result = parseScene(buffer.str(), path);
+    ::close(fd);
+    if (got > kMaxSceneFileBytes)
+        return refuse(Code::FileTooLarge, "file is larger than 64 MiB (grew while read); refused");
+    text.resize(got);
+    result = parseScene(text, path);
     // Name the file in every message that is placed inside the JSON.
     for (Diagnostic& d : result.diagnostics)
         if (d.file.empty()) d.file = path;
