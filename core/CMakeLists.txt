@@ -30,6 +30,7 @@ add_library(campath STATIC
   src/path_settings.cpp
   src/scene_file.cpp
   src/segment_time_index.cpp
+  src/stale_temporaries.cpp
   src/speed_ramp.cpp
   src/tangents.cpp
   src/view_direction.cpp

@@ -97,7 +97,9 @@ AtomicWriteResult writeFileAtomically(const std::string& path, std::string_view 
 
     std::string folder, base;
     splitPath(target, folder, base);
-    std::string tmp = folder + "/." + base + ".tmp-XXXXXX";
+    // ".BASE.tmp-PID-XXXXXX": random (mkstemp), and the PID tells a later start whether the
+    // writer is gone (removeStaleTemporaries).
+    std::string tmp = folder + "/." + base + ".tmp-" + std::to_string(::getpid()) + "-XXXXXX";
     const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
     if (fd < 0) return fail("cannot create a temporary file in " + folder, errno);
     const auto abandon = [&](const std::string& step) {

@@ -21,8 +21,9 @@ struct AtomicWriteResult {
 };
 
 // Writes `bytes` to `path` so that `path` holds either its old content or all of `bytes`, never a
-// part, even if the process or the machine dies: a temporary file with a random name created
-// with O_EXCL in the same folder (mkstemp: a planted file or symlink is never followed), every
+// part, even if the process or the machine dies: a temporary file ".BASE.tmp-PID-XXXXXX" with a
+// random suffix created with O_EXCL in the same folder (mkstemp: a planted file or symlink is
+// never followed; the PID lets removeStaleTemporaries tell a dead writer's leftovers), every
 // write checked, the mode set, fsync, rename over the target, fsync of the folder.
 // Edge cases, checked first:
 // - `path` is a symlink: the link's final target is written and the link stays a link;
