@@ -58,7 +58,12 @@ int runInfo(const std::vector<std::string>& args) {
         const campath::SegmentInfo s = path->segment(i);
         out["segments"].push_back({{"length", s.length}, {"duration", s.duration}});
     }
-    std::cout << out.dump(2) << "\n";
+    // Checked like every CLI write: a full disk, /dev/full or a closed pipe exits 1.
+    const std::string text = out.dump(2) + "\n";
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::cerr << "error: cannot write the path info to stdout: " << std::strerror(errno) << "\n";
+        return 1;
+    }
     return 0;
 }
 
@@ -138,13 +143,29 @@ std::string usage() {
            "       camera-editor COMMAND --help         help for one command\n";
 }
 
-int runCommand(const std::vector<std::string>& args) {
+namespace {
+
+int dispatch(const std::vector<std::string>& args) {
     if (args.empty()) return usageError("no command", usage().c_str());
     if (args[0] == "info") return runInfo(args);
     if (args[0] == "sample") return runSample(args);
     if (args[0] == "export") return runExportCommand(args);
     if (args[0] == "render") return runRenderCommand(args);  // the only command that opens a GL context
     return usageError("unknown command '" + args[0] + "'", usage().c_str());
+}
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args) {
+    const int status = dispatch(args);
+    // The last check of every command's output (help text included): nothing written to stdout
+    // may be lost silently.
+    std::cout.flush();
+    if (status == 0 && (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout))) {
+        std::cerr << "error: cannot write to stdout: " << std::strerror(errno) << "\n";
+        return 1;
+    }
+    return status;
 }
 
 }  // namespace app

@@ -1,6 +1,8 @@
 #include "campath/export/export_path.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <exception>
 #include <vector>
@@ -18,7 +20,7 @@ namespace {
 std::string writeOutput(const std::string& out, const std::string& bytes) {
     if (out == "-") {
         if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
-            return "cannot write to stdout";
+            return std::string("cannot write to stdout: ") + std::strerror(errno);
         return {};
     }
     return writeFileAtomically(out, bytes).message;
