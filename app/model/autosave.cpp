@@ -28,6 +28,7 @@ void startAutosave(EditorState& s, double intervalSeconds, double now, const std
     a.folder = folder.empty() ? recoveryFolder() : folder;
     a.id = newRecoveryId();
     a.lastWrite = now;
+    removeStaleRecoveryFiles(a.folder);  // what editors killed mid-write left behind
     a.pending = findPendingRecoveries(a.folder);
     a.askRestore = !a.pending.empty();
 }

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "campath/atomic_file.h"
+
 namespace app {
 namespace {
 
@@ -74,6 +76,9 @@ EditorConfig parseConfig(const std::string& text) {
 EditorConfig loadConfig() {
     const std::string folder = configFolder();
     if (folder.empty()) return {};
+    // Not a regular file (a FIFO would block the start forever): the defaults.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(std::filesystem::path(folder) / kFileName, ec)) return {};
     std::ifstream in(std::filesystem::path(folder) / kFileName);
     if (!in) return {};
     std::ostringstream text;
@@ -87,15 +92,7 @@ bool saveConfig(const EditorConfig& config) {
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
     const std::filesystem::path file = std::filesystem::path(folder) / kFileName;
-    const std::filesystem::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::trunc);
-        if (!out) return false;
-        out << formatConfig(config);
-        if (!out) return false;
-    }
-    std::filesystem::rename(tmp, file, ec);
-    return !ec;
+    return campath::writeFileAtomically(file.string(), formatConfig(config)).ok;
 }
 
 void rememberRecentFile(EditorConfig& config, const std::string& path) {

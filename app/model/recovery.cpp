@@ -1,6 +1,7 @@
 #include "model/recovery.h"
 
 #include <fcntl.h>
+#include <cerrno>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -15,7 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campath/atomic_file.h"
 #include "campath/scene_file.h"
+#include "campath/stale_temporaries.h"
 
 namespace app {
 namespace fs = std::filesystem;
@@ -33,26 +36,24 @@ std::string localTime(std::int64_t unixTime) {
     return text;
 }
 
-// Write `text` to `path` through a temporary file in the same folder and a rename.
-bool writeAtomically(const std::string& path, const std::string& text, std::string& error) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::trunc | std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            error = "cannot write " + tmp;
-            return false;
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        error = "cannot rename " + tmp + " to " + path + ": " + ec.message();
-        fs::remove(tmp, ec);
-        return false;
-    }
-    return true;
+// Recovery copies are private (0600): they may hold work that was never saved anywhere else.
+campath::AtomicWriteOptions privateCopy() {
+    campath::AtomicWriteOptions options;
+    options.newFileMode = 0600;
+    return options;
+}
+
+// True when nobody holds the flock on `lockPath` (or the file does not exist). Never creates it.
+bool lockIsFree(const std::string& lockPath) {
+    const int fd = ::open(lockPath.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) return errno == ENOENT;
+    const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+    ::close(fd);  // releases the probe's lock
+    return free;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -122,7 +123,8 @@ bool writeRecovery(const std::string& folder, const std::string& id, const campa
         error = "cannot lock " + files.lock;
         return false;
     }
-    const campath::SaveResult saved = campath::saveSceneFile(files.document, document);
+    const campath::AtomicWriteResult saved =
+        campath::writeFileAtomically(files.document, campath::serializeScene(document), privateCopy());
     if (!saved.ok) {
         error = saved.message;
         return false;
@@ -131,7 +133,9 @@ bool writeRecovery(const std::string& folder, const std::string& id, const campa
         std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
     const nlohmann::json info = {{"original", originalPath}, {"savedAt", localTime(now)}, {"unixTime", now},
                                  {"pid", static_cast<long long>(::getpid())}};
-    return writeAtomically(files.info, info.dump(2) + "\n", error);
+    const campath::AtomicWriteResult sidecar = campath::writeFileAtomically(files.info, info.dump(2) + "\n", privateCopy());
+    if (!sidecar.ok) error = sidecar.message;
+    return sidecar.ok;
 }
 
 std::vector<RecoveryEntry> findPendingRecoveries(const std::string& folder) {
@@ -147,7 +151,7 @@ std::vector<RecoveryEntry> findPendingRecoveries(const std::string& folder) {
         RecoveryEntry entry;
         entry.id = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
         const RecoveryFiles files = recoveryFiles(folder, entry.id);
-        if (!fs::is_regular_file(files.document, ec)) continue;
+        if (!fs::is_regular_file(files.document, ec) || !fs::is_regular_file(files.info, ec)) continue;
         RecoveryLock probe;  // taken: the owner is gone; busy: another editor is running with it
         if (!probe.acquire(files.lock)) continue;
         std::ifstream in(files.info);
@@ -162,6 +166,27 @@ std::vector<RecoveryEntry> findPendingRecoveries(const std::string& folder) {
     std::sort(found.begin(), found.end(),
               [](const RecoveryEntry& a, const RecoveryEntry& b) { return a.unixTime > b.unixTime; });
     return found;
+}
+
+std::vector<std::string> removeStaleRecoveryFiles(const std::string& folder) {
+    std::vector<std::string> removed;
+    std::error_code ec;
+    if (folder.empty() || !fs::is_directory(folder, ec)) return removed;
+    removed = campath::removeStaleTemporaries(folder);
+    const std::string prefix = kPrefix;
+    std::vector<fs::path> names;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) names.push_back(e.path());
+    for (const fs::path& p : names) {
+        const std::string name = p.filename().string();
+        if (name.compare(0, prefix.size(), prefix) != 0 || !fs::is_regular_file(fs::symlink_status(p, ec))) continue;
+        // The id is what lies between the prefix and the first '.' ("PID-SECONDS").
+        const std::string id = name.substr(prefix.size(), name.find('.', prefix.size()) - prefix.size());
+        const RecoveryFiles files = recoveryFiles(folder, id);
+        const bool orphanTemp = endsWith(name, ".tmp") && lockIsFree(files.lock);
+        const bool orphanLock = p.string() == files.lock && !fs::exists(files.document, ec) && lockIsFree(files.lock);
+        if ((orphanTemp || orphanLock) && fs::remove(p, ec)) removed.push_back(p.string());
+    }
+    return removed;
 }
 
 void discardRecovery(const std::string& folder, const std::string& id, RecoveryLock* lock) {

@@ -65,6 +65,13 @@ bool writeRecovery(const std::string& folder, const std::string& id, const campa
 // or copy is missing or unreadable are skipped.
 std::vector<RecoveryEntry> findPendingRecoveries(const std::string& folder);
 
+// Removes what editors killed mid-write left in `folder`, only where the owner is gone:
+// temporaries of writeFileAtomically whose PID no longer runs (".recovery-ID.json.tmp-PID-XXXXXX",
+// "...info.json.tmp-PID-XXXXXX"), the older writer's fixed "recovery-ID.*.tmp" of an id whose lock
+// is free, and lock files whose lock is free and whose id has no recovery copy. Pending copies
+// (a copy with a free lock) are kept for the restore prompt. Returns the paths removed.
+std::vector<std::string> removeStaleRecoveryFiles(const std::string& folder);
+
 // Remove every file of recovery `id` (copy, its .bak, sidecar, lock) and release `lock` if given.
 void discardRecovery(const std::string& folder, const std::string& id, RecoveryLock* lock = nullptr);
 
