@@ -14,9 +14,11 @@ add_library(editor_model STATIC
   model/background_job.cpp
   model/demo_scene.cpp
   model/diagnostic_text.cpp
+  model/disk_watch.cpp
   model/document_edits.cpp
   model/editor_config.cpp
   model/editor_options.cpp
+  model/file_identity.cpp
   model/fly_camera.cpp
   model/frame_stats.cpp
   model/keyframe_capture.cpp
@@ -55,6 +57,7 @@ add_library(editor_ui STATIC
   ui/dialogs/export_dialog.cpp
   ui/dialogs/file_actions.cpp
   ui/dialogs/file_browser.cpp
+  ui/dialogs/file_change_prompt.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
   ui/panels/keyframe_sheet_panel.cpp

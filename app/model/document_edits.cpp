@@ -25,6 +25,7 @@ void refreshDiagnostics(EditorState& s) {
 void replaceDocument(EditorState& s, campath::Document document, const std::string& filePath) {
     s.document = std::move(document);
     s.filePath = filePath;
+    watchFile(s.disk, filePath);
     s.history.clear();
     s.savedRevision = s.history.revision();
     s.editBefore.reset();

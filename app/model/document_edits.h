@@ -13,7 +13,8 @@ namespace app {
 // Every change of the document goes through these functions: each keeps the baked path, its
 // diagnostics and the renderer's change marks up to date at once, and records undo steps.
 
-// Replace the document (New, Open): rebakes, clears the undo history, marks it saved as `filePath`.
+// Replace the document (New, Open): rebakes, clears the undo history, marks it saved as `filePath`
+// and watches that file for changes by other programs (state.disk).
 void replaceDocument(EditorState& state, campath::Document document, const std::string& filePath);
 // Re-bake the whole path from the document (after a structural edit or undo).
 void rebuildPath(EditorState& state);

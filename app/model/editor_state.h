@@ -16,6 +16,7 @@
 #include "model/playback.h"
 #include "ui/dialogs/render_dialog.h"
 #include "model/demo_scene.h"
+#include "model/disk_watch.h"
 #include "model/undo_history.h"
 #include "model/view_toggles.h"
 #include "model/viewport_frame.h"
@@ -101,6 +102,8 @@ struct EditorState {
     std::uint64_t savedRevision = 0;
     // File of the document; empty for an untitled document.
     std::string filePath;
+    // The file's identity when opened or last saved, to notice another program's save.
+    DiskWatch disk;
 
     // --- view
     DemoScene scene = makeDemoScene();

@@ -5,6 +5,8 @@
 #include <imgui.h>
 
 #include "campath/scene_file.h"
+#include "campath/stale_temporaries.h"
+#include "ui/dialogs/file_change_prompt.h"
 #include "model/diagnostic_text.h"
 #include "model/document_edits.h"
 
@@ -26,14 +28,22 @@ std::string absolutePath(const std::string& path) {
     return ec ? path : p.lexically_normal().string();
 }
 
-bool saveTo(EditorState& s, const std::string& path) {
+}  // namespace
+
+bool saveDocumentTo(EditorState& s, const std::string& path, bool overwriteChanges) {
     if (s.editBefore) endWidgetEdit(s);
+    // Another program saved the file since this editor read or wrote it: ask first.
+    if (!overwriteChanges && checkBeforeSave(s.disk, absolutePath(path)) == SaveCheck::ChangedOnDisk) {
+        s.disk.askSaveConflict = true;
+        return false;
+    }
     const campath::SaveResult r = campath::saveSceneFile(path, s.document);
     if (!r.ok) {
         showError(s, "Could not save", r.message);
         return false;
     }
     s.filePath = absolutePath(path);
+    watchFile(s.disk, s.filePath);
     s.savedRevision = s.history.revision();
     s.statusMessage = "Saved " + s.filePath;
     if (!s.automated) {
@@ -42,6 +52,10 @@ bool saveTo(EditorState& s, const std::string& path) {
     }
     return true;
 }
+
+namespace {
+
+bool saveTo(EditorState& s, const std::string& path) { return saveDocumentTo(s, path, false); }
 
 // Run the action the prompt was guarding.
 void runPending(EditorState& s) {
@@ -95,6 +109,9 @@ bool openFileNow(EditorState& s, const std::string& path) {
         return false;
     }
     replaceDocument(s, *loaded.document, absolutePath(path));
+    // Temporaries of a save killed midway (".NAME.tmp-PID-XXXXXX" of a process that is gone).
+    const std::filesystem::path opened(s.filePath);
+    campath::removeStaleTemporaries(opened.parent_path().string(), opened.filename().string());
     std::size_t warnings = loaded.diagnostics.size();
     s.statusMessage = "Opened " + s.filePath;
     if (warnings)
@@ -172,6 +189,7 @@ void drawFileDialogs(EditorState& s) {
         ImGui::EndPopup();
     }
 
+    drawFileChangePrompts(s);
 }
 
 std::string windowTitle(const EditorState& s) {

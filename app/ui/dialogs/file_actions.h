@@ -15,6 +15,10 @@ void requestOpenFile(EditorState& state, const std::string& path);
 void requestQuit(EditorState& state);
 // File > Save: to the document's file, or Save As for an untitled document. True when written.
 bool saveDocument(EditorState& state);
+// Save to `path` now. Unless `overwriteChanges`, a file that another program changed since this
+// editor opened or saved it is not written: the Overwrite / Save As / Reload prompt opens
+// instead (false). True when written.
+bool saveDocumentTo(EditorState& state, const std::string& path, bool overwriteChanges);
 // File > Save As: opens the file browser.
 void requestSaveAs(EditorState& state);
 
