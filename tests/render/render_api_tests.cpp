@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -93,6 +95,24 @@ TEST_CASE("Cancel stops after the frame it answered, keeping the PNGs written") 
     CHECK(countFiles(folder) == 3);
     CHECK(fs::exists(folder / "frame_000002.png"));
     CHECK(glfwGetCurrentContext() == caller.window);
+}
+
+TEST_CASE("a symlink planted at the old frame temporary name frame_000000.png.tmp is left alone") {
+    CallerContext caller;
+    const fs::path folder = freshFolder("planted");
+    const fs::path victim = folder / "victim.txt";
+    { std::ofstream(victim) << "precious\n"; }
+    fs::create_symlink(victim, folder / "frame_000000.png.tmp");
+    const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36}, folder.string(),
+                                                [](std::size_t done, std::size_t, double) { return done < 1; });
+    CHECK(r.frames == 1);
+    std::ifstream in(victim);
+    std::string text;
+    std::getline(in, text);
+    CHECK(text == "precious");
+    CHECK(fs::is_symlink(folder / "frame_000000.png.tmp"));
+    CHECK(fs::is_regular_file(fs::symlink_status(folder / "frame_000000.png")));
+    CHECK(fs::file_size(folder / "frame_000000.png") > 8);
 }
 
 TEST_CASE("a cancelled or refused video leaves no file") {
