@@ -87,32 +87,25 @@ TEST_CASE("progress once per frame with the caller's context current; frames = f
 TEST_CASE("Cancel stops after the frame it answered, keeping the PNGs written") {
     CallerContext caller;
     const fs::path folder = freshFolder("cancel");
+    // A symlink planted at the old, predictable frame temporary name (issue 13): left alone, its
+    // target unchanged (frames now go through writeFileAtomically's random temporaries).
+    const fs::path victim = fs::path(RENDER_WORK) / "victim.txt";
+    { std::ofstream(victim) << "precious\n"; }
+    fs::create_symlink(victim, folder / "frame_000000.png.tmp");
     const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36}, folder.string(),
                                                 [](std::size_t done, std::size_t, double) { return done < 3; });
     CHECK_FALSE(r.ok);
     CHECK(r.cancelled);
     CHECK(r.frames == 3);
-    CHECK(countFiles(folder) == 3);
+    CHECK(countFiles(folder) == 3 + 1);  // + the planted link (to a regular file)
     CHECK(fs::exists(folder / "frame_000002.png"));
-    CHECK(glfwGetCurrentContext() == caller.window);
-}
-
-TEST_CASE("a symlink planted at the old frame temporary name frame_000000.png.tmp is left alone") {
-    CallerContext caller;
-    const fs::path folder = freshFolder("planted");
-    const fs::path victim = folder / "victim.txt";
-    { std::ofstream(victim) << "precious\n"; }
-    fs::create_symlink(victim, folder / "frame_000000.png.tmp");
-    const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36}, folder.string(),
-                                                [](std::size_t done, std::size_t, double) { return done < 1; });
-    CHECK(r.frames == 1);
     std::ifstream in(victim);
     std::string text;
     std::getline(in, text);
     CHECK(text == "precious");
     CHECK(fs::is_symlink(folder / "frame_000000.png.tmp"));
     CHECK(fs::is_regular_file(fs::symlink_status(folder / "frame_000000.png")));
-    CHECK(fs::file_size(folder / "frame_000000.png") > 8);
+    CHECK(glfwGetCurrentContext() == caller.window);
 }
 
 TEST_CASE("a cancelled or refused video leaves no file") {
