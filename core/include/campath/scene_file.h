@@ -27,8 +27,13 @@ struct LoadResult {
 
 // Parse scene JSON text. `sourceName` (a file name) prefixes the place of malformed-JSON errors as
 // "NAME:LINE:COLUMN"; every other diagnostic is placed by its JSON path ("keyframes[3].velocity").
+// UTF-16 text is an UnsupportedEncoding error; a key given twice in one object a DuplicateKey
+// warning at the duplicate (the last value counts); a document over the bake budget
+// (bake_budget.h) an OverBudget error.
 LoadResult parseScene(std::string_view text, std::string_view sourceName);
 // Read and parse a file; errors name the file (unreadable, too large, and all parse errors).
+// Anything but a regular file (FIFO, device, socket, folder; symlinks are followed) is refused
+// with NotARegularFile before it is opened; at most kMaxSceneFileBytes + 1 bytes are ever read.
 LoadResult loadSceneFile(const std::string& path);
 
 // The document as scene JSON (with "version" and every setting written out).
