@@ -281,28 +281,31 @@ TEST_CASE("hostile: a full disk fails the save with the step and errno, keeps th
 }
 
 TEST_CASE("hostile: a failed fchmod is reported as such, not as a failed fsync") {
-    // fchmod fails on a file system without Unix modes; a vfat image needs mkfs.vfat and a loop
-    // device, which this test does not assume. Where /sys/fs is read-only nothing else fails it.
+    // As root fchmod of one's own new file never fails by itself: a child installs a seccomp
+    // filter that makes fchmod fail with EPERM (what a file system without Unix modes does).
     hostile::TempDir dir;
-    const std::string image = dir / "fat.img", mountPoint = dir / "fat";
-    hostile::fs::create_directories(mountPoint);
-    const std::string make = "command -v mkfs.vfat >/dev/null 2>&1 && truncate -s 2M '" + image +
-                             "' && mkfs.vfat '" + image + "' >/dev/null 2>&1 && mount -o loop,uid=0,gid=0,fmask=0022 '" + image +
-                             "' '" + mountPoint + "' 2>/dev/null";
-    if (std::system(make.c_str()) != 0) {
-        hostile::skip("failed fchmod", "no mkfs.vfat or no loop mount here (vfat has no Unix modes to refuse)");
+    const std::string file = dir / "scene.json";
+    hostile::writeText(file, "old");
+    const std::optional<int> code = hostile::runWithTimeout([&] {
+        if (!hostile::failSyscallWithEperm(SYS_fchmod)) return 2;
+        const campath::AtomicWriteResult r = campath::writeFileAtomically(file, "new");
+        if (r.ok) return 3;
+        std::printf("fchmod refused: %s\n", r.message.c_str());
+        std::fflush(stdout);
+        return r.message.find("cannot set the file mode (fchmod): Operation not permitted") != std::string::npos &&
+                       r.message.find("fsync") == std::string::npos
+                   ? 0
+                   : 4;
+    }, 20.0);
+    REQUIRE(code.has_value());
+    if (*code == 2) {
+        hostile::skip("failed fchmod", "seccomp filters are not available here");
         return;
     }
-    campath::AtomicWriteOptions odd;
-    odd.newFileMode = 04711;  // vfat refuses modes it cannot represent (EPERM)
-    const campath::AtomicWriteResult r = campath::writeFileAtomically(mountPoint + "/a.json", "{}", odd);
-    std::system(("umount '" + mountPoint + "'").c_str());
-    if (r.ok) {
-        hostile::skip("failed fchmod", "this vfat accepted the mode");
-        return;
-    }
-    CHECK(r.message.find("fchmod") != std::string::npos);
-    CHECK(r.message.find("fsync") == std::string::npos);
+    CHECK(*code == 0);
+    CHECK(hostile::readAll(file) == "old");
+    for (const auto& e : hostile::fs::directory_iterator(dir.path))
+        CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
 }
 
 // --- item 9: leftovers of a killed writer
