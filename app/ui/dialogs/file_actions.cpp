@@ -146,6 +146,10 @@ void drawFileDialogs(EditorState& s) {
         ImGui::EndPopup();
     }
 
+    // Changed on disk (a save conflict, a reload offer): before the browser and the unsaved prompt,
+    // so that a conflict found by their Save opens its modal next frame (see above).
+    drawFileChangePrompts(s);
+
     // The file browser (Open or Save As).
     const FileBrowserResult browsed = drawFileBrowser(s.files.browser);
     if (const auto& chosen = browsed.chosen) {
@@ -188,8 +192,6 @@ void drawFileDialogs(EditorState& s) {
         }
         ImGui::EndPopup();
     }
-
-    drawFileChangePrompts(s);
 }
 
 std::string windowTitle(const EditorState& s) {
