@@ -18,6 +18,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(campath STATIC
   src/arc_length_table.cpp
   src/atomic_file.cpp
+  src/bake_budget.cpp
   src/camera_frame.cpp
   src/camera_path.cpp
   src/diagnostic.cpp
@@ -30,6 +31,7 @@ add_library(campath STATIC
   src/scene_file.cpp
   src/scene_reference.cpp
   src/segment_time_index.cpp
+  src/stale_temporaries.cpp
   src/speed_ramp.cpp
   src/tangents.cpp
   src/timing_solve.cpp

@@ -23,6 +23,7 @@ void startAutosave(Autosave& a, double intervalSeconds, double now, const std::s
     a.folder = folder.empty() ? recoveryFolder() : folder;
     a.id = newRecoveryId();
     a.lastWrite = now;
+    removeStaleRecoveryFiles(a.folder);  // what editors killed mid-write left behind
     a.pending = findPendingRecoveries(a.folder);
     a.askRestore = !a.pending.empty();
 }

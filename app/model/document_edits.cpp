@@ -42,6 +42,7 @@ void noteChange(EditorState& s, const std::optional<campath::Document>& before) 
 void replaceDocument(EditorState& s, campath::Document document, const std::string& filePath) {
     s.document = std::move(document);
     s.filePath = filePath;
+    watchFile(s.disk, filePath);
     s.history.clear();
     s.savedRevision = s.history.revision();
     s.editBefore.reset();

@@ -14,7 +14,8 @@ namespace app {
 // diagnostics and its revision (what the renderer uploads) up to date at once, and records undo steps. Panels
 // read state.document and never write it.
 
-// Replace the document (New, Open): rebakes, clears the undo history, marks it saved as `filePath`.
+// Replace the document (New, Open): rebakes, clears the undo history, marks it saved as `filePath`
+// and watches that file for changes by other programs (state.disk).
 void replaceDocument(EditorState& state, campath::Document document, const std::string& filePath);
 // Replace the document by a recovered copy of unsaved changes of `filePath` (empty: untitled): as
 // replaceDocument, but it counts as unsaved until saved.

@@ -5,6 +5,8 @@
 #include <imgui.h>
 
 #include "campath/scene_file.h"
+#include "campath/stale_temporaries.h"
+#include "ui/dialogs/file_change_prompt.h"
 #include "model/diagnostic_text.h"
 #include "model/document_edits.h"
 
@@ -20,14 +22,22 @@ std::string absolutePath(const std::string& path) {
     return ec ? path : p.lexically_normal().string();
 }
 
-bool saveTo(EditorState& s, FileUi& f, const std::string& path) {
+}  // namespace
+
+bool saveDocumentTo(EditorState& s, FileUi& f, const std::string& path, bool overwriteChanges) {
     if (s.editBefore) endWidgetEdit(s);
+    // Another program saved the file since this editor read or wrote it: ask first.
+    if (!overwriteChanges && checkBeforeSave(s.disk, absolutePath(path)) == SaveCheck::ChangedOnDisk) {
+        s.disk.askSaveConflict = true;
+        return false;
+    }
     const campath::SaveResult r = campath::saveSceneFile(path, s.document);
     if (!r.ok) {
         showFileError(f, "Could not save", r.message);
         return false;
     }
     markSaved(s, absolutePath(path));
+    watchFile(s.disk, s.filePath);
     s.statusMessage = "Saved " + s.filePath;
     if (!s.automated) {
         rememberRecentFile(s.config, s.filePath);
@@ -35,6 +45,10 @@ bool saveTo(EditorState& s, FileUi& f, const std::string& path) {
     }
     return true;
 }
+
+namespace {
+
+bool saveTo(EditorState& s, FileUi& f, const std::string& path) { return saveDocumentTo(s, f, path, false); }
 
 // Run the action the prompt was guarding.
 void runPending(EditorState& s, FileUi& f) {
@@ -88,6 +102,9 @@ bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
         return false;
     }
     replaceDocument(s, *loaded.document, absolutePath(path));
+    // Temporaries of a save killed midway (".NAME.tmp-PID-XXXXXX" of a process that is gone).
+    const std::filesystem::path opened(s.filePath);
+    campath::removeStaleTemporaries(opened.parent_path().string(), opened.filename().string());
     std::size_t warnings = loaded.diagnostics.size();
     s.statusMessage = "Opened " + s.filePath;
     if (warnings)
@@ -127,6 +144,10 @@ void drawFileDialogs(EditorState& s, FileUi& f) {
             ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
     }
+
+    // Changed on disk (a save conflict, a reload offer): before the browser and the unsaved prompt,
+    // so that a conflict found by their Save opens its modal next frame (see above).
+    drawFileChangePrompts(s, f);
 
     // The file browser (Open or Save As).
     const FileBrowserResult browsed = drawFileBrowser(f.browser);
@@ -170,7 +191,6 @@ void drawFileDialogs(EditorState& s, FileUi& f) {
         }
         ImGui::EndPopup();
     }
-
 }
 
 std::string windowTitle(const EditorState& s) {

@@ -101,7 +101,8 @@ public:
 
     // Errors (a segment whose camera never arrives, pinned durations that cannot hold: code
     // InfeasibleDuration, addressed to the first conflicting segment and naming all of them; a
-    // settings.duration that cannot be reached) and warnings (ambiguous view turns), each
+    // settings.duration that cannot be reached; settings over the bake budget, then baked with
+    // fewer table samples: settings.arcLengthSamples) and warnings (ambiguous view turns), each
     // addressed as "segments[i]" or the setting.
     Diagnostics diagnostics() const;
 
@@ -183,6 +184,8 @@ private:
     PathSettings settings_;
     // settings.duration could not be reached (the free velocities keep the user's values).
     bool totalDurationInfeasible_ = false;
+    // The OverBudget error of the last rebuild (empty when the document fit the bake budget).
+    Diagnostics budget_;
     std::vector<BakedKey> keys_;
     std::vector<KeyTiming> keyTiming_;  // parallel to keys_
     std::vector<BakedSegment> segments_;
