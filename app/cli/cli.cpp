@@ -58,11 +58,9 @@ int runInfo(const std::vector<std::string>& args) {
         if (path->keyframeHold(i) > 0.0)
             out["holds"].push_back({{"keyframe", i}, {"start", path->keyframeTime(i)}, {"duration", path->keyframeHold(i)}});
     // Checked like every CLI write: a full disk, /dev/full or a closed pipe exits 1.
-    const std::string text = out.dump(2) + "
-";
+    const std::string text = out.dump(2) + "\n";
     if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
-        std::cerr << "error: cannot write the path info to stdout: " << std::strerror(errno) << "
-";
+        std::cerr << "error: cannot write the path info to stdout: " << std::strerror(errno) << "\n";
         return 1;
     }
     return 0;

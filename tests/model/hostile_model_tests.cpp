@@ -184,8 +184,8 @@ TEST_CASE("hostile: start-up removes a killed editor's temporaries and orphan lo
 
     // startAutosave runs the same clean-up.
     hostile::writeText(tmpCopy, "again");
-    app::EditorState s;
-    app::startAutosave(s, 30.0, 0.0, folder);
+    app::Autosave autosave;
+    app::startAutosave(autosave, 30.0, 0.0, folder);
     CHECK_FALSE(hostile::fs::exists(tmpCopy));
-    CHECK(s.autosave.pending.size() == 1);
+    CHECK(autosave.pending.size() == 1);
 }
