@@ -13,10 +13,11 @@ void refreshDiagnostics(EditorState& s) {
     s.diagnostics = s.path.diagnostics();
     s.keyProblems.assign(s.document.keyframes.size(), KeyProblem::None);
     for (const campath::Diagnostic& d : s.diagnostics) {
-        if (!d.segment) continue;
+        if (!d.segment || s.keyProblems.empty()) continue;
         const std::size_t i = *d.segment;
         const KeyProblem p = d.severity == campath::Diagnostic::Severity::Error ? KeyProblem::Error : KeyProblem::Warning;
-        for (std::size_t k : {i, i + 1})
+        // Both keys of segment i; a closed loop's closing segment ends at key 0.
+        for (std::size_t k : {i, (i + 1) % s.keyProblems.size()})
             if (k < s.keyProblems.size() && s.keyProblems[k] < p) s.keyProblems[k] = p;
     }
 }

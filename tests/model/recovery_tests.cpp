@@ -284,24 +284,55 @@ TEST_CASE("diagnostics are shown with keys and segments counted from 1") {
     const Diagnostic never = Diagnostic::atSegment(Diagnostic::Severity::Error, Code::SegmentNeverArrives, 2,
                                                    "keyframes 2 and 3 both have velocity 0: the camera would never arrive");
     CHECK(never.text() == "segments[2]: keyframes 2 and 3 both have velocity 0: the camera would never arrive");
-    CHECK(app::diagnosticDisplayText(never) ==
+    CHECK(app::diagnosticDisplayText(never, 5) ==
           "segment 3 (keys 3-4): keyframes 3 and 4 both have velocity 0: the camera would never arrive");
     const Diagnostic turn = Diagnostic::atSegment(Diagnostic::Severity::Warning, Code::AmbiguousTurn, 0,
                                                   "the view turns 180.0 degrees");
-    CHECK(app::diagnosticDisplayText(turn) == "segment 1 (keys 1-2): the view turns 180.0 degrees");
+    CHECK(app::diagnosticDisplayText(turn, 5) == "segment 1 (keys 1-2): the view turns 180.0 degrees");
     const Diagnostic field = Diagnostic::atKeyframe(Diagnostic::Severity::Warning, Code::OutOfRange, 9, "velocity",
                                                     "negative, read as 0");
     CHECK(field.text() == "keyframes[9].velocity: negative, read as 0");
-    CHECK(app::diagnosticDisplayText(field) == "keyframe 10, velocity: negative, read as 0");
+    CHECK(app::diagnosticDisplayText(field, 12) == "keyframe 10, velocity: negative, read as 0");
     Diagnostic file = Diagnostic::atFile(Code::MalformedJson, "a.json", "syntax error");
     file.line = 3;
     file.column = 4;
     CHECK(file.text() == "a.json:3:4: syntax error");
-    CHECK(app::diagnosticDisplayText(file) == file.text());
+    CHECK(app::diagnosticDisplayText(file, 0) == file.text());
     const Diagnostic setting = Diagnostic::atField(Diagnostic::Severity::Error, Code::OutOfRange, "settings.easeFraction", "m");
-    CHECK(app::diagnosticDisplayText(setting) == "settings.easeFraction: m");
+    CHECK(app::diagnosticDisplayText(setting, 3) == "settings.easeFraction: m");
     const Diagnostic none = Diagnostic::atField(Diagnostic::Severity::Error, Code::Invalid, "", "whole document");
-    CHECK(app::diagnosticDisplayText(none) == "whole document");
+    CHECK(app::diagnosticDisplayText(none, 0) == "whole document");
+    // A closed loop of 5 keys: its closing segment 5 runs from key 5 back to key 1.
+    const Diagnostic closing = Diagnostic::atSegment(Diagnostic::Severity::Error, Code::SegmentNeverArrives, 4,
+                                                     "keyframes 4 and 0 both have velocity 0: the camera would never arrive");
+    CHECK(app::diagnosticDisplayText(closing, 5) ==
+          "segment 5 (keys 5-1): keyframes 5 and 1 both have velocity 0: the camera would never arrive");
+    const Diagnostic turnClosing = Diagnostic::atSegment(Diagnostic::Severity::Warning, Code::AmbiguousTurn, 4, "t");
+    CHECK(app::diagnosticDisplayText(turnClosing, 5) == "segment 5 (keys 5-1): t");
+    const Diagnostic held = Diagnostic::atSegment(
+        Diagnostic::Severity::Error, Code::SegmentNeverArrives, 1,
+        "keyframes 1 and 2 both stop (velocity 0 or a hold): the camera would never arrive");
+    CHECK(app::diagnosticDisplayText(held, 4) ==
+          "segment 2 (keys 2-3): keyframes 2 and 3 both stop (velocity 0 or a hold): the camera would never arrive");
+    // InfeasibleDuration, addressed as the core does (keyframe and segment of the first pin).
+    Diagnostic pin = Diagnostic::atKeyframe(Diagnostic::Severity::Error, Code::InfeasibleDuration, 3, "duration",
+                                            "cannot hold with velocities >= 0 (...); the keys' velocities are used");
+    pin.segment = 3;
+    CHECK(app::diagnosticDisplayText(pin, 6) ==
+          "keyframe 4, duration: the pinned duration cannot hold with velocities >= 0 (a segment of length 0, or "
+          "between two keys with velocity 0 or a hold, has no duration to pin); the keys' velocities are used");
+    Diagnostic run = Diagnostic::atKeyframe(
+        Diagnostic::Severity::Error, Code::InfeasibleDuration, 4, "duration",
+        "conflicts: keyframes[4].duration, keyframes[5].duration and keyframes[0].duration cannot all hold with "
+        "velocities >= 0 (...); the keys' velocities are used");
+    run.segment = 4;
+    CHECK(app::diagnosticDisplayText(run, 6) ==
+          "keyframe 5, duration: the pinned durations of keyframes 5, 6 and 1 cannot all hold with velocities >= 0 (a "
+          "segment of length 0, or between two keys with velocity 0 or a hold, has no duration to pin); the keys' "
+          "velocities are used");
+    const Diagnostic total = Diagnostic::atField(Diagnostic::Severity::Error, Code::InfeasibleDuration,
+                                                 "settings.duration", "cannot be reached");
+    CHECK(app::diagnosticDisplayText(total, 6) == "settings.duration: cannot be reached");
 }
 
 TEST_CASE("diagnostics: a path with two velocity-0 keys reads 1-based in the editor") {
@@ -313,7 +344,33 @@ TEST_CASE("diagnostics: a path with two velocity-0 keys reads 1-based in the edi
     d.keyframes = campath::KeyframeList(keys);
     app::replaceDocument(s, d, "");
     REQUIRE(s.diagnostics.size() >= 1);
-    const std::string text = app::diagnosticDisplayText(s.diagnostics.front());
+    const std::string text = app::diagnosticDisplayText(s.diagnostics.front(), s.document.keyframes.size());
     CHECK(text.find("segment 2 (keys 2-3)") == 0);
     CHECK(text.find("keyframes 2 and 3 both have velocity 0") != std::string::npos);
+}
+
+TEST_CASE("diagnostics: a closed loop's closing segment and conflicting pins read 1-based in the editor") {
+    app::EditorState s;
+    Document d = documentWith(3);
+    d.settings.closed = true;
+    std::vector<Keyframe> keys = d.keyframes.keys();
+    keys[0].velocity = 0.0;
+    keys[2].velocity = 0.0;
+    d.keyframes = campath::KeyframeList(keys);
+    app::replaceDocument(s, d, "");
+    REQUIRE(s.diagnostics.size() == 1);
+    CHECK(app::diagnosticDisplayText(s.diagnostics.front(), 3) ==
+          "segment 3 (keys 3-1): keyframes 3 and 1 both have velocity 0: the camera would never arrive");
+    // Its keys are marked in the view, key 1 (index 0) included.
+    CHECK(s.keyProblems == std::vector<app::KeyProblem>{app::KeyProblem::Error, app::KeyProblem::None,
+                                                        app::KeyProblem::Error});
+    // Every segment of a closed loop pinned: the run conflicts, its keys named from 1.
+    keys = documentWith(3).keyframes.keys();
+    for (Keyframe& k : keys) k.duration = 2.0;
+    d.keyframes = campath::KeyframeList(keys);
+    app::replaceDocument(s, d, "");
+    REQUIRE(s.diagnostics.size() >= 1);
+    const std::string text = app::diagnosticDisplayText(s.diagnostics.front(), 3);
+    INFO(text);
+    CHECK(text.find("keyframe 1, duration: the pinned durations of keyframes 1, 2 and 3 cannot all hold") == 0);
 }

@@ -91,7 +91,8 @@ bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
     std::size_t warnings = loaded.diagnostics.size();
     s.statusMessage = "Opened " + s.filePath;
     if (warnings)
-        s.statusMessage += " (" + std::to_string(warnings) + " warning(s): " + diagnosticDisplayText(loaded.diagnostics[0]) + ")";
+        s.statusMessage += " (" + std::to_string(warnings) + " warning(s): " +
+                           diagnosticDisplayText(loaded.diagnostics[0], s.document.keyframes.size()) + ")";
     if (!s.automated) {
         rememberRecentFile(s.config, s.filePath);
         saveConfig(s.config);

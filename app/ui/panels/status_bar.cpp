@@ -16,7 +16,8 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
         if (!shown) shown = &s.diagnostics.front();
         const bool error = shown->severity == campath::Diagnostic::Severity::Error;
         ImGui::TextColored(error ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(1, 0.78f, 0.3f, 1), "%s %s%s",
-                           error ? "Error:" : "Warning:", diagnosticDisplayText(*shown).c_str(),
+                           error ? "Error:" : "Warning:",
+                           diagnosticDisplayText(*shown, s.document.keyframes.size()).c_str(),
                            s.diagnostics.size() > 1 ? "  (more: hover)" : "");
         if (ImGui::IsItemHovered()) {
             ImGui::BeginTooltip();
@@ -27,7 +28,7 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
                     break;
                 }
                 ImGui::Text("%s %s", d.severity == campath::Diagnostic::Severity::Error ? "error:" : "warning:",
-                            diagnosticDisplayText(d).c_str());
+                            diagnosticDisplayText(d, s.document.keyframes.size()).c_str());
             }
             ImGui::EndTooltip();
         }
