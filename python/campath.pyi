@@ -22,7 +22,7 @@ ErrorCode = Literal[
     "unsupported_encoding", "nesting_too_deep", "wrong_type", "not_finite", "out_of_range",
     "missing", "unknown_key", "duplicate_key", "unknown_value", "unsupported_version",
     "missing_version", "too_many", "over_budget", "segment_never_arrives", "segment_too_slow",
-    "ambiguous_turn",
+    "ambiguous_turn", "infeasible_duration",
 ]
 
 class Error(ValueError):
@@ -60,6 +60,8 @@ class Keyframe:
         tangent_length: float = ...,
         fov: float = ...,
         roll: float = ...,
+        duration: float | None = ...,
+        hold: float = ...,
     ) -> None:
         """Keyword-only: any of the properties by name; the others keep their defaults
         (all 0, fov 60)."""
@@ -82,6 +84,11 @@ class Keyframe:
     fov: float
     # Roll in degrees about the view direction by the right-hand rule (|roll| <= 1e6).
     roll: float
+    # Pinned duration of the segment to the next key (seconds), in (0, 1e12], or None: it follows
+    # from the velocities (which the bake solves so that a pin holds).
+    duration: float | None
+    # Rest at this key (seconds), in [0, 1e12]: arrive at speed 0, stay, leave from speed 0.
+    hold: float
     def __eq__(self, other: object) -> bool: ...
     def __copy__(self) -> Keyframe: ...
     def __deepcopy__(self, memo: dict) -> Keyframe: ...
@@ -107,6 +114,9 @@ class Settings:
         arc_length_samples: int = ...,
         midpoint_tolerance: float = ...,
         variance_tolerance: float = ...,
+        tension: float = ...,
+        duration: float | None = ...,
+        closed: bool = ...,
     ) -> None:
         """Keyword-only: any of the properties by name; the others keep their defaults."""
     # Fraction of a segment's duration spent at constant speed at each end, in [0, 0.5].
@@ -126,6 +136,12 @@ class Settings:
     # "variance": split while the integral of the squared distance to the chord exceeds this
     # (units^2), (0, 1e18].
     variance_tolerance: float
+    # Kochanek-Bartels tension of "catmullRom" tangents, in [-1, 1] (0 = plain Catmull-Rom).
+    tension: float
+    # Total duration (seconds, holds included), in (0, 1e12], or None: the sum of the segments'.
+    duration: float | None
+    # A closed loop: one more segment from the last key back to the first.
+    closed: bool
     def __eq__(self, other: object) -> bool: ...
     def __copy__(self) -> Settings: ...
     def __deepcopy__(self, memo: dict) -> Settings: ...
@@ -265,6 +281,9 @@ class Path:
         """A copy of the document the path is baked from (with update_keyframe's changes)."""
     def evaluate(self, t: float) -> Pose:
         """The pose at time t (seconds, clamped to [0, duration])."""
+    def solved_velocity(self, index: int) -> float:
+        """The velocity the path uses at keyframe index (units/s): the keyframe's, or the one
+        solved for pinned durations, the total duration or a hold (0 at a hold)."""
     def sample(self, fps: float) -> Samples:
         """The poses at t = k / fps for every t <= duration, then t = duration (the frames of
         `camera-editor sample` and export) as NumPy float64 arrays. fps finite and > 0, at most

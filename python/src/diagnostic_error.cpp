@@ -39,6 +39,7 @@ std::string_view codeName(campath::Diagnostic::Code code) {
         case Code::SegmentNeverArrives: return "segment_never_arrives";
         case Code::SegmentTooSlow: return "segment_too_slow";
         case Code::AmbiguousTurn: return "ambiguous_turn";
+        case Code::InfeasibleDuration: return "infeasible_duration";
     }
     return "invalid";
 }

@@ -1,4 +1,6 @@
 // campath.Keyframe: one key of a camera path (campath/keyframe.h).
+#include <pybind11/stl.h>
+
 #include "bindings.h"
 #include "field_class.h"
 #include "vec3_caster.h"
@@ -25,6 +27,13 @@ void bindKeyframe(pybind11::module_& m) {
         .field("roll", &Keyframe::roll,
                "Roll in degrees about the view direction by the right-hand rule (|roll| <= 1e6): positive\n"
                "turns the camera's up towards its right, clockwise as seen from behind the camera.")
+        .field("duration", &Keyframe::duration,
+               "Pinned duration of the segment from this key to the next (seconds), in (0, 1e12], or None:\n"
+               "the duration follows from the velocities. The bake solves the velocities so that it holds;\n"
+               "ignored on the last key of an open path.")
+        .field("hold", &Keyframe::hold,
+               "Rest at this key (seconds), in [0, 1e12]: the camera arrives at speed 0, stays, and leaves\n"
+               "from speed 0.")
         .finish();
 }
 

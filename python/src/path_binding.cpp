@@ -148,6 +148,17 @@ void bindPath(py::module_& m) {
                                "A copy of the document the path is baked from (with update_keyframe's changes).")
         .def("evaluate", [](const BakedPath& p, double t) { return p.path.evaluate(t); }, py::arg("t"),
              "The pose at time t (seconds, clamped to [0, duration]).")
+        .def(
+            "solved_velocity",
+            [](const BakedPath& p, py::ssize_t i) {
+                const auto n = static_cast<py::ssize_t>(p.path.keyframeCount());
+                if (i < 0) i += n;
+                if (i < 0 || i >= n) throw py::index_error("keyframe index out of range");
+                return p.path.solvedVelocity(static_cast<std::size_t>(i));
+            },
+            py::arg("index"),
+            "The velocity the path uses at keyframe index (units/s, >= 0): the keyframe's, or the one\n"
+            "solved for pinned durations, the total duration or a hold (0 at a hold).")
         .def("sample", &sample, py::arg("fps"),
              "The poses at t = k / fps for every t <= duration, then t = duration (the frames of\n"
              "`camera-editor sample` and export), as a dict of NumPy float64 arrays: \"time\" (n,),\n"

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include <pybind11/stl.h>
+
 #include "bindings.h"
 #include "diagnostic_error.h"
 #include "field_class.h"
@@ -63,6 +65,14 @@ void bindSettings(pybind11::module_& m) {
     cls.field("variance_tolerance", &PathSettings::varianceTolerance,
               "\"variance\": split a piece while the integral of |C(u) - chord(u)|^2 du over it exceeds this\n"
               "(scene units squared), in (0, 1e18].");
+    cls.field("tension", &PathSettings::tension,
+              "Kochanek-Bartels tension of \"catmullRom\" tangents, in [-1, 1]: the tangent is scaled by\n"
+              "(1 - tension); 0 = plain Catmull-Rom, 1 = zero tangents, -1 = doubled.");
+    cls.field("duration", &PathSettings::duration,
+              "Total duration of the path (seconds, holds included), in (0, 1e12], or None: the sum of the\n"
+              "segments' durations and holds. When set, the free velocities are scaled by one factor.");
+    cls.field("closed", &PathSettings::closed,
+              "A closed loop: one more segment from the last key back to the first (needs >= 2 keys).");
     cls.finish();
 }
 

@@ -35,6 +35,50 @@ def test_saved_path_has_the_durations_of_camera_editor_info(tmp_path):
     assert [(s["length"], s["duration"]) for s in info["segments"]] == [(s.length, s.duration) for s in path.segments]
 
 
+def test_pinned_duration_set_in_python_round_trips_and_camera_editor_info_shows_it(tmp_path):
+    doc = support.orbit(keys=6)
+    assert (doc.keyframes[2].duration, doc.keyframes[2].hold) == (None, 0.0)
+    assert (doc.settings.duration, doc.settings.closed, doc.settings.tension) == (None, False, 0.0)
+    key = doc.keyframes[2]
+    key.duration = 4.5
+    doc.keyframes[2] = key
+    key = doc.keyframes[4]
+    key.hold = 0.75
+    doc.keyframes[4] = key
+    doc.settings.tension = 0.25
+    file = tmp_path / "pinned.json"
+    doc.save(file)
+    assert '"duration": 4.5' in file.read_text() and '"hold": 0.75' in file.read_text()
+    loaded = campath.load(file)
+    assert loaded == doc and loaded.keyframes[2].duration == 4.5 and loaded.keyframes[1].duration is None
+    assert loaded.keyframes[4].hold == 0.75 and loaded.settings.tension == 0.25
+    path = campath.Path(loaded)
+    assert path.segments[2].duration == pytest.approx(4.5, rel=1e-12)
+    assert path.solved_velocity(2) != doc.keyframes[2].velocity  # solved for the pin
+    assert path.solved_velocity(4) == 0.0 and path.solved_velocity(-1) == path.solved_velocity(5)
+    with pytest.raises(IndexError):
+        path.solved_velocity(6)
+    if not support.cli():
+        pytest.skip("camera-editor not built (CAMERA_EDITOR_BUILD_APP=OFF): the round trip is checked with campath.load")
+    info = json.loads(support.run_cli("info", str(file)))
+    assert info["segments"][2]["pinned"] is True and info["segments"][1]["pinned"] is False
+    assert info["segments"][2]["duration"] == pytest.approx(4.5, rel=1e-12)
+    assert info["segments"][2]["duration"] == path.segments[2].duration
+    assert info["segments"][2]["v0"] == path.solved_velocity(2)
+    assert [(h["keyframe"], h["duration"]) for h in info["holds"]] == [(4, 0.75)]
+
+
+def test_total_duration_and_closed_loop_from_python():
+    doc = support.orbit(keys=5)
+    doc.settings.closed = True
+    assert len(campath.Path(doc).segments) == 5
+    doc.settings.duration = 30.0
+    assert campath.Path(doc).duration == pytest.approx(30.0, rel=1e-12)
+    doc.settings.duration = None
+    assert campath.Settings(closed=True, duration=2.0, tension=-0.5) == \
+        campath.Settings(tension=-0.5, duration=2.0, closed=True)
+
+
 def test_evaluate_gives_a_pose():
     path = campath.Path(support.orbit())
     pose = path.evaluate(path.duration / 3)
