@@ -349,3 +349,75 @@ TEST_CASE("edits: dragging a tangent length on a 1000-key path stays fast (incre
     CHECK(changed->first == 500);
     CHECK(changed->last == 500);
 }
+
+TEST_CASE("edits: a pinned duration and a hold through setKeyframe; undo restores them") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(4), "");
+    const Document original = s.document;
+    REQUIRE(s.path.segment(1).duration != doctest::Approx(7.5));
+    Keyframe k = s.document.keyframes[1];
+    k.duration = 7.5;
+    app::setKeyframe(s, 1, k);
+    CHECK(s.path.segment(1).pinned);
+    CHECK(s.path.segment(1).duration == doctest::Approx(7.5).epsilon(1e-12));
+    CHECK((s.path.velocitySolved(1) || s.path.velocitySolved(2)));
+    CHECK(s.diagnostics.empty());
+    // One drag of the hold field: one undo step; the path rests at key 3 with speed 0.
+    app::beginWidgetEdit(s);
+    for (int i = 1; i <= 10; ++i) {
+        k = s.document.keyframes[2];
+        k.hold = 0.1 * i;
+        app::setKeyframe(s, 2, k);
+    }
+    app::endWidgetEdit(s);
+    CHECK(s.history.undoCount() == 2);
+    CHECK(s.path.keyframeHold(2) == doctest::Approx(1.0));
+    CHECK(s.path.solvedVelocity(2) == 0.0);
+    CHECK(s.path.segment(1).duration == doctest::Approx(7.5).epsilon(1e-12));
+    const double arrival = s.path.keyframeTime(2);
+    for (double f : {0.01, 0.5, 0.99}) CHECK(s.path.speedAt(arrival + f * 1.0) == 0.0);
+    CHECK(s.path.speedAt(arrival + 1.5) > 0.0);
+    CHECK(app::undoEdit(s));
+    CHECK(s.document.keyframes[2].hold == 0.0);
+    CHECK(s.document.keyframes[1].duration == 7.5);
+    CHECK(app::undoEdit(s));
+    CHECK(s.document == original);
+    CHECK_FALSE(s.document.keyframes[1].duration);
+    CHECK_FALSE(s.path.segment(1).pinned);
+    CHECK_FALSE(s.path.velocitySolved(1));
+    CHECK(app::redoEdit(s));
+    CHECK(s.path.segment(1).duration == doctest::Approx(7.5).epsilon(1e-12));
+}
+
+TEST_CASE("edits: total duration, closed and tension through setPathSettings; undo restores them") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(4), "");
+    const Document original = s.document;
+    campath::PathSettings settings = s.document.settings;
+    settings.closed = true;
+    app::setPathSettings(s, settings);
+    CHECK(s.path.segmentCount() == 4);
+    settings.duration = 20.0;
+    app::setPathSettings(s, settings);
+    CHECK(s.path.duration() == doctest::Approx(20.0).epsilon(1e-12));
+    settings.tangentMode = campath::TangentMode::CatmullRom;
+    app::setPathSettings(s, settings);
+    // One drag of the tension slider: one undo step.
+    app::beginWidgetEdit(s);
+    for (int i = 1; i <= 5; ++i) {
+        settings.tension = 0.1 * i;
+        app::setPathSettings(s, settings);
+    }
+    app::endWidgetEdit(s);
+    CHECK(s.history.undoCount() == 4);
+    CHECK(s.path.settings().tension == doctest::Approx(0.5));
+    CHECK(app::undoEdit(s));
+    CHECK(s.document.settings.tension == 0.0);
+    CHECK(app::undoEdit(s));
+    CHECK(app::undoEdit(s));
+    CHECK_FALSE(s.document.settings.duration);
+    CHECK(s.document.settings.closed);
+    CHECK(app::undoEdit(s));
+    CHECK(s.document == original);
+    CHECK(s.path.segmentCount() == 3);
+}

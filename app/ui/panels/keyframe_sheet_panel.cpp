@@ -1,7 +1,10 @@
 #include "ui/panels/keyframe_sheet_panel.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cstdio>
+#include <functional>
+#include <optional>
 
 #include <imgui.h>
 
@@ -17,6 +20,10 @@ namespace {
 constexpr double kCoordinateLimit = 1e5;
 constexpr double kVelocityLimit = 1e4;
 constexpr double kTangentLimit = 1e4;
+constexpr double kMinDuration = 1e-3;    // seconds: a pinned segment or total duration
+constexpr double kDurationLimit = 1e6;   // seconds: durations and holds
+// A new pin's duration when the segment has none to start from (length 0, never arrives).
+constexpr double kDefaultPin = 1.0;
 
 bool dragVector(const char* label, glm::dvec3& v) {
     const double lo = -kCoordinateLimit, hi = kCoordinateLimit;
@@ -56,6 +63,40 @@ void navigationRow(EditorState& s) {
     ImGui::EndDisabled();
 }
 
+// A "pin" checkbox and a seconds field for an optional duration: unpinned, the field shows
+// `computed` greyed; checking the box pins `computed` (or kDefaultPin when that is 0).
+bool optionalDuration(const char* pinLabel, const char* fieldId, std::optional<double>& duration, double computed) {
+    bool pinned = duration.has_value();
+    bool changed = ImGui::Checkbox(pinLabel, &pinned);
+    if (changed) duration = pinned ? std::optional<double>(computed > 0.0 ? computed : kDefaultPin) : std::nullopt;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    double shown = duration.value_or(computed);
+    ImGui::BeginDisabled(!duration);
+    if (dragNumber(fieldId, shown, 0.01f, kMinDuration, kDurationLimit, "%.3f s") && duration) {
+        duration = shown;
+        changed = true;
+    }
+    ImGui::EndDisabled();
+    return changed;
+}
+
+// The current key's segment duration (pinned or computed) and its hold.
+void timingFields(EditorState& s, std::size_t i, campath::Keyframe& k, const std::function<void()>& apply) {
+    const bool hasSegment = i < s.path.segmentCount();
+    ImGui::BeginDisabled(!hasSegment);
+    const double computed = hasSegment ? s.path.segment(i).duration : 0.0;
+    applyWidgetEdit(s, optionalDuration("pin duration", "##segment duration", k.duration, computed), apply);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(hasSegment ? "Duration of the segment to the next key; pinned, the velocities are solved for it"
+                                     : "The last key of an open path has no segment after it");
+    ImGui::EndDisabled();
+    if (hasSegment && k.duration && !s.path.segment(i).pinned)
+        ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "  the pinned duration cannot hold: the velocities are used");
+    applyWidgetEdit(s, dragNumber("hold", k.hold, 0.01f, 0.0, kDurationLimit, "%.3f s"), apply);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Rest at this key: arrive at speed 0, stay, leave from speed 0");
+}
+
 void keyFields(EditorState& s) {
     const campath::KeyframeList& keys = s.document.keyframes;
     const std::size_t i = keys.current();
@@ -68,6 +109,7 @@ void keyFields(EditorState& s) {
     applyWidgetEdit(s, dragNumber("tangent length", k.tangentLength, 0.05f, 0.0, kTangentLimit, "%.3f"), apply);
     applyWidgetEdit(s, dragNumber("fov", k.fov, 0.2f, 1.0, 179.0, "%.1f deg"), apply);
     applyWidgetEdit(s, dragNumber("roll", k.roll, 0.5f, -3600.0, 3600.0, "%.1f deg"), apply);
+    timingFields(s, i, k, apply);
     ImGui::PopItemWidth();
     ImGui::TextDisabled("look distance %.3f", campath::lookDistance(keys[i]));
     ImGui::SameLine();
@@ -127,6 +169,20 @@ void settingsSection(EditorState& s) {
         applyWidgetEdit(s, changed,
                         [&] { setPathSetting(s, &campath::PathSettings::arcLengthSamples, settings.arcLengthSamples); });
     }
+    ImGui::BeginDisabled(s.document.settings.tangentMode != campath::TangentMode::CatmullRom);
+    const double tLo = -1.0, tHi = 1.0;
+    const bool tensionChanged = ImGui::SliderScalar("tension", ImGuiDataType_Double, &settings.tension, &tLo, &tHi,
+                                                    "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    applyWidgetEdit(s, tensionChanged, [&] { setPathSetting(s, &campath::PathSettings::tension, settings.tension); });
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Kochanek-Bartels tension of catmullRom tangents: 0 plain, 1 zero tangents, -1 doubled");
+    applyWidgetEdit(s, ImGui::Checkbox("closed loop", &settings.closed),
+                    [&] { setPathSetting(s, &campath::PathSettings::closed, settings.closed); });
+    applyWidgetEdit(s, optionalDuration("total duration", "##total duration", settings.duration, s.path.duration()),
+                    [&] { setPathSetting(s, &campath::PathSettings::duration, settings.duration); });
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Total duration, holds included; set, the free velocities are scaled to reach it");
     ImGui::PopItemWidth();
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <imgui.h>
@@ -27,11 +28,20 @@ double niceTop(double v) {
     return 10.0 * p;
 }
 
+// ", solved V u/s" when the path uses another velocity at key i than the user's, else "".
+std::string solvedNote(const EditorState& s, std::size_t i) {
+    if (i >= s.path.keyframeCount() || !s.path.velocitySolved(i)) return "";
+    char note[48];
+    std::snprintf(note, sizeof note, ", solved %.3f u/s", s.path.solvedVelocity(i));
+    return note;
+}
+
 void updateScale(EditorState& s) {
     if (s.editBefore) return;  // keep the scale while a drag lasts
     double top = 0.0;
     for (const campath::Keyframe& k : s.document.keyframes.keys())
         if (std::isfinite(k.velocity)) top = std::max(top, k.velocity);
+    for (std::size_t i = 0; i < s.path.keyframeCount(); ++i) top = std::max(top, s.path.solvedVelocity(i));
     s.velocityView.maxVelocity = niceTop(top);
 }
 
@@ -63,7 +73,8 @@ void sliderStrip(EditorState& s, ImVec2 size) {
             k.velocity = v;
             setKeyframe(s, i, k);
         });
-        if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetTooltip("key %zu: v = %.3f u/s", i + 1, keys[i].velocity);
+        if (ImGui::IsItemHovered() || ImGui::IsItemActive())
+            ImGui::SetTooltip("key %zu: v = %.3f u/s%s", i + 1, keys[i].velocity, solvedNote(s, i).c_str());
         ImGui::SetCursorPos(ImVec2(origin.x + step * i, origin.y + height + 2));
         ImGui::Text("%zu", i + 1);
         ImGui::PopID();
@@ -134,6 +145,11 @@ void drawCurves(ImDrawList* dl, const PlotArea& p, const VelocityPlotSamples& sa
         lastX = x;
         dl->AddLine(ImVec2(x, p.a.y), ImVec2(x, p.b.y), IM_COL32(80, 90, 110, 255));
     }
+    // Holds: v(t) is 0 there (speedAt); drawn at full width even where they fall between samples.
+    for (std::size_t i = 0; i < keys.size() && i < s.path.keyframeCount(); ++i)
+        if (const double hold = s.path.keyframeHold(i); hold > 0.0)
+            dl->AddLine(ImVec2(p.xOf(sampled.keyTimes[i]), p.b.y - 1),
+                        ImVec2(p.xOf(sampled.keyTimes[i] + hold), p.b.y - 1), IM_COL32(255, 170, 60, 255), 3.0f);
     const std::size_t samples = sampled.speeds.size() - 1;
     std::vector<ImVec2> vLine(samples + 1), sLine(vLine.size());
     const double distance = sampled.distances.back();
@@ -149,13 +165,28 @@ void drawCurves(ImDrawList* dl, const PlotArea& p, const VelocityPlotSamples& sa
     dl->AddPolyline(vLine.data(), static_cast<int>(vLine.size()), IM_COL32(120, 225, 120, 255), 0, 2.0f);
 }
 
-// The key points (thinned like the time lines, the current one highlighted). Returns the key whose
-// point is nearest to `mouse` within kPickRadius, or npos.
+// Where the path uses another velocity than the user's key (pinned durations, the total duration,
+// a hold), a hollow marker at the solved value, joined to the key's point, labelled "solved" where
+// there is room (after `labelEnd`, which it moves on).
+void drawSolvedMarker(ImDrawList* dl, const PlotArea& p, ImVec2 user, double solved, float& labelEnd) {
+    const ImVec2 q(user.x, p.yOf(solved));
+    if (std::abs(q.y - user.y) < 1.0f) return;
+    const ImU32 colour = IM_COL32(255, 170, 60, 255);
+    dl->AddLine(user, q, colour, 1.0f);
+    dl->AddCircle(q, kPointRadius, colour, 0, 1.5f);
+    if (q.x + kPointRadius + 2 < labelEnd) return;
+    dl->AddText(ImVec2(q.x + kPointRadius + 2, q.y - 7), colour, "solved");
+    labelEnd = q.x + kPointRadius + 2 + ImGui::CalcTextSize("solved").x + 4;
+}
+
+// The key points (thinned like the time lines, the current one highlighted) and the solved
+// velocities where they differ. Returns the key whose point is nearest to `mouse` within
+// kPickRadius, or npos.
 std::size_t drawKeyPoints(ImDrawList* dl, const PlotArea& p, const VelocityPlotSamples& sampled,
-                          const campath::KeyframeList& keys, ImVec2 mouse) {
+                          const campath::KeyframeList& keys, const campath::CameraPath& path, ImVec2 mouse) {
     std::size_t hot = campath::KeyframeList::npos;
     float hotDistance = kPickRadius * kPickRadius;
-    float lastX = -1e9f;
+    float lastX = -1e9f, labelEnd = -1e9f;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const ImVec2 q(p.xOf(sampled.keyTimes[i]), p.yOf(keys[i].velocity));
         const float dx = q.x - mouse.x, dy = q.y - mouse.y;
@@ -166,6 +197,8 @@ std::size_t drawKeyPoints(ImDrawList* dl, const PlotArea& p, const VelocityPlotS
         const bool current = i == keys.current();
         if (q.x - lastX < 4.0f && !current) continue;
         lastX = q.x;
+        if (i < path.keyframeCount() && path.velocitySolved(i))
+            drawSolvedMarker(dl, p, q, path.solvedVelocity(i), labelEnd);
         if (current) dl->AddCircleFilled(q, kPointRadius + 1.5f, IM_COL32(255, 235, 25, 255));
         else dl->AddRectFilled(ImVec2(q.x - 3, q.y - 3), ImVec2(q.x + 3, q.y + 3), IM_COL32(230, 230, 240, 255));
     }
@@ -211,10 +244,11 @@ void drawPlayhead(ImDrawList* dl, const PlotArea& p, const EditorState& s, std::
     dl->AddText(ImVec2(p.a.x, p.b.y + 1), IM_COL32(170, 170, 180, 255), axis);
     if (!hovered && !ImGui::IsItemActive()) return;
     if (vv.dragging && vv.dragKey < keys.size()) {
-        ImGui::SetTooltip("key %zu: v = %.3f u/s", vv.dragKey + 1, keys[vv.dragKey].velocity);
+        ImGui::SetTooltip("key %zu: v = %.3f u/s%s", vv.dragKey + 1, keys[vv.dragKey].velocity,
+                          solvedNote(s, vv.dragKey).c_str());
     } else if (hot != campath::KeyframeList::npos) {
-        ImGui::SetTooltip("key %zu: t = %.3f s, v = %.3f u/s (drag to change)", hot + 1, s.path.keyframeTime(hot),
-                          keys[hot].velocity);
+        ImGui::SetTooltip("key %zu: t = %.3f s, v = %.3f u/s%s (drag to change)", hot + 1, s.path.keyframeTime(hot),
+                          keys[hot].velocity, solvedNote(s, hot).c_str());
     } else if (mouse.x >= p.a.x && mouse.x <= p.b.x) {
         const double t = p.tOf(mouse.x);
         ImGui::SetTooltip("t = %.3f s, v(t) = %.3f u/s", t, s.path.speedAt(t));
@@ -252,7 +286,7 @@ void velocityPlot(EditorState& s, ImVec2 size) {
     const VelocityPlotSamples& sampled = plotSamples(s, std::max(2, static_cast<int>(area.w / 3.0f)));
     drawCurves(dl, area, sampled, s);
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    const std::size_t hot = drawKeyPoints(dl, area, sampled, s.document.keyframes, mouse);
+    const std::size_t hot = drawKeyPoints(dl, area, sampled, s.document.keyframes, s.path, mouse);
     handlePlotInput(s, area, hot, mouse);
     drawPlayhead(dl, area, s, hot, mouse, hovered);
     ImGui::EndChild();
