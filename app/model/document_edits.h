@@ -31,7 +31,7 @@ void endWidgetEdit(EditorState& state);
 // Set key `index` (< size) to `key`: incremental re-bake of the segments that read it. Inside a
 // widget edit this is part of its undo step, otherwise one undo step of its own; no change, no step.
 void setKeyframe(EditorState& state, std::size_t index, const campath::Keyframe& key);
-// Set the path settings (ease, speed profile, tangents, arc length): full re-bake. Undo steps as
+// Set the path settings (ease, speed profile, tangents, arc length, timing): full re-bake. Undo steps as
 // for setKeyframe.
 void setPathSettings(EditorState& state, const campath::PathSettings& settings);
 

@@ -84,7 +84,7 @@ bool optionalDuration(const char* pinLabel, const char* fieldId, std::optional<d
 // The current key's segment duration (pinned or computed) and its hold.
 void timingFields(EditorState& s, std::size_t i, campath::Keyframe& k, const std::function<void()>& apply) {
     const bool hasSegment = i < s.path.segmentCount();
-    ImGui::BeginDisabled(!hasSegment);
+    ImGui::BeginDisabled(!hasSegment && !k.duration);  // a pin left on an open path's last key can be cleared
     const double computed = hasSegment ? s.path.segment(i).duration : 0.0;
     applyWidgetEdit(s, optionalDuration("pin duration", "##segment duration", k.duration, computed), apply);
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
