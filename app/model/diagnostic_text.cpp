@@ -1,6 +1,5 @@
 #include "model/diagnostic_text.h"
 
-#include <cctype>
 #include <string>
 #include <vector>
 
@@ -19,24 +18,9 @@ std::string segmentKeys(std::size_t i, std::size_t keyCount) {
     return "keyframes " + keyNumber(i, keyCount) + " and " + keyNumber(i + 1, keyCount);
 }
 
-// The 0-based indices the core names as "keyframes[N]" in `message`, in order.
-std::vector<std::size_t> namedKeyframes(const std::string& message) {
-    static const std::string kName = "keyframes[";
-    std::vector<std::size_t> out;
-    for (std::size_t at = message.find(kName); at != std::string::npos; at = message.find(kName, at + 1)) {
-        std::size_t digit = at + kName.size(), index = 0;
-        if (digit >= message.size() || !std::isdigit(static_cast<unsigned char>(message[digit]))) continue;
-        for (; digit < message.size() && std::isdigit(static_cast<unsigned char>(message[digit])); ++digit)
-            index = 10 * index + static_cast<std::size_t>(message[digit] - '0');
-        out.push_back(index);
-    }
-    return out;
-}
-
-// InfeasibleDuration of keyframe k's pinned duration: the conflicting keys (the core names them
-// in its message) counted from 1.
-std::string infeasibleDurationText(std::size_t k, const std::string& message) {
-    const std::vector<std::size_t> keys = namedKeyframes(message);
+// InfeasibleDuration of keyframe k's pinned duration: the conflicting keys (the diagnostic's
+// relatedKeyframes) counted from 1.
+std::string infeasibleDurationText(std::size_t k, const std::vector<std::size_t>& keys) {
     std::string what = "the pinned duration cannot hold";
     if (keys.size() > 1) {
         what = "the pinned durations of keyframes ";
@@ -52,15 +36,13 @@ std::string infeasibleDurationText(std::size_t k, const std::string& message) {
 }  // namespace
 
 std::string diagnosticDisplayText(const campath::Diagnostic& d, std::size_t keyCount) {
-    if (d.code == Code::InfeasibleDuration && d.keyframe) return infeasibleDurationText(*d.keyframe, d.message);
+    if (d.code == Code::InfeasibleDuration && d.keyframe) return infeasibleDurationText(*d.keyframe, d.relatedKeyframes);
     if (d.segment) {
         const std::size_t i = *d.segment;
         std::string message = d.message;
-        // The core says "both stop" when a hold is one of the stops.
-        if (d.code == Code::SegmentNeverArrives)
+        if (d.code == Code::SegmentNeverArrives || d.code == Code::SegmentBetweenHolds)
             message = segmentKeys(i, keyCount) +
-                      (d.message.find("both stop") != std::string::npos ? " both stop (velocity 0 or a hold)"
-                                                                        : " both have velocity 0") +
+                      (d.code == Code::SegmentBetweenHolds ? " both stop (velocity 0 or a hold)" : " both have velocity 0") +
                       ": the camera would never arrive";
         else if (d.code == Code::SegmentTooSlow)
             message = segmentKeys(i, keyCount) + " are so slow that the segment would last over 1e12 s";

@@ -470,23 +470,30 @@ Diagnostics CameraPath::diagnostics() const {
         const SegmentInfo info = segment(i);
         if (const std::size_t end = segmentTiming_[i].conflictEnd; end > 0) {
             std::string names;
-            for (std::size_t j = i; j < end; ++j)
+            std::vector<std::size_t> related;
+            for (std::size_t j = i; j < end; ++j) {
                 names += (j == i ? "" : j + 1 == end ? " and " : ", ") + ("keyframes[" + std::to_string(j % segments_.size()) + "].duration");
+                related.push_back(j % segments_.size());
+            }
             Diagnostic d = Diagnostic::atKeyframe(
                 Diagnostic::Severity::Error, Diagnostic::Code::InfeasibleDuration, i, "duration",
                 (end - i == 1 ? std::string("cannot hold") : "conflicts: " + names + " cannot all hold") +
                     " with velocities >= 0 (a segment of length 0 or between two stops, velocity 0 or a hold, has "
                     "no duration to pin); the keys' velocities are used");
             d.segment = i;
+            d.relatedKeyframes = std::move(related);
             out.push_back(std::move(d));
         }
         if (info.neverArrives) {
             const bool stopped = segments_[i].ramp.meanSpeed() <= 0.0;
+            const bool held = keyTiming_[i].hold > 0.0 || keyTiming_[nextKey(i)].hold > 0.0;
+            const Diagnostic::Code code = !stopped ? Diagnostic::Code::SegmentTooSlow
+                                          : held   ? Diagnostic::Code::SegmentBetweenHolds
+                                                   : Diagnostic::Code::SegmentNeverArrives;
             const std::string pair = "keyframes " + std::to_string(i) + " and " + std::to_string(nextKey(i));
             out.push_back(Diagnostic::atSegment(
-                Diagnostic::Severity::Error, stopped ? Diagnostic::Code::SegmentNeverArrives : Diagnostic::Code::SegmentTooSlow, i,
-                stopped ? pair + ((keyTiming_[i].hold > 0.0 || keyTiming_[nextKey(i)].hold > 0.0) ? " both stop (velocity 0 or a hold)"
-                                                                                         : " both have velocity 0") +
+                Diagnostic::Severity::Error, code, i,
+                stopped ? pair + (held ? " both stop (velocity 0 or a hold)" : " both have velocity 0") +
                               ": the camera would never arrive"
                         : pair + " are so slow that the segment would last over 1e12 s"));
         }

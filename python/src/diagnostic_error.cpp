@@ -37,6 +37,7 @@ std::string_view codeName(campath::Diagnostic::Code code) {
         case Code::TooMany: return "too_many";
         case Code::OverBudget: return "over_budget";
         case Code::SegmentNeverArrives: return "segment_never_arrives";
+        case Code::SegmentBetweenHolds: return "segment_between_holds";
         case Code::SegmentTooSlow: return "segment_too_slow";
         case Code::AmbiguousTurn: return "ambiguous_turn";
         case Code::InfeasibleDuration: return "infeasible_duration";

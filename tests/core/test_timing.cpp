@@ -200,16 +200,17 @@ TEST_CASE("infeasible pins: a diagnostic names the conflicting segments; the use
         std::vector<std::size_t> holds;
         std::size_t first;        // the diagnostic's keyframe / segment
         std::string text;         // its text
+        std::vector<std::size_t> related;  // relatedKeyframes: the conflicting pins' keys
     };
     // Segment lengths ~5.2, 5.4, 5.4 scene units: fast-slow-fast cannot be met with v >= 0.
     const Case cases[] = {
         {"fast slow fast", {{0, 10.0}, {1, 0.2}, {2, 10.0}}, {}, 0,
          "keyframes[0].duration: conflicts: keyframes[0].duration, keyframes[1].duration and keyframes[2].duration "
          "cannot all hold with velocities >= 0 (a segment of length 0 or between two stops, velocity 0 or a hold, has no "
-         "duration to pin); the keys' velocities are used"},
+         "duration to pin); the keys' velocities are used", {0, 1, 2}},
         {"between two holds", {{1, 3.0}}, {1, 2}, 1,
          "keyframes[1].duration: cannot hold with velocities >= 0 (a segment of length 0 or between two stops, velocity 0 "
-         "or a hold, has no duration to pin); the keys' velocities are used"},
+         "or a hold, has no duration to pin); the keys' velocities are used", {1}},
     };
     for (const Case& c : cases) {
         CAPTURE(c.name);
@@ -223,6 +224,7 @@ TEST_CASE("infeasible pins: a diagnostic names the conflicting segments; the use
         CHECK(d[0].segment == c.first);
         CHECK(d[0].field == "duration");
         CHECK(d[0].text() == c.text);
+        CHECK(d[0].relatedKeyframes == c.related);
         for (std::size_t i = 0; i < keys.size(); ++i)
             CHECK(path.solvedVelocity(i) == (keys[i].hold > 0.0 ? 0.0 : keys[i].velocity));
         for (const auto& [i, t] : c.pins) CHECK_FALSE(path.segment(i).pinned);

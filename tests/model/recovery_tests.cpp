@@ -310,7 +310,7 @@ TEST_CASE("diagnostics are shown with keys and segments counted from 1") {
     const Diagnostic turnClosing = Diagnostic::atSegment(Diagnostic::Severity::Warning, Code::AmbiguousTurn, 4, "t");
     CHECK(app::diagnosticDisplayText(turnClosing, 5) == "segment 5 (keys 5-1): t");
     const Diagnostic held = Diagnostic::atSegment(
-        Diagnostic::Severity::Error, Code::SegmentNeverArrives, 1,
+        Diagnostic::Severity::Error, Code::SegmentBetweenHolds, 1,
         "keyframes 1 and 2 both stop (velocity 0 or a hold): the camera would never arrive");
     CHECK(app::diagnosticDisplayText(held, 4) ==
           "segment 2 (keys 2-3): keyframes 2 and 3 both stop (velocity 0 or a hold): the camera would never arrive");
@@ -326,6 +326,7 @@ TEST_CASE("diagnostics are shown with keys and segments counted from 1") {
         "conflicts: keyframes[4].duration, keyframes[5].duration and keyframes[0].duration cannot all hold with "
         "velocities >= 0 (...); the keys' velocities are used");
     run.segment = 4;
+    run.relatedKeyframes = {4, 5, 0};  // the editor reads the keys from this field, not the message
     CHECK(app::diagnosticDisplayText(run, 6) ==
           "keyframe 5, duration: the pinned durations of keyframes 5, 6 and 1 cannot all hold with velocities >= 0 (a "
           "segment of length 0, or between two keys with velocity 0 or a hold, has no duration to pin); the keys' "

@@ -33,6 +33,7 @@ struct Diagnostic {
         TooMany,             // more entries than accepted (keyframes)
         OverBudget,          // the document would cost more memory or time than the budget
         SegmentNeverArrives, // both keys' velocity 0: the segment never ends
+        SegmentBetweenHolds, // both ends stop (velocity 0 or a hold) and one is a hold: it never ends
         SegmentTooSlow,      // the segment would last over 1e12 s
         AmbiguousTurn,       // the view turns ~180 degrees in a segment: direction ambiguous
         InfeasibleDuration,  // pinned durations (or settings.duration) no velocities >= 0 can meet
@@ -50,6 +51,9 @@ struct Diagnostic {
     // The field, relative to the keyframe when `keyframe` is set ("velocity", "position[1]"),
     // else from the document's root ("settings.easeFraction", "version"); "" for the whole thing.
     std::string field;
+    // Every keyframe the problem involves, 0-based and in order, where there are several (the
+    // keys whose pinned durations conflict, for InfeasibleDuration); empty otherwise.
+    std::vector<std::size_t> relatedKeyframes;
     // What is wrong, in words meant for a person ("must be >= 0").
     std::string message;
 
