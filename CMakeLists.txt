@@ -16,11 +16,22 @@ option(CAMERA_EDITOR_BUILD_APP "Build the camera-editor executable (needs GLFW; 
 option(CAMERA_EDITOR_BUILD_EXPORT "Build campath::export, the format writers (needs tinygltf)" ON)
 option(CAMERA_EDITOR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 # The Python module (python/) is built by default when pybind11, Python 3 and NumPy are found.
-find_package(Python3 COMPONENTS Interpreter Development NumPy)
-find_package(pybind11 CONFIG)
-include(CMakeDependentOption)
-cmake_dependent_option(CAMERA_EDITOR_BUILD_PYTHON "Build the Python module campath (needs pybind11, NumPy)" ON
-                       "Python3_FOUND;pybind11_FOUND;CAMERA_EDITOR_BUILD_EXPORT" OFF)
+# Nothing is looked for when it is turned off (-DCAMERA_EDITOR_BUILD_PYTHON=OFF), and pybind11
+# only once a Python 3 with its headers and NumPy is found: without one, pybind11's own fallback
+# search fails the configure on machines whose python3 is a pyenv shim.
+option(CAMERA_EDITOR_BUILD_PYTHON "Build the Python module campath when pybind11, Python 3 and NumPy are found" ON)
+set(CAMERA_EDITOR_PYTHON_MODULE OFF)
+if(CAMERA_EDITOR_BUILD_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development NumPy)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND AND CAMERA_EDITOR_BUILD_EXPORT)
+    set(CAMERA_EDITOR_PYTHON_MODULE ON)
+  else()
+    message(STATUS "Python module campath: not built (needs Python 3 with headers and NumPy, and pybind11)")
+  endif()
+endif()
 if(PROJECT_IS_TOP_LEVEL)
   include(CTest)
 else()
@@ -35,7 +46,7 @@ if(CAMERA_EDITOR_BUILD_EXPORT)
   add_subdirectory(export)    # campath::export: CSV, nerfstudio and glTF writers
 endif()
 add_subdirectory(third_party)
-if(CAMERA_EDITOR_BUILD_PYTHON)
+if(CAMERA_EDITOR_PYTHON_MODULE)
   add_subdirectory(python)    # the Python module campath (pybind11)
 endif()
 if(CAMERA_EDITOR_BUILD_APP)
