@@ -1,18 +1,19 @@
 # `camera-editor render`: PNG frames and video against `sample`, and a rendered frame against the
-# editor's screenshot of the same pose. GL runs start their own Xvfb (xvfb-run).
-# Every test that starts Xvfb runs serially: two `xvfb-run -a` starting at once can pick the same
-# display number, and one of them then fails to open a window (seen under ctest -j2).
+# editor's screenshot of the same pose. GL runs start their own Xvfb.
+# Tests that start Xvfb go through tests/support/with_xvfb.sh: the server picks a free display itself,
+# so parallel runs cannot share one (`xvfb-run -a` could: seen under ctest -j2). They stay serial for timing.
 add_executable(render_image_check render_image_check.cpp)
 target_link_libraries(render_image_check PRIVATE stb::stb)
 target_compile_options(render_image_check PRIVATE -Wall -Wextra)
 
-find_program(XVFB_RUN xvfb-run)
+find_program(XVFB_RUN Xvfb)
+set(WITH_XVFB ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh)
 set(RENDER_SCENE ${PROJECT_SOURCE_DIR}/assets/demo.json)
 set(RENDER_TEST ${CMAKE_CURRENT_SOURCE_DIR}/render_test.sh)
 
 function(render_test mode name needs_display)
   if(needs_display AND NOT XVFB_RUN)
-    add_skipped_test("render: ${name}" "xvfb-run not found (apt-get install xvfb xauth): this render test needs a display")
+    add_skipped_test("render: ${name}" "Xvfb not found (apt-get install xvfb): this render test needs a display")
     return()
   endif()
   add_test(NAME "render: ${name}"
@@ -34,6 +35,6 @@ target_compile_definitions(render_api_tests PRIVATE RENDER_SCENE="${RENDER_SCENE
 target_compile_options(render_api_tests PRIVATE -Wall -Wextra)
 if(XVFB_RUN)
   add_test(NAME "render: renderPath progress, Cancel and the caller's GL context"
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_api_tests>)
+    COMMAND ${WITH_XVFB} $<TARGET_FILE:render_api_tests>)
   set_tests_properties("render: renderPath progress, Cancel and the caller's GL context" PROPERTIES TIMEOUT 300 LABELS render RUN_SERIAL TRUE)
 endif()

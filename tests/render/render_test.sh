@@ -13,7 +13,7 @@ set -euo pipefail
 mode=$1 editor=$2 checker=$3 scene=$4 work=$5
 rm -rf "$work" && mkdir -p "$work"
 export XDG_CONFIG_HOME="$work/config"
-xvfb() { timeout 300 xvfb-run -a -s "-screen 0 1280x720x24" "$@"; }
+xvfb() { timeout 300 "$(dirname "$0")/../support/with_xvfb.sh" "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rows() { "$editor" sample "$scene" --fps "$1" | tail -n +2 | wc -l; }
 

@@ -1,5 +1,5 @@
 # GUI tests: the editor's GUI-free model (unit tests), a screenshot of the real window, and the
-# editor driven by real key presses under Xvfb. The window tests start their own Xvfb (xvfb-run),
+# editor driven by real key presses under Xvfb. The window tests start their own Xvfb (tests/support/with_xvfb.sh),
 # so they pass with or without a DISPLAY.
 
 add_executable(png_check png_check.cpp)
@@ -12,7 +12,8 @@ add_executable(gui_renderer_tests gui_renderer_tests.cpp)
 target_link_libraries(gui_renderer_tests PRIVATE editor_ui doctest::doctest)
 target_compile_options(gui_renderer_tests PRIVATE -Wall -Wextra)
 
-find_program(XVFB_RUN xvfb-run)
+find_program(XVFB_RUN Xvfb)
+set(WITH_XVFB ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh)
 find_program(XDOTOOL xdotool)
 find_program(PYTHON3 python3)
 set(GUI_SCENE ${PROJECT_SOURCE_DIR}/assets/demo.json)
@@ -27,7 +28,7 @@ if(XVFB_RUN)
             ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties("gui: bench 1000 keyframes" PROPERTIES TIMEOUT 300 LABELS "gui;benchmark" RUN_SERIAL TRUE)
   add_test(NAME "gui: kept panel pixels equal drawing them, frame by frame"
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:gui_renderer_tests>)
+    COMMAND ${WITH_XVFB} $<TARGET_FILE:gui_renderer_tests>)
   set_tests_properties("gui: kept panel pixels equal drawing them, frame by frame" PROPERTIES TIMEOUT 120 LABELS gui RUN_SERIAL TRUE)
   if(XDOTOOL AND PYTHON3)
     add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
@@ -64,5 +65,5 @@ if(XVFB_RUN)
   endif()
 else()
   add_skipped_test("gui: window tests under Xvfb"
-                   "xvfb-run not found (apt-get install xvfb xauth): no screenshot, key or mouse test ran")
+                   "Xvfb not found (apt-get install xvfb): no screenshot, key or mouse test ran")
 endif()

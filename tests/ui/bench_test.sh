@@ -8,7 +8,7 @@ editor=$1 make_scene=$2 out=$3
 "$make_scene" 1000 "$out/bench_1000.json"
 export XDG_CONFIG_HOME=$(mktemp -d)
 trap 'rm -rf "$XDG_CONFIG_HOME"' EXIT
-result=$(timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$editor" --bench-frames 300 --overview "$out/bench_1000.json")
+result=$(timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$editor" --bench-frames 300 --overview "$out/bench_1000.json")
 echo "$result"
 median=$(echo "$result" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')
 frames=$(echo "$result" | sed -n 's/^frames \([0-9]*\) .*/\1/p')

@@ -119,7 +119,7 @@ esac
 trap - EXIT
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$work/drive.sh" "$work" "$editor" "$case" "$here"
+timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$case" "$here"
 
 python3 - "$work" "$case" <<'CHECK'
 import json, math, sys

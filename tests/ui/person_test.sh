@@ -59,7 +59,7 @@ wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; 
 log "the editor quit"
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$work/drive.sh" "$work" "$editor"
+timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
 
 python3 - "$work/original.json" "$work/scene.json" <<'CHECK'
 import json, math, sys

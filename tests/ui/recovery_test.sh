@@ -81,7 +81,7 @@ left=$(ls -A "$state" 2>/dev/null || true)
 [ -z "$left" ] || fail "recovery files left after a clean exit: $left"
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$work/drive.sh" "$work" "$editor"
+timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
 
 python3 - "$work/original.json" "$work/scene.json" <<'CHECK'
 import json, sys

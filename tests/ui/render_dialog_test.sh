@@ -56,7 +56,7 @@ echo "$n2" > "$work/frames_written"
 log "the editor quit"
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 xvfb-run -a -s "-screen 0 1280x720x24" "$work/drive.sh" "$work" "$editor" "$shot"
+timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$shot"
 total=$(ls "$work"/scene_frames/frame_*.png | wc -l)
 [ "$total" -ge 3 ] || { echo "render_dialog_test: only $total frames"; exit 1; }
 echo "render_dialog_test: ok ($total frames kept after Cancel)"

@@ -7,6 +7,6 @@ editor=$1 checker=$2 scene=$3 out=$4
 rm -f "$out"
 export XDG_CONFIG_HOME=$(mktemp -d)
 trap 'rm -rf "$XDG_CONFIG_HOME"' EXIT
-timeout 120 xvfb-run -a -s "-screen 0 1280x720x24" "$editor" --screenshot "$out" --frames 3 --overview "$scene"
+timeout 120 "$(dirname "$0")/../support/with_xvfb.sh" "$editor" --screenshot "$out" --frames 3 --overview "$scene"
 test -s "$out"
 "$checker" "$out" --colour 255,140,0 --tolerance 14 --min-pixels 300 --min-colours 200 --region 0,0.08,0.72,0.66
