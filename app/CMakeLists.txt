@@ -26,10 +26,15 @@ add_library(editor_model STATIC
   model/fly_camera.cpp
   model/frame_stats.cpp
   model/keyframe_capture.cpp
+  model/keyframe_field.cpp
+  model/key_markers.cpp
   model/path_revision.cpp
   model/playback.cpp
   model/recovery.cpp
   model/undo_history.cpp
+  model/velocity_drag.cpp
+  model/velocity_samples.cpp
+  model/bench_edit.cpp
   model/view_framing.cpp
 )
 target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -80,16 +85,18 @@ add_library(editor_ui STATIC
   ui/dialogs/file_change_prompt.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
+  ui/panels/keyframe_list_panel.cpp
   ui/panels/keyframe_sheet_panel.cpp
   ui/panels/main_menu.cpp
   ui/panels/panel_layout.cpp
   ui/panels/status_bar.cpp
   ui/panels/toolbar_panel.cpp
+  ui/panels/velocity_curves_panel.cpp
   ui/panels/velocity_panel.cpp
   ui/panels/viewport_panel.cpp
   ui/panels/widget_edit.cpp
 )
-target_link_libraries(editor_ui PUBLIC editor_model editor_gfx editor_render campath::export imgui::imgui)
+target_link_libraries(editor_ui PUBLIC editor_model editor_gfx editor_render campath::export imgui::imgui implot::implot)
 target_compile_options(editor_ui PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_cli STATIC

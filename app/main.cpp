@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include "model/autosave.h"
+#include "model/bench_edit.h"
 #include "cli/cli.h"
 #include "model/document_edits.h"
 #include "ui/editor_frame.h"
@@ -190,7 +191,10 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
         previous = start;
 
         if (rendering) state.keyPresses.clear();  // no shortcuts (edits, other dialogs) while rendering
-        if (options.benchFrames > 0) app::orbitAroundPath(state, kBenchDegreesPerFrame);
+        if (options.benchFrames > 0) {
+            app::orbitAroundPath(state, kBenchDegreesPerFrame);
+            app::benchEditFrame(state, options.benchEdit, frame);
+        }
         drawFrame(e, rendering ? 0.0 : seconds);  // the editor's clock stands still while rendering
         ++frame;
         if (!options.screenshotPath.empty() && frame >= framesToRender) {
@@ -221,6 +225,7 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
 void shutdown(Editor& e, const app::EditorOptions& options, const FrameTimes& times) {
     app::stopAutosave(e.ui.autosave);
     if (options.benchFrames > 0) {
+        app::endBenchEdit(e.state);
         const app::FrameStats stats = app::summarizeFrameTimes(times.wallMs);
         const app::FrameStats cpu = app::summarizeFrameTimes(times.cpuMs);
         std::printf("frames %d  keyframes %zu  median %.3f ms  p95 %.3f ms  min %.3f ms  max %.3f ms  "

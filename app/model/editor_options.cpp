@@ -29,6 +29,10 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
         } else if (a == "--bench-frames") {
             if (!hasValue || !parseCount(args[++i], o.benchFrames))
                 return error = "--bench-frames needs a count >= 1", std::nullopt;
+        } else if (a == "--bench-edit") {
+            const std::optional<BenchEdit> edit = hasValue ? parseBenchEdit(args[++i]) : std::nullopt;
+            if (!edit) return error = "--bench-edit needs what to edit: velocity", std::nullopt;
+            o.benchEdit = *edit;
         } else if (a == "--overview") {
             o.overview = true;
         } else if (a == "--look-through") {
@@ -51,6 +55,8 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
             return error = "only one FILE can be opened", std::nullopt;
         }
     }
+    if (o.benchEdit != BenchEdit::None && o.benchFrames == 0)
+        return error = "--bench-edit needs --bench-frames N", std::nullopt;
     return o;
 }
 

@@ -3,10 +3,12 @@
 #include <string>
 #include <vector>
 
+#include "model/bench_edit.h"
+
 namespace app {
 
 // How the editor was started: camera-editor [--screenshot OUT.png] [--frames N]
-// [--bench-frames N] [--overview] [--look-through [--time T]] [FILE].
+// [--bench-frames N [--bench-edit velocity]] [--overview] [--look-through [--time T]] [FILE].
 struct EditorOptions {
     // Scene to open; empty starts with a new, untitled document.
     std::string file;
@@ -16,6 +18,8 @@ struct EditorOptions {
     int frames = 3;
     // > 0: render this many frames, print the median and 95th-percentile frame time, exit.
     int benchFrames = 0;
+    // What a benchmark run edits in every frame (model/bench_edit.h); needs benchFrames > 0.
+    BenchEdit benchEdit = BenchEdit::None;
     // Start with the free camera framing the whole path instead of at the current keyframe.
     bool overview = false;
     // Start looking through the path camera with the path overlay hidden (View > Keyframes,

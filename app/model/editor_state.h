@@ -35,24 +35,39 @@ struct HandleDrag {
     double sign = 1.0;  // +1: the outgoing handle end, -1: the incoming one
 };
 
-// Samples of the velocity plot's curves, taken again only when the path or the number of samples
-// changes (1000 keys: about a quarter millisecond per frame otherwise).
+// Samples of the velocity curves, taken again only when the path, the visible time range or the
+// plot's width changes (model/velocity_samples.h fills them).
 struct VelocityPlotSamples {
-    std::uint64_t pathRevision = 0;  // EditorState::pathRevision.current() they were taken at (0: none)
-    std::vector<double> keyTimes;   // time of each key (seconds)
-    std::vector<double> speeds;     // v(t) at t = duration * j / (size - 1) (scene units per second)
-    std::vector<double> distances;  // s(t) at the same times by the trapezoid rule (scene units)
+    std::uint64_t keysRevision = 0;    // EditorState::pathRevision.current() of keyTimes (0: none)
+    std::vector<double> keyTimes;      // arrival time at each key (seconds), non-decreasing
+    std::vector<double> keyDistances;  // distance travelled on arrival at each key (scene units)
+    std::uint64_t curveRevision = 0;   // revision of the curve samples below (0: none)
+    double t0 = 0.0, t1 = 0.0;         // their time range (seconds)
+    std::vector<double> times;         // t0 + (t1 - t0) * j / (size - 1) (seconds)
+    std::vector<double> speeds;        // v(t) at those times (scene units per second)
+    std::vector<double> distances;     // s(t) at those times (scene units; empty unless asked for)
 };
 
-// The velocity panel: the velocity range its sliders and plot show (kept while a drag lasts so
-// the scale does not move under the mouse), and the key whose plot point is being dragged.
+// The velocity curves panel: the key whose marker is being dragged, the value range held while a
+// drag lasts (so the axis does not move under the mouse), and the cached samples.
 struct VelocityView {
-    double maxVelocity = 10.0;  // top of the sliders and the plot (scene units per second, > 0)
-    bool dragging = false;
+    bool dragging = false;      // a key's marker is being dragged (model/velocity_drag.h)
     std::size_t dragKey = 0;
-    bool scrubbing = false;     // dragging the playhead in the plot
-    bool showDistance = true;   // also plot s(t), normalised to the path length
+    double lockedMin = 0.0, lockedMax = 1.0;  // the velocity axis' range when the drag began (units/s)
+    bool showDistance = true;   // also plot s(t) (right axis, scene units)
+    bool fitRequested = true;   // fit both axes to the curves in the next frame (new document)
+    std::string fittedFile;     // the document file the axes were last fitted for
     VelocityPlotSamples samples;
+};
+
+// The keyframe list panel: the cell being edited (double-click) and the key it last scrolled to.
+struct KeyframeListView {
+    bool editing = false;
+    std::size_t editKey = 0;
+    int editColumn = 0;           // a KeyField (model/keyframe_field.h)
+    double editValues[3] = {0, 0, 0};
+    bool focusEdit = false;       // give the field the keyboard in the next frame
+    std::size_t shownCurrent = static_cast<std::size_t>(-1);  // current key when last drawn
 };
 
 // Orbit of the free camera around a pivot (middle drag or Alt+left drag).
@@ -94,6 +109,7 @@ struct EditorState {
     OrbitDrag orbit;
     HandleDrag handleDrag;
     VelocityView velocityView;
+    KeyframeListView keyframeList;
 
     // --- shell
     EditorConfig config;

@@ -8,6 +8,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <implot.h>
 
 #include "model/editor_state.h"
 #include "ui/panels/panel_layout.h"
@@ -84,6 +85,9 @@ bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, s
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
+    ImPlot::CreateContext();
+    // A little room around fitted curves, so the highest key's point is not cut by the frame.
+    ImPlot::GetStyle().FitPadding = ImVec2(0.02f, 0.1f);
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is ours (editor_config), not ImGui's
     std::error_code ec;
@@ -101,6 +105,7 @@ void EditorWindow::close() {
         guiRenderer_.destroy();
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
+        ImPlot::DestroyContext();
         ImGui::DestroyContext();
         imgui_ = false;
     }

@@ -4,9 +4,8 @@
 
 namespace app {
 
-// The thesis' velocity window: one vertical slider per keyframe at the left, and at the right a
-// plot of v(t) over the whole animation (and s(t) normalised), keyframe times marked, the
-// playhead; drag a key's point to change its velocity, click elsewhere to scrub, hover for values.
+// The bottom panel until the panels dock (issue 14): in its fixed window, a tab with the velocity
+// curves (velocity_curves_panel.h) and a tab with the keyframe list (keyframe_list_panel.h).
 void drawVelocityPanel(EditorState& state, const PanelRect& rect);
 
 }  // namespace app

@@ -1,0 +1,207 @@
+#include "ui/panels/velocity_curves_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+#include <implot.h>
+
+#include "model/document_edits.h"
+#include "model/key_markers.h"
+#include "model/velocity_drag.h"
+#include "model/velocity_samples.h"
+
+namespace app {
+namespace {
+
+constexpr float kMarkerRadius = 4.0f;         // pixels
+constexpr float kCurrentMarkerRadius = 6.0f;  // pixels
+constexpr float kHoverRadius = 7.0f;          // pixels from a point's centre that count as on it
+constexpr double kMinMarkerPixels = 6.0;      // least distance between drawn points
+constexpr float kPixelsPerSample = 2.0f;
+constexpr int kPlayheadId = -1;               // drag tool ids; keys use their index
+
+const ImVec4 kCurveColour(0.47f, 0.88f, 0.47f, 1.0f);
+const ImVec4 kDistanceColour(0.43f, 0.67f, 1.0f, 0.75f);
+const ImVec4 kKeyLineColour(0.45f, 0.50f, 0.60f, 0.6f);
+const ImVec4 kMarkerColour(0.90f, 0.90f, 0.94f, 1.0f);
+const ImVec4 kCurrentColour(kCurrentMarkerRgb[0] / 255.0f, kCurrentMarkerRgb[1] / 255.0f, kCurrentMarkerRgb[2] / 255.0f,
+                            1.0f);
+const ImVec4 kLockedColour(1.0f, 0.55f, 0.2f, 1.0f);
+const ImVec4 kPlayheadColour(1.0f, 0.24f, 0.78f, 1.0f);
+
+// A round number >= 1.25 * v (and >= 1) for the top of the velocity axis before the first fit.
+double niceTop(double v) {
+    const double target = std::max(1.0, v * 1.25);
+    const double p = std::pow(10.0, std::floor(std::log10(target)));
+    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+        if (m * p >= target) return m * p;
+    return 10.0 * p;
+}
+
+double largestVelocity(const EditorState& s) {
+    double top = 0.0;
+    for (std::size_t i = 0; i < s.path.keyframeCount(); ++i) top = std::max(top, s.path.solvedVelocity(i));
+    return top;
+}
+
+// Per drawn key: where its point is and whether it drags.
+struct Marker {
+    std::size_t key;
+    double velocity;  // the user's (draggable) or the solved one (locked)
+    bool locked;
+};
+
+// The key points: draggable ones through ImPlot::DragPoint (which starts, feeds and ends a
+// velocity drag), locked ones hollow. Returns the key under the mouse (npos: none).
+std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const ImPlotRect& limits) {
+    VelocityView& vv = s.velocityView;
+    const std::size_t current = s.document.keyframes.current();
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    std::size_t hovered = campath::KeyframeList::npos;
+    float hoveredDistance = kHoverRadius * kHoverRadius;
+    bool dragHeld = false;
+    ImDrawList* dl = ImPlot::GetPlotDrawList();
+    for (const Marker& m : markers) {
+        const double time = s.velocityView.samples.keyTimes[m.key];
+        const ImVec2 q = ImPlot::PlotToPixels(time, m.velocity);
+        const float dx = q.x - mouse.x, dy = q.y - mouse.y;
+        if (dx * dx + dy * dy < hoveredDistance) hovered = m.key, hoveredDistance = dx * dx + dy * dy;
+        if (m.locked) {
+            ImPlot::PushPlotClipRect();
+            dl->AddCircle(q, kMarkerRadius + 1.0f, ImGui::ColorConvertFloat4ToU32(kLockedColour), 0, 2.0f);
+            ImPlot::PopPlotClipRect();
+            continue;
+        }
+        double x = time, y = m.velocity;
+        bool held = false;
+        const bool isCurrent = m.key == current;
+        ImPlot::DragPoint(static_cast<int>(m.key), &x, &y, isCurrent ? kCurrentColour : kMarkerColour,
+                          isCurrent ? kCurrentMarkerRadius : kMarkerRadius, ImPlotDragToolFlags_None, nullptr, nullptr,
+                          &held);
+        if (!held) continue;
+        if (!vv.dragging && beginVelocityDrag(s, m.key)) {
+            vv.lockedMin = limits.Y.Min;  // the axis holds still while the drag lasts
+            vv.lockedMax = limits.Y.Max;
+        }
+        if (vv.dragging && vv.dragKey == m.key) {
+            dragHeld = true;
+            if (y != m.velocity) dragVelocity(s, y);
+        }
+    }
+    if (vv.dragging && !dragHeld) endVelocityDrag(s);
+    return hovered;
+}
+
+// The tooltip: the dragged key, a hovered key (or why it does not drag), else v(t) and s(t).
+void readout(EditorState& s, std::size_t hovered) {
+    const VelocityView& vv = s.velocityView;
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (vv.dragging && vv.dragKey < keys.size()) {
+        ImGui::SetTooltip("key %zu: v = %.3f u/s", vv.dragKey + 1, keys[vv.dragKey].velocity);
+        return;
+    }
+    if (!ImPlot::IsPlotHovered()) return;
+    if (hovered < keys.size()) {
+        const std::string lock = velocityLockReason(s, hovered);
+        if (lock.empty())
+            ImGui::SetTooltip("key %zu: t = %.3f s, v = %.3f u/s (drag up or down)", hovered + 1,
+                              s.path.keyframeTime(hovered), keys[hovered].velocity);
+        else
+            ImGui::SetTooltip("key %zu: t = %.3f s, v = %.3f u/s solved (%.3f u/s set)\nnot draggable: %s", hovered + 1,
+                              s.path.keyframeTime(hovered), s.path.solvedVelocity(hovered), keys[hovered].velocity,
+                              lock.c_str());
+        return;
+    }
+    const double t = std::clamp(ImPlot::GetPlotMousePos(ImAxis_X1, ImAxis_Y1).x, 0.0, s.path.duration());
+    if (vv.showDistance)
+        ImGui::SetTooltip("t = %.3f s\nv(t) = %.3f u/s\ns(t) = %.3f", t, s.path.speedAt(t),
+                          distanceAt(vv.samples, s.path, t));
+    else
+        ImGui::SetTooltip("t = %.3f s\nv(t) = %.3f u/s", t, s.path.speedAt(t));
+}
+
+}  // namespace
+
+void drawVelocityCurvesContent(EditorState& s) {
+    VelocityView& vv = s.velocityView;
+    const campath::KeyframeList& keys = s.document.keyframes;
+    const double duration = s.path.duration();
+    ImGui::Checkbox("s(t)", &vv.showDistance);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also plot the distance travelled (blue, right axis)");
+    ImGui::SameLine();
+    ImGui::TextDisabled("drag a key's point up or down to set its velocity; drag the pink line to scrub; "
+                        "double-click fits");
+    if (keys.size() < 2 || !(duration > 0.0) || s.path.keyframeCount() != keys.size()) {
+        endVelocityDrag(s);
+        ImGui::TextUnformatted(keys.size() < 2 ? "v(t): needs at least two keyframes" : "v(t): the path has duration 0");
+        vv.fitRequested = true;
+        return;
+    }
+    if (vv.fittedFile != s.filePath) vv.fitRequested = true, vv.fittedFile = s.filePath;
+    const ImVec2 size(-1.0f, std::max(60.0f, ImGui::GetContentRegionAvail().y));
+    if (vv.fitRequested) {
+        ImPlot::SetNextAxesToFit();
+        vv.fitRequested = false;
+    }
+    if (!ImPlot::BeginPlot("##velocity curves", size, ImPlotFlags_NoTitle | ImPlotFlags_NoBoxSelect)) {
+        endVelocityDrag(s);
+        return;
+    }
+    ImPlot::SetupAxis(ImAxis_X1, "t (s)");
+    ImPlot::SetupAxis(ImAxis_Y1, "v (u/s)");
+    if (vv.showDistance) ImPlot::SetupAxis(ImAxis_Y2, "s (units)", ImPlotAxisFlags_AuxDefault);
+    ImPlot::SetupAxisLimits(ImAxis_X1, 0.0, duration, ImPlotCond_Once);
+    ImPlot::SetupAxisLimits(ImAxis_Y1, 0.0, niceTop(largestVelocity(s)), ImPlotCond_Once);
+    if (vv.dragging) ImPlot::SetupAxisLimits(ImAxis_Y1, vv.lockedMin, vv.lockedMax, ImPlotCond_Always);
+    ImPlot::SetupLegend(ImPlotLocation_NorthWest);
+
+    const ImPlotRect limits = ImPlot::GetPlotLimits(ImAxis_X1, ImAxis_Y1);  // locks the setup
+    const ImVec2 plotSize = ImPlot::GetPlotSize();
+    VelocityPlotSamples& samples = vv.samples;
+    const int count = std::max(2, static_cast<int>(plotSize.x / kPixelsPerSample));
+    refreshVelocitySamples(samples, s.path, s.pathRevision.current(), limits.X.Min, limits.X.Max, count,
+                           vv.showDistance);
+
+    // The keys in view, thinned to points kMinMarkerPixels apart (the current one always drawn).
+    std::vector<std::size_t> shown;
+    std::vector<double> lineTimes;
+    std::vector<Marker> markers;
+    const double span = limits.X.Max - limits.X.Min;
+    thinKeyMarkers(samples.keyTimes, limits.X.Min, limits.X.Max, span > 0.0 ? plotSize.x / span : 0.0,
+                   kMinMarkerPixels, vv.dragging ? vv.dragKey : keys.current(), shown);
+    lineTimes.reserve(shown.size());
+    markers.reserve(shown.size());
+    for (const std::size_t i : shown) {
+        lineTimes.push_back(samples.keyTimes[i]);
+        const bool locked = !velocityLockReason(s, i).empty();
+        markers.push_back({i, locked ? s.path.solvedVelocity(i) : keys[i].velocity, locked});
+    }
+    ImPlotSpec keyLines;
+    keyLines.LineColor = kKeyLineColour;
+    keyLines.Flags = ImPlotItemFlags_NoLegend | ImPlotItemFlags_NoFit;
+    ImPlot::PlotInfLines("keys", lineTimes.data(), static_cast<int>(lineTimes.size()), keyLines);
+    const int n = static_cast<int>(samples.times.size());
+    if (vv.showDistance && samples.distances.size() == samples.times.size()) {
+        ImPlot::SetAxes(ImAxis_X1, ImAxis_Y2);
+        ImPlotSpec distance;
+        distance.LineColor = kDistanceColour;
+        ImPlot::PlotLine("s(t)", samples.times.data(), samples.distances.data(), n, distance);
+        ImPlot::SetAxes(ImAxis_X1, ImAxis_Y1);
+    }
+    ImPlotSpec speed;
+    speed.LineColor = kCurveColour;
+    speed.LineWeight = 2.0f;
+    ImPlot::PlotLine("v(t)", samples.times.data(), samples.speeds.data(), n, speed);
+
+    double playhead = s.playback.time;
+    if (ImPlot::DragLineX(kPlayheadId, &playhead, kPlayheadColour, 2.0f, ImPlotDragToolFlags_NoFit))
+        s.playback.time = std::clamp(playhead, 0.0, duration);
+    const std::size_t hovered = keyPoints(s, markers, limits);
+    readout(s, hovered);
+    ImPlot::EndPlot();
+}
+
+}  // namespace app
