@@ -56,6 +56,13 @@ if(XVFB_RUN)
         COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${CMAKE_CURRENT_SOURCE_DIR}/tangent_scene.json tangent)
       set_tests_properties("gui: mouse: dragging a tangent handle lengthens the tangent" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
     endif()
+    if(FFMPEG)  # the point is found in a screen capture
+      add_test(NAME "gui: mouse: dragging a key's point on the velocity curve sets its velocity, one undo step"
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_drag_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE}
+                ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties("gui: mouse: dragging a key's point on the velocity curve sets its velocity, one undo step"
+        PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    endif()
     add_test(NAME "gui: File > Render, progress modal, Escape cancels"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: File > Render, progress modal, Escape cancels" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The velocity curve driven by the mouse under Xvfb (xdotool, real pointer events): Page Down x4
+# makes key 5 current; its point on v(t) is found in a screen capture by its colour
+# (find_marker.py), not at a fixed pixel, so the test follows the panel wherever the layout puts
+# it. Dragged 50 px up (a capture taken mid-drag is kept as OUT/curve_drag.png), the point is
+# found again 50 px higher; Ctrl+S: the saved key 5 is faster and every other value unchanged;
+# Ctrl+Z, Ctrl+S: the whole drag was one undo step (the file is the original again).
+#   curve_drag_test.sh EDITOR SCENE OUT_FOLDER
+set -euo pipefail
+editor=$1 scene=$2 out=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp "$scene" "$work/scene.json"
+cp "$scene" "$work/original.json"
+export XDG_CONFIG_HOME="$work/config"
+here=$(cd "$(dirname "$0")" && pwd)
+
+cat > "$work/drive.sh" <<'DRIVE'
+#!/usr/bin/env bash
+set -euo pipefail
+work=$1 editor=$2 here=$3 out=$4
+log() { echo "curve_drag_test: $*"; }
+capture() { ffmpeg -loglevel error -y -f x11grab -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"; }
+save() {
+  local before
+  before=$(stat -c %Y.%s.%i "$work/scene.json")
+  xdotool key ctrl+s
+  for i in $(seq 1 100); do
+    [ "$(stat -c %Y.%s.%i "$work/scene.json")" != "$before" ] && break
+    sleep 0.2
+  done
+  sleep 0.5
+}
+"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
+pid=$!
+trap 'kill "$pid" 2>/dev/null || true' EXIT
+wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
+sleep 2
+xdotool mousemove --window "$wid" 1270 5; sleep 0.3  # over the menu bar: no hover effects
+for i in 1 2 3 4; do xdotool key Next; sleep 0.3; done
+sleep 0.5
+capture "$work/before.png"
+read -r x y < <(python3 "$here/find_marker.py" "$work/before.png")
+log "key 5's point at $x,$y"
+xdotool mousemove --window "$wid" "$x" "$y"; sleep 0.5
+xdotool mousedown 1; sleep 0.4
+for i in 1 2 3 4 5; do xdotool mousemove --window "$wid" "$x" $((y - 10 * i)); sleep 0.2; done
+sleep 0.5
+capture "$out/curve_drag.png"
+xdotool mouseup 1; sleep 0.5
+xdotool mousemove --window "$wid" 1270 5; sleep 0.8
+capture "$work/after.png"
+read -r x2 y2 < <(python3 "$here/find_marker.py" "$work/after.png")
+log "after the drag at $x2,$y2"
+[ $((x2 - x)) -ge -2 ] && [ $((x2 - x)) -le 2 ] && [ $((y - y2)) -ge 47 ] && [ $((y - y2)) -le 53 ] ||
+  { log "the point did not move 50 px up"; exit 1; }
+save
+cp "$work/scene.json" "$work/dragged.json"
+log "saved"
+xdotool key ctrl+z; sleep 0.5
+save
+log "undid, saved"
+xdotool key ctrl+q
+for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+trap - EXIT
+DRIVE
+chmod +x "$work/drive.sh"
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here" "$out"
+
+python3 - "$work" <<'CHECK'
+import json, sys
+work = sys.argv[1]
+old = json.load(open(f"{work}/original.json"))["keyframes"]
+new = json.load(open(f"{work}/dragged.json"))["keyframes"]
+undone = json.load(open(f"{work}/scene.json"))["keyframes"]
+assert len(new) == len(old), f"expected {len(old)} keyframes, found {len(new)}"
+print(f"curve_drag_test: key 5's velocity {old[4]['velocity']} -> {new[4]['velocity']}")
+assert new[4]["velocity"] > old[4]["velocity"] + 0.2, "key 5 did not get faster"
+for i, (a, b) in enumerate(zip(old, new)):
+    for field in a:
+        if (i, field) != (4, "velocity"):
+            assert a[field] == b[field], f"keyframes[{i}].{field} changed: {a[field]} -> {b[field]}"
+assert undone == old, "Ctrl+Z after the drag did not restore the file: the drag was not one undo step"
+print("curve_drag_test: ok")
+CHECK
