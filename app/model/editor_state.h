@@ -53,8 +53,9 @@ struct VelocityPlotSamples {
 struct VelocityView {
     bool dragging = false;      // a key's marker is being dragged (model/velocity_drag.h)
     std::size_t dragKey = 0;
+    bool pointerDrag = false;   // the drag follows a held point of the curve (the panel ends it on release)
     double lockedMin = 0.0, lockedMax = 1.0;  // the velocity axis' range when the drag began (units/s)
-    bool showDistance = true;   // also plot s(t) (right axis, scene units)
+    bool showDistance = true;   // also sample and plot s(t) (right axis, scene units)
     bool fitRequested = true;   // fit both axes to the curves in the next frame (new document)
     std::string fittedFile;     // the document file the axes were last fitted for
     VelocityPlotSamples samples;

@@ -62,7 +62,7 @@ double dragVelocity(EditorState& s, double velocity) {
 void endVelocityDrag(EditorState& s) {
     VelocityView& vv = s.velocityView;
     if (!vv.dragging) return;
-    vv.dragging = false;
+    vv.dragging = vv.pointerDrag = false;
     endWidgetEdit(s);
 }
 

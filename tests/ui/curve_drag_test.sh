@@ -2,8 +2,9 @@
 # The velocity curve driven by the mouse under Xvfb (xdotool, real pointer events): Page Down x4
 # makes key 5 current; its point on v(t) is found in a screen capture by its colour
 # (find_marker.py), not at a fixed pixel, so the test follows the panel wherever the layout puts
-# it. Dragged 50 px up (a capture taken mid-drag is kept as OUT/curve_drag.png), the point is
-# found again 50 px higher; Ctrl+S: the saved key 5 is faster and every other value unchanged;
+# it. Dragged 30 px down (a capture taken mid-drag is kept as OUT/curve_drag.png), the point is
+# found again 30 px lower (the axis did not move); Ctrl+S: the saved key 5 is slower (still > 0)
+# and every other value unchanged;
 # Ctrl+Z, Ctrl+S: the whole drag was one undo step (the file is the original again).
 #   curve_drag_test.sh EDITOR SCENE OUT_FOLDER
 set -euo pipefail
@@ -44,7 +45,7 @@ read -r x y < <(python3 "$here/find_marker.py" "$work/before.png")
 log "key 5's point at $x,$y"
 xdotool mousemove --window "$wid" "$x" "$y"; sleep 0.5
 xdotool mousedown 1; sleep 0.4
-for i in 1 2 3 4 5; do xdotool mousemove --window "$wid" "$x" $((y - 10 * i)); sleep 0.2; done
+for i in 1 2 3 4 5 6; do xdotool mousemove --window "$wid" "$x" $((y + 5 * i)); sleep 0.2; done
 sleep 0.5
 capture "$out/curve_drag.png"
 xdotool mouseup 1; sleep 0.5
@@ -52,8 +53,8 @@ xdotool mousemove --window "$wid" 1270 5; sleep 0.8
 capture "$work/after.png"
 read -r x2 y2 < <(python3 "$here/find_marker.py" "$work/after.png")
 log "after the drag at $x2,$y2"
-[ $((x2 - x)) -ge -2 ] && [ $((x2 - x)) -le 2 ] && [ $((y - y2)) -ge 47 ] && [ $((y - y2)) -le 53 ] ||
-  { log "the point did not move 50 px up"; exit 1; }
+[ $((x2 - x)) -ge -2 ] && [ $((x2 - x)) -le 2 ] && [ $((y2 - y)) -ge 28 ] && [ $((y2 - y)) -le 32 ] ||
+  { log "the point did not move 30 px down"; exit 1; }
 save
 cp "$work/scene.json" "$work/dragged.json"
 log "saved"
@@ -76,7 +77,7 @@ new = json.load(open(f"{work}/dragged.json"))["keyframes"]
 undone = json.load(open(f"{work}/scene.json"))["keyframes"]
 assert len(new) == len(old), f"expected {len(old)} keyframes, found {len(new)}"
 print(f"curve_drag_test: key 5's velocity {old[4]['velocity']} -> {new[4]['velocity']}")
-assert new[4]["velocity"] > old[4]["velocity"] + 0.2, "key 5 did not get faster"
+assert 0 < new[4]["velocity"] < old[4]["velocity"] - 0.2, "key 5 did not get slower"
 for i, (a, b) in enumerate(zip(old, new)):
     for field in a:
         if (i, field) != (4, "velocity"):

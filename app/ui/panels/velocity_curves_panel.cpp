@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 #include <implot.h>
+#include <implot_internal.h>  // FitThisFrame, FitPoint: the fit always includes v = 0
 
 #include "model/document_edits.h"
 #include "model/key_markers.h"
@@ -83,6 +84,7 @@ std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const 
                           &held);
         if (!held) continue;
         if (!vv.dragging && beginVelocityDrag(s, m.key)) {
+            vv.pointerDrag = true;
             vv.lockedMin = limits.Y.Min;  // the axis holds still while the drag lasts
             vv.lockedMax = limits.Y.Max;
         }
@@ -91,7 +93,9 @@ std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const 
             if (y != m.velocity) dragVelocity(s, y);
         }
     }
-    if (vv.dragging && !dragHeld) endVelocityDrag(s);
+    if (vv.dragging && vv.pointerDrag && !dragHeld) {  // released (a drag from elsewhere, e.g. a benchmark, goes on)
+        endVelocityDrag(s);
+    }
     return hovered;
 }
 
@@ -116,11 +120,12 @@ void readout(EditorState& s, std::size_t hovered) {
         return;
     }
     const double t = std::clamp(ImPlot::GetPlotMousePos(ImAxis_X1, ImAxis_Y1).x, 0.0, s.path.duration());
+    const char* hint = "drag a key's point up or down: its velocity; the pink line: scrub; double-click: fit";
     if (vv.showDistance)
-        ImGui::SetTooltip("t = %.3f s\nv(t) = %.3f u/s\ns(t) = %.3f", t, s.path.speedAt(t),
-                          distanceAt(vv.samples, s.path, t));
+        ImGui::SetTooltip("t = %.3f s\nv(t) = %.3f u/s\ns(t) = %.3f\n(%s)", t, s.path.speedAt(t),
+                          distanceAt(vv.samples, s.path, t), hint);
     else
-        ImGui::SetTooltip("t = %.3f s\nv(t) = %.3f u/s", t, s.path.speedAt(t));
+        ImGui::SetTooltip("t = %.3f s\nv(t) = %.3f u/s\n(%s)", t, s.path.speedAt(t), hint);
 }
 
 }  // namespace
@@ -129,11 +134,6 @@ void drawVelocityCurvesContent(EditorState& s) {
     VelocityView& vv = s.velocityView;
     const campath::KeyframeList& keys = s.document.keyframes;
     const double duration = s.path.duration();
-    ImGui::Checkbox("s(t)", &vv.showDistance);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also plot the distance travelled (blue, right axis)");
-    ImGui::SameLine();
-    ImGui::TextDisabled("drag a key's point up or down to set its velocity; drag the pink line to scrub; "
-                        "double-click fits");
     if (keys.size() < 2 || !(duration > 0.0) || s.path.keyframeCount() != keys.size()) {
         endVelocityDrag(s);
         ImGui::TextUnformatted(keys.size() < 2 ? "v(t): needs at least two keyframes" : "v(t): the path has duration 0");
@@ -146,19 +146,21 @@ void drawVelocityCurvesContent(EditorState& s) {
         ImPlot::SetNextAxesToFit();
         vv.fitRequested = false;
     }
-    if (!ImPlot::BeginPlot("##velocity curves", size, ImPlotFlags_NoTitle | ImPlotFlags_NoBoxSelect)) {
+    if (!ImPlot::BeginPlot("##velocity curves", size, ImPlotFlags_NoTitle | ImPlotFlags_NoBoxSelect | ImPlotFlags_NoMouseText)) {
         endVelocityDrag(s);
         return;
     }
     ImPlot::SetupAxis(ImAxis_X1, "t (s)");
     ImPlot::SetupAxis(ImAxis_Y1, "v (u/s)");
     if (vv.showDistance) ImPlot::SetupAxis(ImAxis_Y2, "s (units)", ImPlotAxisFlags_AuxDefault);
+    // The legend, one row at the top; a click on an entry hides or shows that curve.
+    ImPlot::SetupLegend(ImPlotLocation_North, ImPlotLegendFlags_Horizontal);
     ImPlot::SetupAxisLimits(ImAxis_X1, 0.0, duration, ImPlotCond_Once);
     ImPlot::SetupAxisLimits(ImAxis_Y1, 0.0, niceTop(largestVelocity(s)), ImPlotCond_Once);
-    if (vv.dragging) ImPlot::SetupAxisLimits(ImAxis_Y1, vv.lockedMin, vv.lockedMax, ImPlotCond_Always);
-    ImPlot::SetupLegend(ImPlotLocation_NorthWest);
+    if (vv.dragging && vv.pointerDrag) ImPlot::SetupAxisLimits(ImAxis_Y1, vv.lockedMin, vv.lockedMax, ImPlotCond_Always);
 
     const ImPlotRect limits = ImPlot::GetPlotLimits(ImAxis_X1, ImAxis_Y1);  // locks the setup
+    if (ImPlot::FitThisFrame()) ImPlot::FitPoint(ImPlotPoint(0.0, 0.0));  // velocity 0 stays in view
     const ImVec2 plotSize = ImPlot::GetPlotSize();
     VelocityPlotSamples& samples = vv.samples;
     const int count = std::max(2, static_cast<int>(plotSize.x / kPixelsPerSample));
