@@ -80,8 +80,8 @@ std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const 
         bool held = false;
         const bool isCurrent = m.key == current;
         ImPlot::DragPoint(static_cast<int>(m.key), &x, &y, isCurrent ? kCurrentColour : kMarkerColour,
-                          isCurrent ? kCurrentMarkerRadius : kMarkerRadius, ImPlotDragToolFlags_None, nullptr, nullptr,
-                          &held);
+                          isCurrent ? kCurrentMarkerRadius : kMarkerRadius, ImPlotDragToolFlags_Delayed, nullptr,
+                          nullptr, &held);  // Delayed: drawn where the key is, not under the mouse
         if (!held) continue;
         if (!vv.dragging && beginVelocityDrag(s, m.key)) {
             vv.pointerDrag = true;
