@@ -19,9 +19,10 @@ namespace {
 
 constexpr float kMarkerRadius = 4.0f;         // pixels
 constexpr float kCurrentMarkerRadius = 6.0f;  // pixels
-constexpr float kHoverRadius = 7.0f;          // pixels from a point's centre that count as on it
+constexpr float kHoveredMarkerRadius = 5.0f;  // pixels: also the half size of its grab square
+constexpr float kHoverRadius = 5.0f;          // pixels from a point's centre that count as on it
 constexpr double kMinMarkerPixels = 6.0;      // least distance between drawn points
-constexpr float kPixelsPerSample = 2.0f;
+constexpr float kPixelsPerSample = 3.0f;     // v(t) and s(t): one sample per 3 pixels
 constexpr int kPlayheadId = -1;               // drag tool ids; keys use their index
 
 const ImVec4 kCurveColour(0.47f, 0.88f, 0.47f, 1.0f);
@@ -55,33 +56,45 @@ struct Marker {
     bool locked;
 };
 
-// The key points: draggable ones through ImPlot::DragPoint (which starts, feeds and ends a
-// velocity drag), locked ones hollow. Returns the key under the mouse (npos: none).
+// The key points. Only the current key, the hovered and the dragged one are ImPlot::DragPoint
+// items (discs, which start, feed and end a velocity drag); the others are small squares, two
+// triangles each (software GL pays per triangle), and locked ones hollow rings. Returns the key
+// under the mouse (npos: none).
 std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const ImPlotRect& limits) {
     VelocityView& vv = s.velocityView;
     const std::size_t current = s.document.keyframes.current();
+    const std::vector<double>& keyTimes = vv.samples.keyTimes;
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     std::size_t hovered = campath::KeyframeList::npos;
-    float hoveredDistance = kHoverRadius * kHoverRadius;
+    if (ImPlot::IsPlotHovered()) {
+        float best = kHoverRadius * kHoverRadius;
+        for (const Marker& m : markers) {
+            const ImVec2 q = ImPlot::PlotToPixels(keyTimes[m.key], m.velocity);
+            const float d = (q.x - mouse.x) * (q.x - mouse.x) + (q.y - mouse.y) * (q.y - mouse.y);
+            if (d < best) hovered = m.key, best = d;
+        }
+    }
     bool dragHeld = false;
     ImDrawList* dl = ImPlot::GetPlotDrawList();
+    const ImU32 plain = ImGui::ColorConvertFloat4ToU32(kMarkerColour);
+    const ImU32 locked = ImGui::ColorConvertFloat4ToU32(kLockedColour);
     for (const Marker& m : markers) {
-        const double time = s.velocityView.samples.keyTimes[m.key];
-        const ImVec2 q = ImPlot::PlotToPixels(time, m.velocity);
-        const float dx = q.x - mouse.x, dy = q.y - mouse.y;
-        if (dx * dx + dy * dy < hoveredDistance) hovered = m.key, hoveredDistance = dx * dx + dy * dy;
-        if (m.locked) {
+        const bool dragged = vv.dragging && vv.pointerDrag && vv.dragKey == m.key;
+        if (m.locked || (m.key != current && m.key != hovered && !dragged)) {
+            const ImVec2 q = ImPlot::PlotToPixels(keyTimes[m.key], m.velocity);
             ImPlot::PushPlotClipRect();
-            dl->AddCircle(q, kMarkerRadius + 1.0f, ImGui::ColorConvertFloat4ToU32(kLockedColour), 0, 2.0f);
+            if (m.locked) dl->AddCircle(q, kMarkerRadius + 1.0f, locked, 8, 2.0f);
+            else dl->AddRectFilled(ImVec2(q.x - 3, q.y - 3), ImVec2(q.x + 3, q.y + 3), plain);
             ImPlot::PopPlotClipRect();
             continue;
         }
-        double x = time, y = m.velocity;
+        double x = keyTimes[m.key], y = m.velocity;
         bool held = false;
         const bool isCurrent = m.key == current;
-        ImPlot::DragPoint(static_cast<int>(m.key), &x, &y, isCurrent ? kCurrentColour : kMarkerColour,
-                          isCurrent ? kCurrentMarkerRadius : kMarkerRadius, ImPlotDragToolFlags_Delayed, nullptr,
-                          nullptr, &held);  // Delayed: drawn where the key is, not under the mouse
+        const float radius = isCurrent ? kCurrentMarkerRadius : m.key == hovered ? kHoveredMarkerRadius : kMarkerRadius;
+        ImPlot::DragPoint(static_cast<int>(m.key), &x, &y, isCurrent ? kCurrentColour : kMarkerColour, radius,
+                          ImPlotDragToolFlags_Delayed, nullptr, nullptr,
+                          &held);  // Delayed: drawn where the key is, not under the mouse
         if (!held) continue;
         if (!vv.dragging && beginVelocityDrag(s, m.key)) {
             vv.pointerDrag = true;
@@ -93,9 +106,8 @@ std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const 
             if (y != m.velocity) dragVelocity(s, y);
         }
     }
-    if (vv.dragging && vv.pointerDrag && !dragHeld) {  // released (a drag from elsewhere, e.g. a benchmark, goes on)
+    if (vv.dragging && vv.pointerDrag && !dragHeld)  // released (a drag from elsewhere, e.g. a benchmark, goes on)
         endVelocityDrag(s);
-    }
     return hovered;
 }
 

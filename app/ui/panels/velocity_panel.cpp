@@ -9,7 +9,11 @@ namespace app {
 
 void drawVelocityPanel(EditorState& s, const PanelRect& rect) {
     placeNextWindow(rect);
+    // No border: its anti-aliased fringe would reach into the status bar below, whose text changes
+    // every frame, and GuiRenderer could then never keep this panel's pixels.
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
     ImGui::Begin("Velocity", nullptr, kPanelFlags);
+    ImGui::PopStyleVar();
     if (ImGui::BeginTabBar("##bottom tabs")) {
         if (ImGui::BeginTabItem("Velocity curves")) {
             drawVelocityCurvesContent(s);
