@@ -16,6 +16,7 @@ constexpr int kColumns = 8;
 constexpr int kFirstFieldColumn = 2;  // columns 2.. are the KeyFields in order
 const char* const kHeaders[kColumns] = {"#", "time (s)", "position", "look at", "velocity", "tangent", "fov", "roll"};
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+const ImVec4 kCurrentRowColour(0.50f, 0.42f, 0.08f, 1.0f);
 
 bool isFieldColumn(int column) { return column >= kFirstFieldColumn && column < kFirstFieldColumn + kKeyFieldCount; }
 KeyField fieldOf(int column) { return static_cast<KeyField>(column - kFirstFieldColumn); }
@@ -58,9 +59,13 @@ void row(EditorState& s, std::size_t i, bool scrollHere) {
     ImGui::PushID(static_cast<int>(i));
     char label[24];
     std::snprintf(label, sizeof label, "%zu", i + 1);
-    if (ImGui::Selectable(label, i == keys.current(),
-                          ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick |
-                              ImGuiSelectableFlags_AllowOverlap)) {
+    const bool current = i == keys.current();
+    if (current) ImGui::PushStyleColor(ImGuiCol_Header, kCurrentRowColour);  // the sheet's current-key amber
+    const bool clicked = ImGui::Selectable(label, current,
+                                           ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick |
+                                               ImGuiSelectableFlags_AllowOverlap);
+    if (current) ImGui::PopStyleColor();
+    if (clicked) {
         if (i != keys.current()) selectKeyframe(s, i);
         kl.shownCurrent = keys.current();  // chosen here: no scrolling
         const int column = ImGui::TableGetHoveredColumn();
