@@ -41,7 +41,7 @@ Document straightPath(int n, double velocity = 2.0) {
 
 }  // namespace
 
-TEST_CASE("key markers: thinning keeps keys a least distance apart, in view, and the current one") {
+TEST_CASE("key markers: thinning keeps keys at least a distance apart, in view, and the current one") {
     struct Case {
         const char* what;
         std::vector<double> times;
@@ -106,7 +106,7 @@ TEST_CASE("key markers: over random paths, kept points are in view, apart, few, 
     }
 }
 
-TEST_CASE("velocity drag: one drag of many moves is one undo step; undo restores the velocity") {
+TEST_CASE("velocity drag: one drag of many moves is one undo step, and undo restores the velocity") {
     app::EditorState s;
     app::replaceDocument(s, straightPath(5), "");
     const double before = s.document.keyframes[2].velocity;
