@@ -17,20 +17,24 @@ add_library(editor_model STATIC
   model/autosave.cpp
   model/background_job.cpp
   model/demo_scene.cpp
+  model/count_text.cpp
   model/diagnostic_text.cpp
   model/disk_watch.cpp
   model/document_edits.cpp
+  model/edit_description.cpp
   model/editor_config.cpp
   model/editor_options.cpp
   model/file_identity.cpp
   model/fly_camera.cpp
   model/frame_stats.cpp
   model/keyframe_capture.cpp
+  model/path_insertion.cpp
   model/path_revision.cpp
   model/playback.cpp
   model/recovery.cpp
   model/undo_history.cpp
   model/view_framing.cpp
+  model/view_navigation.cpp
 )
 target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_model PUBLIC campath::campath Threads::Threads)

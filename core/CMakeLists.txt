@@ -23,6 +23,7 @@ add_library(campath STATIC
   src/camera_path.cpp
   src/diagnostic.cpp
   src/frame_track.cpp
+  src/document_check.cpp
   src/document_validation.cpp
   src/frame_sampling.cpp
   src/hermite_segment.cpp

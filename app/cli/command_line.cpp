@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "campath/document_check.h"
 #include "campath/scene_file.h"
 
 namespace app {
@@ -18,7 +19,8 @@ std::optional<campath::CameraPath> loadPathForCommand(const std::string& file) {
         return std::nullopt;
     }
     campath::CameraPath path(*loaded.document);
-    const campath::Diagnostics baked = path.diagnostics();
+    // The editor judges its document by the same check (status bar, Save).
+    const campath::Diagnostics baked = campath::checkDocument(*loaded.document, path);
     for (const campath::Diagnostic& d : baked)
         if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << file << ": " << d.text() << "\n";
     if (const campath::Diagnostic* e = campath::firstError(baked)) {

@@ -30,10 +30,11 @@ void ViewportRenderer::render(const EditorState& s, float sx, float sy, int fram
     glDisable(GL_BLEND);
     scene_.draw(v.viewProjection, glm::vec3(v.eye));
     scene_.drawSky();  // before the overlay, which draws some lines without writing depth
+    const ViewToggles shown = shownOverlays(s.view);  // none while looking through, unless asked for
     std::optional<campath::CameraPose> pathCamera;
-    if (s.view.pathCamera && !s.view.lookThroughPathCamera && s.path.keyframeCount() >= 2)
+    if (shown.pathCamera && !shown.lookThroughPathCamera && s.path.keyframeCount() >= 2)
         pathCamera = s.path.evaluate(s.playback.time);
-    path_.draw(v.viewProjection, static_cast<float>(w), static_cast<float>(h), v.eye, s.view, s.path, s.document, pathCamera);
+    path_.draw(v.viewProjection, static_cast<float>(w), static_cast<float>(h), v.eye, shown, s.path, s.document, pathCamera);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
 }

@@ -3,39 +3,70 @@
 #include <functional>
 #include <utility>
 
-#include "model/keyframe_capture.h"
+#include "campath/document_check.h"
 #include "model/demo_scene.h"
+#include "model/edit_description.h"
+#include "model/keyframe_capture.h"
+#include "model/path_insertion.h"
 
 namespace app {
+
+campath::Diagnostics editorWarnings(const campath::Document& document) {
+    campath::Diagnostics out;
+    const auto& keys = document.keyframes.keys();
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const campath::Keyframe& k = keys[i];
+        if (k.position != k.lookAt) continue;
+        const bool empty = k.position == glm::dvec3(0.0) && k.velocity == 0.0 && k.tangentLength == 0.0;
+        out.push_back(campath::Diagnostic::atKeyframe(
+            campath::Diagnostic::Severity::Warning, campath::Diagnostic::Code::Invalid, i, "",
+            empty ? "is empty (all zero, at the origin): set its pose with Ctrl+U or in the sheet"
+                  : "looks at its own position (no view direction): set its look-at"));
+    }
+    return out;
+}
+
 namespace {
 
 void refreshDiagnostics(EditorState& s) {
-    s.diagnostics = s.path.diagnostics();
+    // The CLI's judgement (errors: the CLI refuses the file), then the editor's own warnings.
+    s.diagnostics = campath::checkDocument(s.document, s.path);
+    const campath::Diagnostics editor = editorWarnings(s.document);
+    s.diagnostics.insert(s.diagnostics.end(), editor.begin(), editor.end());
     s.keyProblems.assign(s.document.keyframes.size(), KeyProblem::None);
     for (const campath::Diagnostic& d : s.diagnostics) {
-        if (!d.segment || s.keyProblems.empty()) continue;
-        const std::size_t i = *d.segment;
+        if (s.keyProblems.empty()) continue;
         const KeyProblem p = d.severity == campath::Diagnostic::Severity::Error ? KeyProblem::Error : KeyProblem::Warning;
+        if (!d.segment) {
+            if (d.keyframe && *d.keyframe < s.keyProblems.size() && s.keyProblems[*d.keyframe] < p)
+                s.keyProblems[*d.keyframe] = p;
+            continue;
+        }
+        const std::size_t i = *d.segment;
         // Both keys of segment i; a closed loop's closing segment ends at key 0.
         for (std::size_t k : {i, (i + 1) % s.keyProblems.size()})
             if (k < s.keyProblems.size() && s.keyProblems[k] < p) s.keyProblems[k] = p;
     }
 }
 
-// A discrete edit (insert, delete): records one undo step, applies `edit`, rebakes.
-void applyEdit(EditorState& s, const std::function<void(campath::Document&)>& edit) {
+std::string keyName(std::size_t i) { return "key " + std::to_string(i + 1); }
+
+// A discrete edit (insert, delete): records one undo step named `label`, applies `edit`,
+// rebakes. Returns whether the document changed.
+bool applyEdit(EditorState& s, const std::string& label, const std::function<void(campath::Document&)>& edit) {
     const campath::Document before = s.document;
     edit(s.document);
-    if (s.document == before) return;
-    s.history.record(before);
+    if (s.document == before) return false;
+    s.history.record(before, label);
     rebuildPath(s);
+    return true;
 }
 
 // After a change made by setKeyframe or setPathSettings: part of the running widget edit, or an
 // undo step of its own from `before`.
 void noteChange(EditorState& s, const std::optional<campath::Document>& before) {
     if (s.editBefore) s.editChanged = true;
-    else if (before) s.history.record(*before);
+    else if (before) s.history.record(*before, describeChange(*before, s.document));
 }
 
 }  // namespace
@@ -72,7 +103,8 @@ void beginWidgetEdit(EditorState& s) {
 }
 
 void endWidgetEdit(EditorState& s) {
-    if (s.editBefore && s.editChanged && !(*s.editBefore == s.document)) s.history.record(*s.editBefore);
+    if (s.editBefore && s.editChanged && !(*s.editBefore == s.document))
+        s.history.record(*s.editBefore, describeChange(*s.editBefore, s.document));
     s.editBefore.reset();
     s.editChanged = false;
 }
@@ -103,22 +135,55 @@ void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
 }
 
 void insertEmptyKeyframe(EditorState& s) {
-    applyEdit(s, [](campath::Document& d) { d.keyframes.insertEmpty(); });
+    const std::size_t index = s.document.keyframes.empty() ? 0 : s.document.keyframes.current() + 1;
+    applyEdit(s, "insert empty " + keyName(index), [](campath::Document& d) { d.keyframes.insertEmpty(); });
+    s.statusMessage = "inserted empty " + keyName(index) + " at the origin: set its pose (Ctrl+U) before using it";
+}
+
+bool insertKeyframeOnPath(EditorState& s) {
+    const auto insertion = keyframeOnPath(s.document, s.path);
+    if (!insertion) {
+        s.statusMessage = "Insert needs two keys (a segment to split): add keys with Ctrl+N";
+        return false;
+    }
+    applyEdit(s, "insert " + keyName(insertion->index), [&](campath::Document& d) {
+        d.keyframes.set(insertion->segment, insertion->before);
+        d.keyframes.insertAt(insertion->index, insertion->key);
+    });
+    s.statusMessage = "inserted " + keyName(insertion->index) + " halfway (in time) between " +
+                      keyName(insertion->segment) + " and " +
+                      keyName(insertion->index < s.document.keyframes.size() - 1 ? insertion->index + 1 : 0);
+    return true;
 }
 
 void deleteCurrentKeyframe(EditorState& s) {
-    applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    if (s.document.keyframes.empty()) {
+        s.statusMessage = "no keyframe to delete";
+        return;
+    }
+    const std::size_t index = s.document.keyframes.current();
+    applyEdit(s, "delete " + keyName(index), [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    s.statusMessage = "deleted " + keyName(index);
 }
 
 std::optional<double> focusDistance(const EditorState& s) {
     return castRay(s.scene, s.camera.position, cameraForward(s.camera));
 }
 
-void insertKeyframeFromView(EditorState& s) {
+bool insertKeyframeFromView(EditorState& s) {
     const campath::KeyframeList& keys = s.document.keyframes;
     const campath::Keyframe* current = keys.empty() ? nullptr : &keys[keys.current()];
-    const campath::Keyframe k = captureKeyframe(s.camera.position, cameraForward(s.camera), focusDistance(s), current);
-    applyEdit(s, [&](campath::Document& d) { d.keyframes.insert(k); });
+    const glm::dvec3 forward = cameraForward(s.camera);
+    if (current && hasSamePose(*current, s.camera.position, forward)) {
+        s.statusMessage = "not inserted: the view is " + keyName(keys.current()) +
+                          "'s pose (fly or turn first; Ctrl+U updates a key)";
+        return false;
+    }
+    const campath::Keyframe k = captureKeyframe(s.camera.position, forward, focusDistance(s), current);
+    const std::size_t index = keys.empty() ? 0 : keys.current() + 1;
+    applyEdit(s, "insert " + keyName(index), [&](campath::Document& d) { d.keyframes.insert(k); });
+    s.statusMessage = "inserted " + keyName(index) + " from the view";
+    return true;
 }
 
 void updateKeyframeFromView(EditorState& s) {
@@ -131,19 +196,30 @@ void updateKeyframeFromView(EditorState& s) {
     k.position = captured.position;
     k.lookAt = captured.lookAt;
     setKeyframe(s, i, k);
+    s.statusMessage = "updated " + keyName(i) + " from the view";
 }
 
 bool undoEdit(EditorState& s) {
     if (s.editBefore) endWidgetEdit(s);
-    if (!s.history.undo(s.document)) return false;
+    const std::string label = s.history.undoLabel();
+    if (!s.history.undo(s.document)) {
+        s.statusMessage = "nothing to undo";
+        return false;
+    }
     rebuildPath(s);
+    s.statusMessage = "undid \"" + label + "\"";
     return true;
 }
 
 bool redoEdit(EditorState& s) {
     if (s.editBefore) endWidgetEdit(s);
-    if (!s.history.redo(s.document)) return false;
+    const std::string label = s.history.redoLabel();
+    if (!s.history.redo(s.document)) {
+        s.statusMessage = "nothing to redo";
+        return false;
+    }
     rebuildPath(s);
+    s.statusMessage = "redid \"" + label + "\"";
     return true;
 }
 

@@ -36,18 +36,32 @@ void setKeyframe(EditorState& state, std::size_t index, const campath::Keyframe&
 // for setKeyframe.
 void setPathSettings(EditorState& state, const campath::PathSettings& settings);
 
-// Insert: an all-zero keyframe after the current one (it becomes current). Delete: remove the
-// current key (nothing when there is none). One undo step each.
+// Each edit below is one undo step named for the status bar and undo ("delete key 4"), and
+// leaves its result in state.statusMessage ("deleted key 4").
+
+// Insert: a key on the path halfway in time along the segment after the current one (see
+// path_insertion.h); it becomes current. False (and a status message) with fewer than 2 keys.
+bool insertKeyframeOnPath(EditorState& state);
+// Insert empty (the thesis' Insert): an all-zero keyframe after the current one (it becomes
+// current); editorWarnings() flags it while it stays degenerate. Delete: remove the current key
+// (nothing when there is none).
 void insertEmptyKeyframe(EditorState& state);
 void deleteCurrentKeyframe(EditorState& state);
 
 // Ctrl+N: insert after the current key a keyframe captured from the free camera (see
-// keyframe_capture.h); it becomes current. Ctrl+U: set the current key's position and lookAt from
-// the free camera (nothing when there is no key).
-void insertKeyframeFromView(EditorState& state);
+// keyframe_capture.h); it becomes current. Refused (false, a status message naming the key) when
+// the free camera has the current key's pose (hasSamePose). Ctrl+U: set the current key's
+// position and lookAt from the free camera (nothing when there is no key).
+bool insertKeyframeFromView(EditorState& state);
 void updateKeyframeFromView(EditorState& state);
 
-// Undo / redo one step (no-ops when there is none); returns whether something changed.
+// The editor's warnings on top of campath::checkDocument (the CLI's check): a key whose look-at
+// is its own position (the all-zero key of Insert empty) has no view direction. Warnings only:
+// the editor and the CLI agree on the errors.
+campath::Diagnostics editorWarnings(const campath::Document& document);
+
+// Undo / redo one step (no-ops when there is none); returns whether something changed. The status
+// says which: undid "velocity of key 2".
 bool undoEdit(EditorState& state);
 bool redoEdit(EditorState& state);
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "campath/document.h"
@@ -16,8 +17,9 @@ public:
     explicit UndoHistory(std::size_t limit = 500) : limit_(limit < 1 ? 1 : limit) {}
 
     // An edit has just turned `before` (the document as it was) into a new live document: push
-    // `before`, drop the redo steps, and give the live document a new revision.
-    void record(const campath::Document& before);
+    // `before`, drop the redo steps, and give the live document a new revision. `label` names the
+    // edit for the status bar ("velocity of key 2"; see edit_description.h).
+    void record(const campath::Document& before, std::string label = {});
     // Replace `live` by the newest undo snapshot (pushing `live` onto the redo stack).
     // Returns false and leaves `live` alone when there is nothing to undo.
     bool undo(campath::Document& live);
@@ -25,6 +27,10 @@ public:
     bool redo(campath::Document& live);
     // Forget every step (a new or opened document); the live document gets a new revision.
     void clear();
+
+    // The label of the edit undo() would revert / redo() would repeat ("" when none).
+    const std::string& undoLabel() const;
+    const std::string& redoLabel() const;
 
     bool canUndo() const { return !undo_.empty(); }
     bool canRedo() const { return !redo_.empty(); }
@@ -37,6 +43,7 @@ private:
     struct Step {
         campath::Document document;
         std::uint64_t revision = 0;
+        std::string label;  // the edit from this snapshot to the next state (undo) / back (redo)
     };
     std::vector<Step> undo_;
     std::vector<Step> redo_;

@@ -25,7 +25,7 @@ void frameWholePath(EditorState& s) {
     const glm::dvec3 direction = glm::normalize(glm::dvec3(0.35, -0.55, -0.76));  // from behind, above
     s.camera.position = centre - direction * distance;
     lookAlong(s.camera, direction);
-    s.camera.speed = std::clamp(radius * 0.25, kMinFlySpeed, kMaxFlySpeed);
+    // The fly speed stays the user's (the toolbar and Shift+wheel set it).
 }
 
 void orbitAroundPath(EditorState& s, double degrees) {

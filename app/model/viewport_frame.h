@@ -22,6 +22,9 @@ struct ViewportFrame {
     glm::mat4 viewProjection{1.0f};
     // False while the viewport has no area (nothing is drawn).
     bool visible = false;
+    // The mouse is over the 3D view or its window has the focus (last frame): letter keys (view
+    // toggles, W/A/S/D) act only then.
+    bool hasKeyboard = false;
 };
 
 }  // namespace app

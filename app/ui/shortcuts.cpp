@@ -1,8 +1,12 @@
 #include "ui/shortcuts.h"
 
+#include <cstdio>
+#include <string>
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // GetTopMostPopupModal, ClosePopupsExceptModals: menus vs. modals
 
 #include "model/document_edits.h"
 #include "model/view_framing.h"
@@ -20,17 +24,20 @@ constexpr ShortcutLine kShortcuts[] = {
     {"W A S D", "fly forward / left / back / right"},
     {"Q / E", "fly down / up"},
     {"Shift", "fly 4x faster"},
-    {"Mouse wheel", "change the fly speed"},
-    {"Middle drag, Alt+left drag", "orbit around the point under the cursor"},
+    {"Mouse wheel", "dolly towards the point under the cursor"},
+    {"Shift+wheel", "change the fly speed (also in the toolbar)"},
+    {"Middle drag, Alt+left drag", "orbit around the point under the cursor (else the current key's look-at)"},
     {"Left click on a glyph", "make that keyframe current"},
     {"Drag a green handle", "change the current key's tangent length"},
     {"Ctrl+N", "insert a keyframe from the view after the current one"},
     {"Ctrl+U", "update the current keyframe from the view"},
-    {"Insert / Delete", "insert an empty keyframe / delete the current one"},
+    {"Insert", "insert a keyframe on the path, halfway (in time) to the next key"},
+    {"Delete", "delete the current keyframe"},
     {"Home / Page Up / Page Down / End", "first / previous / next / last keyframe"},
     {"Space", "play / pause"},
     {"Backspace", "stop (back to t = 0)"},
-    {"V", "look through the path camera"},
+    {"V", "look through the path camera (overlays hidden)"},
+    {"O", "show the overlays while looking through"},
     {"G / L / P / T / C", "show keyframes / look-at lines / path / tangent handles / path camera"},
     {"F", "frame the whole path"},
     {"Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y", "undo, redo, redo"},
@@ -38,7 +45,8 @@ constexpr ShortcutLine kShortcuts[] = {
     {"Ctrl+E", "export (glTF, nerfstudio, CSV)"},
     {"Ctrl+R", "render the flythrough (PNG frames or a video)"},
     {"Ctrl+Q", "quit"},
-    {"F1", "this window"},
+    {"F1", "this window (Esc closes it, and open menus)"},
+    {"", "letter keys act when the mouse is over the 3D view or it has focus"},
 };
 
 void handleCtrl(EditorState& s, EditorUi& ui, const KeyPress& k, bool typing) {
@@ -70,22 +78,49 @@ void handleCtrl(EditorState& s, EditorUi& ui, const KeyPress& k, bool typing) {
     }
 }
 
+// Flip a view toggle and say so in the status bar.
+void toggle(EditorState& s, bool& flag, const char* what) {
+    flag = !flag;
+    s.statusMessage = std::string(what) + (flag ? " shown" : " hidden");
+}
+
+// A letter key: acts on the 3D view, so only when the viewport has the mouse or the focus.
+void handleLetter(EditorState& s, const KeyPress& k) {
+    switch (k.key) {
+        case GLFW_KEY_V:
+            s.view.lookThroughPathCamera = !s.view.lookThroughPathCamera;
+            s.statusMessage = s.view.lookThroughPathCamera
+                                  ? "looking through the path camera (V flies again, O shows the overlays)"
+                                  : "flying the free camera";
+            break;
+        case GLFW_KEY_O: toggle(s, s.view.overlaysInLookThrough, "overlays while looking through:"); break;
+        case GLFW_KEY_G: toggle(s, s.view.keyframes, "keyframes"); break;
+        case GLFW_KEY_L: toggle(s, s.view.lookAtLines, "look-at lines"); break;
+        case GLFW_KEY_P: toggle(s, s.view.path, "path"); break;
+        case GLFW_KEY_T: toggle(s, s.view.tangentHandles, "tangent handles"); break;
+        case GLFW_KEY_C: toggle(s, s.view.pathCamera, "path camera"); break;
+        case GLFW_KEY_F: {
+            frameWholePath(s);
+            char text[96];
+            std::snprintf(text, sizeof text, "framed the whole path (fly speed %.1f units/s kept)", s.camera.speed);
+            s.statusMessage = text;
+            break;
+        }
+        default: break;
+    }
+}
+
+bool isLetter(int key) { return key >= GLFW_KEY_A && key <= GLFW_KEY_Z; }
+
 void handlePlain(EditorState& s, const KeyPress& k) {
     switch (k.key) {
         case GLFW_KEY_SPACE: togglePlay(s.playback, s.path.duration()); break;
         case GLFW_KEY_BACKSPACE: stopPlayback(s.playback); break;
-        case GLFW_KEY_V: s.view.lookThroughPathCamera = !s.view.lookThroughPathCamera; break;
-        case GLFW_KEY_G: s.view.keyframes = !s.view.keyframes; break;
-        case GLFW_KEY_L: s.view.lookAtLines = !s.view.lookAtLines; break;
-        case GLFW_KEY_P: s.view.path = !s.view.path; break;
-        case GLFW_KEY_T: s.view.tangentHandles = !s.view.tangentHandles; break;
-        case GLFW_KEY_C: s.view.pathCamera = !s.view.pathCamera; break;
-        case GLFW_KEY_F: frameWholePath(s); break;
         case GLFW_KEY_HOME: stepSelection(s, KeyStep::First); break;
         case GLFW_KEY_END: stepSelection(s, KeyStep::Last); break;
         case GLFW_KEY_PAGE_UP: stepSelection(s, KeyStep::Previous); break;
         case GLFW_KEY_PAGE_DOWN: stepSelection(s, KeyStep::Next); break;
-        case GLFW_KEY_INSERT: insertEmptyKeyframe(s); break;
+        case GLFW_KEY_INSERT: insertKeyframeOnPath(s); break;
         case GLFW_KEY_DELETE: deleteCurrentKeyframe(s); break;
         default: break;
     }
@@ -96,15 +131,39 @@ void handlePlain(EditorState& s, const KeyPress& k) {
 void handleShortcuts(EditorState& s, EditorUi& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool typing = io.WantTextInput;
-    const bool modal = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+    // A modal (a prompt, a dialog, the render progress) has the keyboard; a menu or a combo's
+    // list (a non-modal popup) does not keep the global shortcuts from acting.
+    const bool modal = ImGui::GetTopMostPopupModal() != nullptr;
+    bool menuOpen = !modal && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
     for (const KeyPress& k : s.keyPresses) {
         if (k.key == GLFW_KEY_F1) {
             ui.showShortcuts = !ui.showShortcuts;
             continue;
         }
         if (modal) continue;
-        if (k.mods & GLFW_MOD_CONTROL) handleCtrl(s, ui, k, typing);
-        else if (!typing && !(k.mods & GLFW_MOD_ALT)) handlePlain(s, k);
+        if (k.key == GLFW_KEY_ESCAPE) {  // closes the open menu, else the F1 window
+            if (menuOpen) {
+                ImGui::ClosePopupsExceptModals();
+                menuOpen = false;
+            } else if (ui.showShortcuts) {
+                ui.showShortcuts = false;
+            }
+            continue;
+        }
+        if (k.mods & GLFW_MOD_CONTROL) {
+            if (menuOpen) {  // the shortcut wins over the menu, which closes
+                ImGui::ClosePopupsExceptModals();
+                menuOpen = false;
+            }
+            handleCtrl(s, ui, k, typing);
+            continue;
+        }
+        if (typing || menuOpen || (k.mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) continue;
+        if (isLetter(k.key)) {
+            if (s.viewport.hasKeyboard) handleLetter(s, k);
+        } else {
+            handlePlain(s, k);
+        }
     }
     s.keyPresses.clear();
 }
@@ -123,7 +182,8 @@ void drawShortcutsWindow(EditorUi& ui) {
             for (const ShortcutLine& line : kShortcuts) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
-                ImGui::TextUnformatted(line.keys);
+                if (line.keys[0] == '\0') ImGui::TextDisabled("note");
+                else ImGui::TextUnformatted(line.keys);
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(line.action);
             }

@@ -9,3 +9,9 @@ add_executable(reliability_tests undo_property_tests.cpp)
 target_link_libraries(reliability_tests PRIVATE editor_model doctest::doctest)
 target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 doctest_discover_tests(reliability_tests TEST_PREFIX "reliability: ")
+
+# Issue 14's first-use items on the model; links the CLI to compare its verdict with the editor's.
+add_executable(first_use_tests first_use_tests.cpp)
+target_link_libraries(first_use_tests PRIVATE editor_model editor_cli doctest::doctest)
+target_compile_options(first_use_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(first_use_tests TEST_PREFIX "model: first use: ")

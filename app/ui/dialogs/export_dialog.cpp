@@ -8,6 +8,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+
+#include "model/count_text.h"
 #include <imgui_stdlib.h>
 
 #include "campath/frame_sampling.h"
@@ -129,8 +131,8 @@ void drawSettings(const EditorState& s, ExportDialog& d) {
     ImGui::PopItemWidth();
 
     const std::size_t frames = campath::estimatedFrameCount(s.path, d.fps).value_or(0);
-    ImGui::TextDisabled("%zu keyframes, %.2f s: about %zu frames; aspect ratio %.4f", s.document.keyframes.size(),
-                        s.path.duration(), frames, double(d.width) / double(d.height));
+    ImGui::TextDisabled("%s, %.2f s: about %s; aspect ratio %.4f", countText(s.document.keyframes.size(), "keyframe").c_str(),
+                        s.path.duration(), countText(frames, "frame").c_str(), double(d.width) / double(d.height));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "campath/scene_file.h"
 #include "campath/stale_temporaries.h"
 #include "ui/dialogs/file_change_prompt.h"
+#include "model/count_text.h"
 #include "model/diagnostic_text.h"
 #include "model/document_edits.h"
 
@@ -15,6 +16,9 @@ namespace {
 
 const char* kUnsavedPopup = "Unsaved changes";
 const char* kErrorPopup = "Problem##file-error";
+const char* kSaveErrorsPopup = "Save with errors?";
+
+void drawSaveWithErrorsPrompt(EditorState& s, FileUi& f);
 
 std::string absolutePath(const std::string& path) {
     std::error_code ec;
@@ -48,7 +52,15 @@ bool saveDocumentTo(EditorState& s, FileUi& f, const std::string& path, bool ove
 
 namespace {
 
-bool saveTo(EditorState& s, FileUi& f, const std::string& path) { return saveDocumentTo(s, f, path, false); }
+// Save to `path`, unless the path has errors: then ask Save anyway / Cancel first (false).
+bool saveTo(EditorState& s, FileUi& f, const std::string& path) {
+    if (campath::hasErrors(s.diagnostics) && !s.automated) {
+        f.errorSavePath = path;
+        f.askSaveWithErrors = true;
+        return false;
+    }
+    return saveDocumentTo(s, f, path, false);
+}
 
 // Run the action the prompt was guarding.
 void runPending(EditorState& s, FileUi& f) {
@@ -108,7 +120,7 @@ bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
     std::size_t warnings = loaded.diagnostics.size();
     s.statusMessage = "Opened " + s.filePath;
     if (warnings)
-        s.statusMessage += " (" + std::to_string(warnings) + " warning(s): " +
+        s.statusMessage += " (" + countText(warnings, "warning") + ": " +
                            diagnosticDisplayText(loaded.diagnostics[0], s.document.keyframes.size()) + ")";
     if (!s.automated) {
         rememberRecentFile(s.config, s.filePath);
@@ -157,12 +169,16 @@ void drawFileDialogs(EditorState& s, FileUi& f) {
             openFileNow(s, f, *chosen);
         } else if (saveTo(s, f, *chosen)) {
             runPending(s, f);  // "Save" in the prompt of an untitled document, then go on (if any)
-        } else {
+        } else if (!f.askSaveWithErrors) {
             f.pending = PendingAction::None;  // the save failed: the guarded action is off
         }
     } else if (browsed.cancelled) {
         f.pending = PendingAction::None;  // Save As cancelled after "Save" in the prompt
     }
+
+    // Save anyway / Cancel for a path with errors (after the prompt and browser that ask for it:
+    // their popup closes this frame, so this one opens next frame).
+    drawSaveWithErrorsPrompt(s, f);
 
     // Save / Discard / Cancel.
     if (f.askUnsaved) {
@@ -178,7 +194,7 @@ void drawFileDialogs(EditorState& s, FileUi& f) {
             ImGui::CloseCurrentPopup();
             if (s.filePath.empty()) requestSaveAs(s, f);  // runPending() follows the Save As
             else if (saveTo(s, f, s.filePath)) runPending(s, f);
-            else f.pending = PendingAction::None;
+            else if (!f.askSaveWithErrors) f.pending = PendingAction::None;
         }
         ImGui::SameLine();
         if (ImGui::Button("Discard", ImVec2(90, 0))) {
@@ -193,6 +209,45 @@ void drawFileDialogs(EditorState& s, FileUi& f) {
         ImGui::EndPopup();
     }
 }
+
+namespace {
+
+void drawSaveWithErrorsPrompt(EditorState& s, FileUi& f) {
+    if (f.askSaveWithErrors) {
+        ImGui::OpenPopup(kSaveErrorsPopup);
+        f.askSaveWithErrors = false;
+    }
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kSaveErrorsPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    std::size_t errors = 0;
+    for (const campath::Diagnostic& d : s.diagnostics) errors += d.severity == campath::Diagnostic::Severity::Error;
+    const campath::Diagnostic* first = campath::firstError(s.diagnostics);
+    ImGui::Text("The path has %s; camera-editor info, sample, export and render refuse this file:",
+                countText(errors, "error").c_str());
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+    if (first) ImGui::TextUnformatted(diagnosticDisplayText(*first, s.document.keyframes.size()).c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::Spacing();
+    if (ImGui::Button("Save anyway", ImVec2(110, 0))) {
+        ImGui::CloseCurrentPopup();
+        if (saveDocumentTo(s, f, f.errorSavePath, false)) {
+            s.statusMessage += " (with " + countText(errors, "error") + ")";
+            runPending(s, f);
+        } else {
+            f.pending = PendingAction::None;
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(ImGuiKey_Escape)) {
+        ImGui::CloseCurrentPopup();
+        f.pending = PendingAction::None;
+        s.statusMessage = "not saved: the path has " + countText(errors, "error");
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace
 
 std::string windowTitle(const EditorState& s) {
     const std::string name = s.filePath.empty() ? "untitled" : std::filesystem::path(s.filePath).filename().string();

@@ -20,6 +20,10 @@ struct FileUi {
     std::string errorTitle;
     std::string errorMessage;
     bool showError = false;   // open the modal this frame
+    // A save asked for while the path has errors (the CLI would refuse the file): the file it
+    // would write, waiting for Save anyway / Cancel.
+    std::string errorSavePath;
+    bool askSaveWithErrors = false;  // open the prompt this frame
 };
 
 // File commands. Each that would drop unsaved changes first asks Save / Discard / Cancel.
@@ -31,6 +35,8 @@ void requestOpenFile(EditorState& state, FileUi& files, const std::string& path)
 // Quit (Ctrl+Q, the window's close button): sets state.quit once the prompt allows it.
 void requestQuit(EditorState& state, FileUi& files);
 // File > Save: to the document's file, or Save As for an untitled document. True when written.
+// While the path has errors (state.diagnostics, the CLI's check) it asks first: "Save anyway" /
+// "Cancel" (false until answered).
 bool saveDocument(EditorState& state, FileUi& files);
 // Save to `path` now. Unless `overwriteChanges`, a file that another program changed since this
 // editor opened or saved it is not written: the Overwrite / Save As / Reload prompt opens

@@ -5,6 +5,8 @@
 
 #include <imgui.h>
 
+#include "model/count_text.h"
+
 #include "model/autosave.h"
 #include "model/view_framing.h"
 
@@ -38,7 +40,8 @@ void drawRecoveryPrompt(EditorState& s, Autosave& a, FileUi& files) {
     ImGui::Text("camera-editor did not exit cleanly last time.");
     ImGui::Text("A recovery copy of %s from %s was found.", name.c_str(), entry.savedAt.c_str());
     if (!entry.originalPath.empty()) ImGui::TextDisabled("%s", entry.originalPath.c_str());
-    if (a.pending.size() > 1) ImGui::TextDisabled("(%zu more recovery copies after this one)", a.pending.size() - 1);
+    if (a.pending.size() > 1)
+        ImGui::TextDisabled("(%s more after this one)", countText(a.pending.size() - 1, "recovery copy", "recovery copies").c_str());
     ImGui::Spacing();
     ImGui::TextWrapped("Restore opens it as unsaved changes of that file; save to keep them.");
     ImGui::Spacing();

@@ -9,6 +9,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+
+#include "model/count_text.h"
 #include <imgui_stdlib.h>
 
 #include "campath/frame_sampling.h"
@@ -88,8 +90,8 @@ void drawSettings(const EditorState& s, RenderDialog& d) {
     ImGui::TextDisabled("%s", video ? "a video encoded by ffmpeg (even width and height)"
                                     : "a folder of frame_000000.png, ... (or name a .mp4 file for a video)");
     const std::size_t frames = campath::estimatedFrameCount(s.path, d.fps).value_or(0);
-    ImGui::TextDisabled("%zu keyframes, %.2f s: about %zu frames", s.document.keyframes.size(), s.path.duration(),
-                        frames);
+    ImGui::TextDisabled("%s, %.2f s: about %s", countText(s.document.keyframes.size(), "keyframe").c_str(),
+                        s.path.duration(), countText(frames, "frame").c_str());
 }
 
 void drawProgress(RenderDialog& d, bool keys) {

@@ -43,7 +43,12 @@ void editMenu(EditorState& s) {
     const bool has = !s.document.keyframes.empty();
     if (ImGui::MenuItem("Insert keyframe from view", "Ctrl+N")) insertKeyframeFromView(s);
     if (ImGui::MenuItem("Update keyframe from view", "Ctrl+U", false, has)) updateKeyframeFromView(s);
-    if (ImGui::MenuItem("Insert empty keyframe", "Insert")) insertEmptyKeyframe(s);
+    if (ImGui::MenuItem("Insert keyframe on the path", "Insert", false, s.document.keyframes.size() >= 2))
+        insertKeyframeOnPath(s);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("A key halfway (in time) along the segment after the current one, on the path");
+    if (ImGui::MenuItem("Insert empty keyframe")) insertEmptyKeyframe(s);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The thesis' Insert: an all-zero key at the origin (flagged until set)");
     if (ImGui::MenuItem("Delete keyframe", "Delete", false, has)) deleteCurrentKeyframe(s);
     ImGui::EndMenu();
 }
@@ -56,6 +61,7 @@ void viewMenu(EditorState& s) {
     ImGui::MenuItem("Tangent handles", "T", &s.view.tangentHandles);
     ImGui::MenuItem("Path camera", "C", &s.view.pathCamera);
     ImGui::MenuItem("Look through path camera", "V", &s.view.lookThroughPathCamera);
+    ImGui::MenuItem("Overlays while looking through", "O", &s.view.overlaysInLookThrough);
     ImGui::Separator();
     if (ImGui::MenuItem("Frame whole path", "F")) frameWholePath(s);
     if (ImGui::MenuItem("View from current keyframe", nullptr, false, !s.document.keyframes.empty()))

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "model/count_text.h"
 #include "model/diagnostic_text.h"
 
 namespace app {
@@ -11,6 +12,11 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 2));
     ImGui::Begin("##status", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
     ImGui::PopStyleVar();
+    // The last action's result first, then the path's worst problem.
+    if (!s.statusMessage.empty()) {
+        ImGui::TextUnformatted(s.statusMessage.c_str());
+        if (!s.diagnostics.empty()) ImGui::SameLine(0.0f, 24.0f);
+    }
     if (!s.diagnostics.empty()) {
         const campath::Diagnostic* shown = campath::firstError(s.diagnostics);
         if (!shown) shown = &s.diagnostics.front();
@@ -32,11 +38,11 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
             }
             ImGui::EndTooltip();
         }
-    } else {
-        ImGui::TextUnformatted(s.statusMessage.empty() ? "Ready. F1 shows the shortcuts." : s.statusMessage.c_str());
+    } else if (s.statusMessage.empty()) {
+        ImGui::TextUnformatted("Ready. F1 shows the shortcuts.");
     }
     char right[128];
-    std::snprintf(right, sizeof right, "%zu keyframes | %.2f s | %.1f fps", s.document.keyframes.size(),
+    std::snprintf(right, sizeof right, "%s | %.2f s | %.1f fps", countText(s.document.keyframes.size(), "keyframe").c_str(),
                   s.path.duration(), ImGui::GetIO().Framerate);
     const float width = ImGui::CalcTextSize(right).x;
     ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f, rect.size.x - width - 10.0f));

@@ -21,7 +21,7 @@ void drawToolbarPanel(EditorState& s, const PanelRect& rect) {
     ImGui::SameLine();
     ImGui::Checkbox("Loop", &p.loop);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - 560.0f));
+    ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - 700.0f));
     double t = p.time;
     const double zero = 0.0, end = duration > 0.0 ? duration : 1.0;
     if (ImGui::SliderScalar("##time", ImGuiDataType_Double, &t, &zero, &end, "", ImGuiSliderFlags_AlwaysClamp))
@@ -33,6 +33,12 @@ void drawToolbarPanel(EditorState& s, const PanelRect& rect) {
     ImGui::SetNextItemWidth(70);
     const double rateLo = 0.05, rateHi = 20.0;
     ImGui::DragScalar("rate", ImGuiDataType_Double, &p.rate, 0.01f, &rateLo, &rateHi, "x%.2f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    const double speedLo = kMinFlySpeed, speedHi = kMaxFlySpeed;
+    ImGui::DragScalar("fly speed", ImGuiDataType_Double, &s.camera.speed, 0.05f, &speedLo, &speedHi, "%.2f",
+                      ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Free camera speed, units/s (Shift+wheel over the view)");
     ImGui::SameLine();
     ImGui::Checkbox("Look through path camera", &s.view.lookThroughPathCamera);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the animation as the path camera sees it (V)");

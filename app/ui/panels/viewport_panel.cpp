@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #define GLFW_INCLUDE_NONE
@@ -13,6 +14,7 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
+#include "model/view_navigation.h"
 #include "gfx/path_renderer.h"
 
 namespace app {
@@ -58,7 +60,11 @@ double closestOnLine(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3&
 
 void handleKeyboardFlight(EditorState& s, double seconds) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || io.KeyCtrl || io.KeySuper || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    // Letters fly only when the viewport has the mouse or the focus, never while a text field or
+    // a menu has the keyboard.
+    if (!s.viewport.hasKeyboard || io.WantTextInput || io.KeyCtrl || io.KeySuper ||
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+        return;
     glm::dvec3 move(0.0);
     if (ImGui::IsKeyDown(ImGuiKey_W)) move.z += 1;
     if (ImGui::IsKeyDown(ImGuiKey_S)) move.z -= 1;
@@ -67,6 +73,10 @@ void handleKeyboardFlight(EditorState& s, double seconds) {
     if (ImGui::IsKeyDown(ImGuiKey_E)) move.y += 1;
     if (ImGui::IsKeyDown(ImGuiKey_Q)) move.y -= 1;
     if (move == glm::dvec3(0.0)) return;
+    if (s.view.lookThroughPathCamera) {  // the path camera is not flown by hand: say how to get back
+        s.statusMessage = "looking through the path camera: press V (or untick \"Look through path camera\") to fly";
+        return;
+    }
     // Long frames (a loaded machine) still move, but never jump more than 0.1 s at once.
     const double dt = std::min(seconds, 0.1) * (io.KeyShift ? kShiftSpeedFactor : 1.0);
     flyCamera(s.camera, move, dt);
@@ -125,16 +135,32 @@ void handleMouse(EditorState& s, const PanelRect& rect) {
     const ImVec2 mouse = io.MousePos;
     const bool active = ImGui::IsItemActive();
     const bool hovered = ImGui::IsItemHovered();
-    if (hovered && io.MouseWheel != 0.0f) scaleFlySpeed(s.camera, io.MouseWheel);
+    // Shift+wheel: fly speed (some systems turn Shift+wheel into a horizontal wheel).
+    const float wheel = io.MouseWheel != 0.0f ? io.MouseWheel : io.KeyShift ? io.MouseWheelH : 0.0f;
+    if (hovered && wheel != 0.0f && io.KeyShift) {
+        scaleFlySpeed(s.camera, wheel);
+        char text[64];
+        std::snprintf(text, sizeof text, "fly speed %.2f units/s", s.camera.speed);
+        s.statusMessage = text;
+    }
     if (s.view.lookThroughPathCamera) return;  // the path camera is not steered by hand
+    // Wheel: dolly towards the point under the cursor (Blender's habit).
+    if (hovered && wheel != 0.0f && !io.KeyShift) {
+        const glm::dvec3 ray = pixelRay(s.viewport, mouse);
+        dollyCamera(s.camera, ray, castRay(s.scene, s.camera.position, ray), wheel);
+    }
 
-    // Orbit: middle drag or Alt + left drag, around the scene point under the cursor at the press.
+    // Orbit: middle drag or Alt + left drag, around the scene point under the cursor at the press
+    // (nothing near under it: the current key's look-at point).
     const bool orbitPress = hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) ||
                                         (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)));
     if (orbitPress) {
         const glm::dvec3 ray = pixelRay(s.viewport, mouse);
         const auto hit = castRay(s.scene, s.camera.position, ray);
-        s.orbit = {true, s.camera.position + ray * (hit ? *hit : 10.0)};
+        const campath::KeyframeList& keys = s.document.keyframes;
+        const std::optional<glm::dvec3> lookAt =
+            keys.empty() ? std::nullopt : std::optional<glm::dvec3>(keys[keys.current()].lookAt);
+        s.orbit = {true, orbitPivot(s.camera.position, ray, hit, lookAt)};
         // Face the pivot without a jump of the pivot on screen: look at it from where we are.
         lookAlong(s.camera, s.orbit.pivot - s.camera.position);
     }
@@ -171,10 +197,11 @@ ImU32 colourU32(const float c[3], float alpha = 1.0f) { return ImGui::ColorConve
 
 void drawOverlay(EditorState& s, const PanelRect& rect) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ViewToggles shown = shownOverlays(s.view);  // none while looking through, unless asked for
     const campath::KeyframeList& keys = s.document.keyframes;
     const ViewportFrame& v = s.viewport;
     const ImVec2 lo = rect.pos, hi(rect.pos.x + rect.size.x, rect.pos.y + rect.size.y);
-    if (s.view.keyframes) {
+    if (shown.keyframes) {
         // Numbers: skip a label that would sit on the previous one (dense paths stay readable).
         ImVec2 last(-1e9f, -1e9f);
         char text[32];
@@ -196,7 +223,7 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
             dl->AddText(ImVec2(sp.x + 5, sp.y - 17), colour, text);
         }
     }
-    if (s.view.tangentHandles && !keys.empty() && keys.current() < s.path.keyframeCount()) {
+    if (shown.tangentHandles && !keys.empty() && keys.current() < s.path.keyframeCount()) {
         const std::size_t k = keys.current();
         const glm::dvec3 t = s.path.keyTangent(k) / 3.0;
         if (glm::length(t) > 1e-9) {
@@ -212,9 +239,11 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
     // HUD.
     char hud[160];
     if (s.view.lookThroughPathCamera)
-        std::snprintf(hud, sizeof hud, "Path camera  t = %.2f s", s.playback.time);
+        std::snprintf(hud, sizeof hud, "Path camera  t = %.2f s  (V fly again, O overlays %s)", s.playback.time,
+                      s.view.overlaysInLookThrough ? "on" : "off");
     else
-        std::snprintf(hud, sizeof hud, "Free camera  %.1f units/s  (RMB look, WASD QE, wheel speed)", s.camera.speed);
+        std::snprintf(hud, sizeof hud, "Free camera  %.1f units/s  (RMB look, WASD QE, wheel dolly, Shift+wheel speed)",
+                      s.camera.speed);
     dl->AddText(ImVec2(lo.x + 9, lo.y + 7), IM_COL32(0, 0, 0, 150), hud);
     dl->AddText(ImVec2(lo.x + 8, lo.y + 6), IM_COL32(255, 255, 255, 230), hud);
     if (keys.empty()) {
@@ -258,6 +287,8 @@ void drawViewportPanel(EditorState& s, const PanelRect& rect, double seconds) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
     ImGui::Begin("##viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
     ImGui::PopStyleVar(2);
+    // Letter keys reach the 3D view while the mouse is over it or its window has the focus.
+    s.viewport.hasKeyboard = ImGui::IsWindowHovered() || ImGui::IsWindowFocused();
     handleKeyboardFlight(s, seconds);
     updateViewportCamera(s, rect);
     if (rect.size.x >= 1.0f && rect.size.y >= 1.0f) {
