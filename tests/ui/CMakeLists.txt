@@ -34,6 +34,18 @@ if(XVFB_RUN)
     add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    # Issue 14's first-use items driven by real keys: shortcuts through an open menu, Insert on the
+    # path, a letter typed into a text field.
+    foreach(first_use_case IN ITEMS "menu|with a menu open F is ignored, Esc closes it, Ctrl+N inserts"
+                                    "insert|Insert puts the new key on the path (checked with sample)"
+                                    "typing|a letter typed into a text field does not act on the view")
+      string(REPLACE "|" ";" parts "${first_use_case}")
+      list(GET parts 0 name)
+      list(GET parts 1 what)
+      add_test(NAME "gui: first use: ${what}"
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/first_use_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE} ${name})
+      set_tests_properties("gui: first use: ${what}" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    endforeach()
     add_test(NAME "gui: autosave, SIGKILL, restore with Enter, save"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recovery_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: autosave, SIGKILL, restore with Enter, save" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
