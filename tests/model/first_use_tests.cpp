@@ -143,7 +143,7 @@ TEST_CASE("insert on path: the new key lies on the old path, the new path still 
     }
 }
 
-TEST_CASE("insert on path: the last key of an open path splits the segment before it; fewer than 2 keys refuse") {
+TEST_CASE("insert on path: the last key of an open path splits the segment before it, fewer than 2 keys refuse") {
     app::EditorState s;
     app::replaceDocument(s, line(3), "");
     s.document.keyframes.last();
@@ -159,7 +159,7 @@ TEST_CASE("insert on path: the last key of an open path splits the segment befor
     CHECK_FALSE(s.history.canUndo());
 }
 
-TEST_CASE("insert on path: a pinned duration is shared by the two halves; the split segment keeps its time") {
+TEST_CASE("insert on path: a pinned duration is shared by the two halves, the split segment keeps its time") {
     app::EditorState s;
     Document d = line(3);
     Keyframe k0 = d.keyframes[0];
@@ -399,7 +399,7 @@ TEST_CASE("text: counts take the noun in the number they need") {
     CHECK(app::describeChange(line(3), line(2)) == "delete key 3");
 }
 
-TEST_CASE("look-through: overlays hidden unless asked for; free flight shows what is set") {
+TEST_CASE("look-through: overlays hidden unless asked for, free flight shows what is set") {
     app::ViewToggles v;
     CHECK(app::shownOverlays(v).path);
     v.lookThroughPathCamera = true;
@@ -418,7 +418,7 @@ TEST_CASE("look-through: overlays hidden unless asked for; free flight shows wha
     CHECK_FALSE(shown.lookAtLines);  // the user's own toggles still count
 }
 
-TEST_CASE("navigation: orbit pivot under the cursor, else the current key's look-at; dolly towards the cursor") {
+TEST_CASE("navigation: orbit pivot under the cursor, else the current key's look-at, dolly towards the cursor") {
     const glm::dvec3 eye(0, 5, 0), ray(0, 0, -1);
     CHECK(app::orbitPivot(eye, ray, 8.0, glm::dvec3(1, 2, 3)) == glm::dvec3(0, 5, -8));
     CHECK(app::orbitPivot(eye, ray, std::nullopt, glm::dvec3(1, 2, 3)) == glm::dvec3(1, 2, 3));

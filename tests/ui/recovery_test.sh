@@ -31,6 +31,9 @@ timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
 log "first editor is up (pid $pid)"
 sleep 2
 xdotool mousemove 300 250
+sleep 0.4
+# Fly a little first: Ctrl+N at key 1's own pose (where the editor opens) is refused.
+xdotool keydown w; sleep 0.6; xdotool keyup w; sleep 0.5
 xdotool key ctrl+n
 log "pressed Ctrl+N"
 copy=

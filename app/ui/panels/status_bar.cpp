@@ -1,5 +1,8 @@
 #include "ui/panels/status_bar.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include <imgui.h>
 
 #include "model/count_text.h"
@@ -12,6 +15,13 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 2));
     ImGui::Begin("##status", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
     ImGui::PopStyleVar();
+    char right[128];
+    std::snprintf(right, sizeof right, "%s | %.2f s | %.1f fps", countText(s.document.keyframes.size(), "keyframe").c_str(),
+                  s.path.duration(), ImGui::GetIO().Framerate);
+    const float width = ImGui::CalcTextSize(right).x;
+    // The left part is clipped before the counts on the right (long messages never overprint them).
+    const ImVec2 origin = ImGui::GetWindowPos();
+    ImGui::PushClipRect(origin, ImVec2(origin.x + std::max(0.0f, rect.size.x - width - 24.0f), origin.y + rect.size.y), true);
     // The last action's result first, then the path's worst problem.
     if (!s.statusMessage.empty()) {
         ImGui::TextUnformatted(s.statusMessage.c_str());
@@ -41,11 +51,8 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
     } else if (s.statusMessage.empty()) {
         ImGui::TextUnformatted("Ready. F1 shows the shortcuts.");
     }
-    char right[128];
-    std::snprintf(right, sizeof right, "%s | %.2f s | %.1f fps", countText(s.document.keyframes.size(), "keyframe").c_str(),
-                  s.path.duration(), ImGui::GetIO().Framerate);
-    const float width = ImGui::CalcTextSize(right).x;
-    ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f, rect.size.x - width - 10.0f));
+    ImGui::PopClipRect();
+    ImGui::SameLine(std::max(0.0f, rect.size.x - width - 10.0f));
     ImGui::TextDisabled("%s", right);
     ImGui::End();
 }
