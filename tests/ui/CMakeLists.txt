@@ -38,7 +38,8 @@ if(XVFB_RUN)
     # path, a letter typed into a text field.
     foreach(first_use_case IN ITEMS "menu|with a menu open F is ignored, Esc closes it, Ctrl+N inserts"
                                     "insert|Insert puts the new key on the path (checked with sample)"
-                                    "typing|a letter typed into a text field does not act on the view")
+                                    "typing|a letter typed into a text field does not act on the view"
+                                    "save-errors|saving a path with errors asks, Esc cancels, Save anyway writes")
       string(REPLACE "|" ";" parts "${first_use_case}")
       list(GET parts 0 name)
       list(GET parts 1 what)

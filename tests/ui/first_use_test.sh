@@ -9,6 +9,9 @@
 #           Ctrl+N with the menu open (key C next to B).
 #   insert  Insert with key 1 current: the saved key 2 lies on the old path halfway (in time)
 #           along segment 1, checked against `camera-editor sample` of the original file.
+#   save-errors  type velocity 0 into keys 1 and 2 (the CLI refuses two adjacent zero velocities),
+#           Ctrl+S: the "Save with errors?" prompt asks; Esc cancels (nothing written); Ctrl+S again and
+#           "Save anyway" writes it, and `camera-editor info` refuses the saved file.
 #   typing  fly a little; double-click key 1's velocity field, move the mouse over the view and
 #           type "7f" Enter: the velocity becomes 7 and the F typed into the field does not frame
 #           the view (Ctrl+N then inserts at the flown pose).
@@ -57,6 +60,22 @@ case "$case" in
     xdotool key Insert; sleep 0.8
     log "Insert"
     ;;
+  save-errors)
+    zero() { xdotool mousemove 1048 198 click --repeat 2 --delay 80 1; sleep 0.6; xdotool type --delay 120 "0"; xdotool key Return; sleep 0.6; }
+    zero
+    xdotool mousemove 1012 114 click 1; sleep 0.6   # next keyframe (">")
+    zero
+    view
+    xdotool key ctrl+s; sleep 1.2
+    xdotool key Escape; sleep 0.8
+    [ -e "$work/scene.json.bak" ] && { log "saved although the prompt was cancelled"; exit 1; }
+    cmp -s "$work/scene.json" "$work/original.json" || { log "the file changed although the prompt was cancelled"; exit 1; }
+    log "Ctrl+S asked, Esc cancelled: nothing written"
+    xdotool key ctrl+s; sleep 1.2
+    xdotool mousemove 409 400 click 1; sleep 1   # "Save anyway" (the prompt is centred in 1280x720)
+    [ -e "$work/scene.json.bak" ] || { log "Save anyway did not save"; exit 1; }
+    log "Save anyway saved"
+    ;;
   typing)
     fly 1.0
     xdotool mousemove 1048 198 click --repeat 2 --delay 80 1; sleep 0.8   # key 1's velocity field
@@ -68,8 +87,7 @@ case "$case" in
     log "typed 7f Enter in the velocity field, Ctrl+N"
     ;;
 esac
-before=$(stat -c %Y.%N "$work/scene.json")
-xdotool key ctrl+s
+[ "$case" = save-errors ] || xdotool key ctrl+s
 for i in $(seq 1 100); do
   [ -e "$work/scene.json.bak" ] && break
   sleep 0.2
@@ -90,6 +108,12 @@ DRIVE
 chmod +x "$work/drive.sh"
 timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$case"
 
+if [ "$case" = save-errors ]; then
+  if "$editor" info "$work/scene.json" > /dev/null 2> "$work/info.err"; then
+    echo "first_use_test: the CLI accepted the file saved with errors"; exit 1
+  fi
+  echo "first_use_test: the CLI refuses it: $(cat "$work/info.err")"
+fi
 if [ "$case" = insert ]; then
   "$editor" info "$work/original.json" > "$work/info.json"
   "$editor" sample "$work/original.json" --fps 20000 > "$work/samples.csv"
@@ -131,6 +155,10 @@ elif case == "insert":
     assert dl < 1e-6, f"the inserted key's look-at is {dl} from the old path's"
     assert min(old[0]["velocity"], old[1]["velocity"]) - 1e-9 <= k["velocity"] <= max(old[0]["velocity"], old[1]["velocity"]) + 1e-9
     assert k["position"] != [0, 0, 0], "an all-zero key was inserted"
+elif case == "save-errors":
+    assert len(new) == len(old), f"expected {len(old)} keyframes, found {len(new)}"
+    assert new[0]["velocity"] == 0.0 and new[1]["velocity"] == 0.0, "the zero velocities were not saved"
+    assert new[2:] == old[2:], "other keys changed"
 elif case == "typing":
     assert len(new) == len(old) + 1, f"expected {len(old) + 1} keyframes, found {len(new)}"
     assert new[0]["velocity"] == 7.0, f"key 1's velocity is {new[0]['velocity']}, not the typed 7"
