@@ -17,9 +17,11 @@ add_library(editor_model STATIC
   model/autosave.cpp
   model/background_job.cpp
   model/demo_scene.cpp
+  model/count_text.cpp
   model/diagnostic_text.cpp
   model/disk_watch.cpp
   model/document_edits.cpp
+  model/edit_description.cpp
   model/editor_config.cpp
   model/editor_options.cpp
   model/file_identity.cpp
@@ -28,6 +30,7 @@ add_library(editor_model STATIC
   model/keyframe_capture.cpp
   model/keyframe_field.cpp
   model/key_markers.cpp
+  model/path_insertion.cpp
   model/path_revision.cpp
   model/playback.cpp
   model/recovery.cpp
@@ -36,6 +39,7 @@ add_library(editor_model STATIC
   model/velocity_samples.cpp
   model/bench_edit.cpp
   model/view_framing.cpp
+  model/view_navigation.cpp
 )
 target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_model PUBLIC campath::campath Threads::Threads)
