@@ -70,6 +70,7 @@ target_link_libraries(editor_render PUBLIC editor_gfx glfw PRIVATE stb::stb)
 target_compile_options(editor_render PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_ui STATIC
+  ui/dock_layout.cpp
   ui/editor_frame.cpp
   ui/editor_window.cpp
   ui/gui_renderer.cpp
@@ -80,9 +81,11 @@ add_library(editor_ui STATIC
   ui/dialogs/file_change_prompt.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
+  ui/panels/keyframe_list_panel.cpp
   ui/panels/keyframe_sheet_panel.cpp
   ui/panels/main_menu.cpp
-  ui/panels/panel_layout.cpp
+  ui/panels/number_fields.cpp
+  ui/panels/path_settings_panel.cpp
   ui/panels/status_bar.cpp
   ui/panels/toolbar_panel.cpp
   ui/panels/velocity_panel.cpp

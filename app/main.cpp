@@ -21,8 +21,8 @@
 #include "model/editor_state.h"
 #include "ui/editor_window.h"
 #include "ui/dialogs/file_actions.h"
+#include "ui/dock_layout.h"
 #include "model/frame_stats.h"
-#include "ui/panels/panel_layout.h"
 #include "ui/dialogs/render_dialog.h"
 #include "gfx/screenshot.h"
 #include "model/view_framing.h"
@@ -56,13 +56,6 @@ double processCpuMs() {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
-// Where the 3D view is in the window (ImGui display coordinates; empty when hidden).
-void sceneRect(const app::EditorState& state, ImVec2& min, ImVec2& max) {
-    const app::ViewportFrame& v = state.viewport;
-    min = ImVec2(v.origin.x, v.origin.y);
-    max = v.visible ? ImVec2(v.origin.x + v.size.x, v.origin.y + v.size.y) : min;
 }
 
 // True while something moves or the user is interacting: render continuously, else wait for input.
@@ -108,9 +101,13 @@ bool initWindow(Editor& e, const app::EditorOptions& options) {
     }
     if (!e.renderer.init(e.state.scene, error)) {
         std::cerr << "camera-editor: OpenGL setup failed: " << error << "\n";
+        e.renderer.destroy();
         e.window.close();
         return false;
     }
+    e.state.viewport.texture = e.renderer.texture();
+    // The docking layout of the last run; none (first start) or automated: the default layout.
+    if (!e.state.automated) app::loadLayout();
     return true;
 }
 
@@ -132,8 +129,10 @@ bool loadDocument(Editor& e, const app::EditorOptions& options) {
     return true;
 }
 
-// Build and draw one editor frame into the back buffer: the GUI, the 3D view under it. `seconds`
-// is the wall time the editor's clock advances by.
+// Build and draw one editor frame into the back buffer: the GUI, then the 3D view into its
+// texture (this frame's camera and size, which the GUI just set), then the GUI over the cleared
+// back buffer (the viewport window shows the texture). `seconds` is the wall time the editor's
+// clock advances by.
 void drawFrame(Editor& e, double seconds) {
     e.window.beginFrame();
     app::buildEditorFrame(e.state, e.ui, seconds);
@@ -141,16 +140,14 @@ void drawFrame(Editor& e, double seconds) {
     int fbWidth = 0, fbHeight = 0, winWidth = 0, winHeight = 0;
     e.window.framebufferSize(fbWidth, fbHeight);
     e.window.windowSize(winWidth, winHeight);
+    if (!e.renderer.render(e.state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
+                           winHeight > 0 ? float(fbHeight) / winHeight : 1.0f))
+        e.state.statusMessage = "The 3D view cannot be drawn: its OpenGL framebuffer is incomplete.";
     glViewport(0, 0, fbWidth, fbHeight);
     glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
     // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    e.renderer.render(e.state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
-                      winHeight > 0 ? float(fbHeight) / winHeight : 1.0f, fbHeight);
-    glViewport(0, 0, fbWidth, fbHeight);
-    ImVec2 sceneMin, sceneMax;
-    sceneRect(e.state, sceneMin, sceneMax);
-    e.window.renderGui(sceneMin, sceneMax);
+    e.window.renderGui(static_cast<ImTextureID>(e.renderer.texture()));
 }
 
 // --screenshot: write the back buffer to the PNG (and the 3D view's place for --look-through).
@@ -201,6 +198,7 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
         e.window.setTitle(app::windowTitle(state));
         if (const std::string failed = app::autosaveTick(e.ui.autosave, state, glfwGetTime()); !failed.empty())
             state.statusMessage = failed;
+        if (std::string failed; !state.automated && !app::saveLayoutIfWanted(false, failed)) state.statusMessage = failed;
         app::stepRender(state, render);
         if (quitAfterRender && !app::renderInProgress(render)) {
             quitAfterRender = false;
@@ -231,6 +229,8 @@ void shutdown(Editor& e, const app::EditorOptions& options, const FrameTimes& ti
     if (!e.state.automated) {
         e.window.windowSize(e.state.config.windowWidth, e.state.config.windowHeight);
         app::saveConfig(e.state.config);
+        std::string failed;
+        if (!app::saveLayoutIfWanted(true, failed)) std::cerr << "camera-editor: " << failed << "\n";
     }
     e.ui.renderDialog.job.cancel();  // a render still running needs GLFW: stop it before the window goes
     e.renderer.destroy();

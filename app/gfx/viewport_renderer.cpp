@@ -1,32 +1,72 @@
 #include "gfx/viewport_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 namespace app {
 
 bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
-    return scene_.init(scene, error) && path_.init(error);
+    if (!scene_.init(scene, error) || !path_.init(error)) return false;
+    glGenFramebuffers(1, &framebuffer_);
+    glGenTextures(1, &colour_);
+    glGenRenderbuffers(1, &depthStencil_);
+    if (!framebuffer_ || !colour_ || !depthStencil_) {
+        error = "cannot create the viewport's framebuffer";
+        return false;
+    }
+    return true;
 }
 
 void ViewportRenderer::destroy() {
     scene_.destroy();
     path_.destroy();
+    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
+    if (colour_) glDeleteTextures(1, &colour_);
+    if (depthStencil_) glDeleteRenderbuffers(1, &depthStencil_);
+    framebuffer_ = colour_ = depthStencil_ = 0;
+    width_ = height_ = 0;
+    complete_ = false;
 }
 
-void ViewportRenderer::render(const EditorState& s, float sx, float sy, int framebufferHeight) {
+bool ViewportRenderer::resize(int width, int height) {
+    width_ = width;
+    height_ = height;
+    glBindTexture(GL_TEXTURE_2D, colour_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    // Shown 1:1 (the texture has the window's pixel size): nearest is exact and the cheapest
+    // sampling for software GL.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, depthStencil_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depthStencil_);
+    complete_ = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return complete_;
+}
+
+bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     path_.update(s.path, s.document, s.pathRevision);
     const ViewportFrame& v = s.viewport;
-    if (!v.visible) return;
-    const GLint x = static_cast<GLint>(std::lround(v.origin.x * sx));
-    const GLsizei w = static_cast<GLsizei>(std::lround(v.size.x * sx));
-    const GLsizei h = static_cast<GLsizei>(std::lround(v.size.y * sy));
-    const GLint y = framebufferHeight - static_cast<GLint>(std::lround(v.origin.y * sy)) - h;
-    glViewport(x, y, w, h);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, y, w, h);
-    // The caller cleared the whole window (colour, depth and stencil): no second clear of the
-    // viewport, the sky pass fills what the scene leaves uncovered.
+    if (!v.visible || !framebuffer_) return true;
+    const int w = std::max(1, static_cast<int>(std::lround(v.size.x * sx)));
+    const int h = std::max(1, static_cast<int>(std::lround(v.size.y * sy)));
+    if ((w != width_ || h != height_) && !resize(w, h)) return false;
+    if (!complete_) return false;
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glViewport(0, 0, w, h);
+    glDisable(GL_SCISSOR_TEST);
+    // One plain fill per buffer (depth alone keeps stencil bits, slower in software GL); the sky
+    // pass then covers what the scene leaves uncovered.
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_BLEND);
     scene_.draw(v.viewProjection, glm::vec3(v.eye));
     scene_.drawSky();  // before the overlay, which draws some lines without writing depth
@@ -34,8 +74,9 @@ void ViewportRenderer::render(const EditorState& s, float sx, float sy, int fram
     if (s.view.pathCamera && !s.view.lookThroughPathCamera && s.path.keyframeCount() >= 2)
         pathCamera = s.path.evaluate(s.playback.time);
     path_.draw(v.viewProjection, static_cast<float>(w), static_cast<float>(h), v.eye, s.view, s.path, s.document, pathCamera);
-    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return true;
 }
 
 }  // namespace app

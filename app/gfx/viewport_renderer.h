@@ -7,20 +7,35 @@
 
 namespace app {
 
-// The GL side of the viewport: the scene and the path overlay, drawn into the viewport rectangle
-// of the default framebuffer before the GUI is drawn over it.
+// The GL side of the viewport: the scene and the path overlay, drawn into a colour texture of its
+// own (with a depth-stencil buffer) that the GUI's viewport window shows with ImGui::Image.
 class ViewportRenderer {
 public:
+    // Compile the programs and create the texture (its name stays the same for the renderer's
+    // life: a resize re-specifies it). False with `error` set when GL refuses.
     bool init(const DemoScene& scene, std::string& error);
     void destroy();
-    // Upload changed path geometry and draw state.viewport's view into the default framebuffer,
-    // which the caller has cleared (colour, depth = 1, stencil). `framebufferScale` converts
-    // window pixels to framebuffer pixels; `framebufferHeight` is in framebuffer pixels.
-    void render(const EditorState& state, float framebufferScaleX, float framebufferScaleY, int framebufferHeight);
+    // GL name of the colour texture the 3D view is drawn into (0 before init). Its rows are
+    // bottom-up (GL): show it with uv (0,1)..(1,0).
+    unsigned texture() const { return colour_; }
+    // Upload changed path geometry and draw state.viewport's view into the texture, sized to the
+    // viewport's size (window pixels) times `framebufferScale` (framebuffer pixels per window
+    // pixel, >= 1 on HiDPI screens). Leaves the default framebuffer bound. Nothing is drawn while
+    // the viewport has no area. False when the texture's framebuffer is incomplete.
+    bool render(const EditorState& state, float framebufferScaleX, float framebufferScaleY);
+    // Size of the texture in pixels (0 x 0 before the first render).
+    int width() const { return width_; }
+    int height() const { return height_; }
 
 private:
+    // Make the texture and depth-stencil buffer width x height; false when incomplete.
+    bool resize(int width, int height);
+
     SceneRenderer scene_;
     PathRenderer path_;
+    GLuint framebuffer_ = 0, colour_ = 0, depthStencil_ = 0;
+    int width_ = 0, height_ = 0;
+    bool complete_ = false;
 };
 
 }  // namespace app

@@ -13,13 +13,22 @@ namespace {
 
 const char* kFileName = "editor.ini";
 
-bool parseFloat(const std::string& s, float& out) {
-    char* end = nullptr;
-    const float v = std::strtof(s.c_str(), &end);
-    if (end == s.c_str() || *end != '\0' || !(v == v)) return false;
-    out = v;
+bool parseBool(const std::string& s, bool& out) {
+    if (s != "0" && s != "1") return false;
+    out = s == "1";
     return true;
 }
+
+// The "panel.NAME" keys and the flags they set.
+struct PanelKey {
+    const char* key;
+    bool PanelVisibility::*flag;
+};
+constexpr PanelKey kPanelKeys[] = {
+    {"panel.viewport", &PanelVisibility::viewport}, {"panel.sheet", &PanelVisibility::sheet},
+    {"panel.keyframes", &PanelVisibility::keyframes}, {"panel.velocity", &PanelVisibility::velocity},
+    {"panel.settings", &PanelVisibility::settings},
+};
 
 bool parseInt(const std::string& s, int& out) {
     char* end = nullptr;
@@ -44,9 +53,7 @@ std::string formatConfig(const EditorConfig& c) {
     out << "# camera-editor settings, rewritten on exit\n";
     out << "windowWidth=" << c.windowWidth << "\n";
     out << "windowHeight=" << c.windowHeight << "\n";
-    out << "sheetWidth=" << c.sheetWidth << "\n";
-    out << "velocityHeight=" << c.velocityHeight << "\n";
-    out << "sliderStripWidth=" << c.sliderStripWidth << "\n";
+    for (const PanelKey& p : kPanelKeys) out << p.key << "=" << (c.panels.*p.flag ? 1 : 0) << "\n";
     for (const std::string& r : c.recentFiles) out << "recent=" << r << "\n";
     return out.str();
 }
@@ -61,13 +68,13 @@ EditorConfig parseConfig(const std::string& text) {
         if (eq == std::string::npos) continue;
         const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
         int i = 0;
-        float f = 0.0f;
+        bool b = false;
         if (key == "windowWidth" && parseInt(value, i)) c.windowWidth = std::max(i, 320);
         else if (key == "windowHeight" && parseInt(value, i)) c.windowHeight = std::max(i, 240);
-        else if (key == "sheetWidth" && parseFloat(value, f)) c.sheetWidth = f;
-        else if (key == "velocityHeight" && parseFloat(value, f)) c.velocityHeight = f;
-        else if (key == "sliderStripWidth" && parseFloat(value, f)) c.sliderStripWidth = f;
-        else if (key == "recent" && !value.empty() && c.recentFiles.size() < kMaxRecentFiles)
+        else if (key.rfind("panel.", 0) == 0 && parseBool(value, b)) {
+            for (const PanelKey& p : kPanelKeys)
+                if (key == p.key) c.panels.*p.flag = b;
+        } else if (key == "recent" && !value.empty() && c.recentFiles.size() < kMaxRecentFiles)
             c.recentFiles.push_back(value);
     }
     return c;

@@ -4,17 +4,22 @@
 
 namespace app {
 
-// What the editor remembers between runs: panel sizes, window size, recent files.
+// Which of the dockable panels are open (Window menu; a tab's close button closes one).
+struct PanelVisibility {
+    bool viewport = true;   // "Viewport": the 3D view
+    bool sheet = true;      // "Keyframe sheet"
+    bool keyframes = true;  // "Keyframes": the list of all keys
+    bool velocity = true;   // "Velocity"
+    bool settings = true;   // "Path settings"
+};
+
+// What the editor remembers between runs: window size, open panels, recent files. (Where the
+// panels are docked is Dear ImGui's layout.ini next to it, ui/dock_layout.)
 struct EditorConfig {
     // Window size in screen coordinates (>= 320 x 240).
     int windowWidth = 1280;
     int windowHeight = 720;
-    // Width of the keyframe sheet at the right (pixels) and height of the velocity panel at the
-    // bottom (pixels); clamped to the window by the layout.
-    float sheetWidth = 340.0f;
-    float velocityHeight = 210.0f;
-    // Width of the per-key slider strip at the left of the velocity panel (pixels).
-    float sliderStripWidth = 380.0f;
+    PanelVisibility panels;
     // Most recent first, at most kMaxRecentFiles, absolute paths.
     std::vector<std::string> recentFiles;
 };
@@ -24,7 +29,9 @@ inline constexpr std::size_t kMaxRecentFiles = 8;
 // Folder of the config file: $XDG_CONFIG_HOME/camera-editor, else $HOME/.config/camera-editor;
 // empty when neither variable is set.
 std::string configFolder();
-// The config as text ("key=value" lines) and back; unknown or malformed lines are ignored.
+// The config as text ("key=value" lines) and back; unknown or malformed lines are ignored (the
+// panel sizes older versions wrote, sheetWidth, velocityHeight, sliderStripWidth, among them).
+// Panels are "panel.NAME=0|1" lines, NAME one of viewport, sheet, keyframes, velocity, settings.
 std::string formatConfig(const EditorConfig& config);
 EditorConfig parseConfig(const std::string& text);
 // Read configFolder()/editor.ini; defaults when it is missing or unreadable.

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -8,7 +10,8 @@ namespace app {
 // The 3D view of the current frame: where the viewport is and how it projects. Written by the
 // viewport panel while the GUI is built, read by the 3D renderer after it.
 struct ViewportFrame {
-    // Viewport rectangle in window coordinates (pixels, origin top-left).
+    // Rectangle of the 3D image in window coordinates (pixels, origin top-left): the viewport
+    // window's content region.
     glm::vec2 origin{0.0f};
     glm::vec2 size{1.0f};
     // Eye of this frame (free or path camera).
@@ -20,8 +23,11 @@ struct ViewportFrame {
     glm::mat4 projection{1.0f};
     // projection * view.
     glm::mat4 viewProjection{1.0f};
-    // False while the viewport has no area (nothing is drawn).
+    // False while the viewport has no area or its window is closed or hidden (nothing is drawn).
     bool visible = false;
+    // GL name of the texture the 3D view is drawn into (gfx/viewport_renderer; 0: none yet). The
+    // viewport window shows it; the model only passes the number on.
+    std::uint32_t texture = 0;
 };
 
 }  // namespace app

@@ -14,6 +14,7 @@ struct EditorUi {
     RenderDialog renderDialog;  // File > Render
     Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
     bool showShortcuts = false; // the F1 window is open
+    bool resetLayout = false;   // Window > Reset layout: rebuild the default docking next frame
 };
 
 }  // namespace app

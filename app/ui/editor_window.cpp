@@ -10,7 +10,6 @@
 #include <imgui.h>
 
 #include "model/editor_state.h"
-#include "ui/panels/panel_layout.h"
 
 namespace app {
 namespace {
@@ -18,7 +17,8 @@ namespace {
 const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr float kFontSize = 15.0f;
 
-void setStyle() {
+// The style, its sizes scaled by `scale` (the window's content scale).
+void setStyle(float scale) {
     ImGui::StyleColorsDark();
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 0.0f;
@@ -32,7 +32,11 @@ void setStyle() {
     style.AntiAliasedFill = false;
     style.WindowBorderSize = 1.0f;
     style.ItemSpacing = ImVec2(6, 5);
-    usePanelBackgroundByClear();
+    // Transparent window backgrounds (popups, tooltips and modals keep theirs): the frame is
+    // cleared to kPanelBackground (floating panels push an opaque one, ui/editor_frame).
+    style.Colors[ImGuiCol_WindowBg] = ImVec4(0, 0, 0, 0);
+    style.ScaleAllSizes(scale);
+    style.FontScaleDpi = scale;
 }
 
 }  // namespace
@@ -85,10 +89,20 @@ bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, s
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // the layout is ours (editor_config), not ImGui's
+    // The docking layout is read and written by ui/dock_layout (layout.ini in the config folder,
+    // written atomically; never in automated runs), not by ImGui in the working directory.
+    io.IniFilename = nullptr;
+    io.ConfigFlags |= ImGuiConfigFlags_DockingEnable;  // multi-viewports (OS windows) stay off
+    // Dragging in a window's content is the panel's (the 3D view's look and orbit, the curves):
+    // windows move by their title bar or tab only.
+    io.ConfigWindowsMoveFromTitleBarOnly = true;
     std::error_code ec;
     if (std::filesystem::exists(kFont, ec)) io.Fonts->AddFontFromFileTTF(kFont, kFontSize);
-    setStyle();
+    // glfwGetWindowContentScale (the backend's helper returns 1 on macOS, where the framebuffer
+    // scale already does it).
+    contentScale_ = ImGui_ImplGlfw_GetContentScaleForWindow(window_);
+    if (!(contentScale_ > 0.0f)) contentScale_ = 1.0f;
+    setStyle(contentScale_);
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     imgui_ = true;
@@ -124,7 +138,7 @@ void EditorWindow::beginFrame() {
     ImGui::NewFrame();
 }
 
-void EditorWindow::renderGui(ImVec2 sceneMin, ImVec2 sceneMax) {
+void EditorWindow::renderGui(ImTextureID live) {
     ImDrawData* data = ImGui::GetDrawData();
     // ImGui 1.92 builds the font atlas as glyphs are needed and asks the renderer to create,
     // update or replace its texture (ImGuiBackendFlags_RendererHasTextures). Done here, before
@@ -141,7 +155,7 @@ void EditorWindow::renderGui(ImVec2 sceneMin, ImVec2 sceneMax) {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
             glBindTexture(GL_TEXTURE_2D, 0);
         }
-    guiRenderer_.render(data, sceneMin, sceneMax);
+    guiRenderer_.render(data, live);
 }
 
 void EditorWindow::swapBuffers() { glfwSwapBuffers(window_); }

@@ -10,7 +10,13 @@ namespace app {
 
 struct EditorState;
 
-// The GLFW window with its OpenGL 3.3 core context and the Dear ImGui context over it. Key
+// Background of the panels. Docked panel windows draw no background of their own: the frame is
+// cleared to this colour first, which saves software GL (llvmpipe) a blended layer over most of
+// the window.
+inline constexpr float kPanelBackground[4] = {0.075f, 0.078f, 0.086f, 1.0f};
+
+// The GLFW window with its OpenGL 3.3 core context and the Dear ImGui context over it (docking
+// on, multi-viewports off; fonts and style sizes scaled by the window's content scale). Key
 // presses are queued into state.keyPresses; closing the window asks the editor to quit.
 class EditorWindow {
 public:
@@ -23,9 +29,9 @@ public:
     void pollEvents(bool idle);
     // Start an ImGui frame.
     void beginFrame();
-    // Draw ImGui's frame over the back buffer. [sceneMin, sceneMax): where the 3D view is (ImGui
-    // display coordinates; empty: nowhere), whose pixels change every frame.
-    void renderGui(ImVec2 sceneMin, ImVec2 sceneMax);
+    // Draw ImGui's frame over the back buffer. `live`: the 3D view's texture, whose pixels change
+    // while the viewport window's draw list stays the same (never kept by the GuiRenderer).
+    void renderGui(ImTextureID live);
     void swapBuffers();
     // Wall time of the last input event (glfwGetTime seconds).
     double lastInputTime() const { return lastInput_; }
@@ -34,6 +40,8 @@ public:
     // Sizes of the window (screen coordinates) and of its framebuffer (pixels).
     void windowSize(int& width, int& height) const;
     void framebufferSize(int& width, int& height) const;
+    // Content scale of the window (1 on a standard-DPI screen): fonts and style sizes use it.
+    float contentScale() const { return contentScale_; }
     // True once the user asked to close the window (then cleared).
     bool takeCloseRequest();
 
@@ -48,6 +56,7 @@ private:
     std::string title_;
     double lastInput_ = 0.0;
     bool imgui_ = false;
+    float contentScale_ = 1.0f;
     GuiRenderer guiRenderer_;  // ImGui's draw data to GL, keeping the pixels of unchanged panels
 };
 

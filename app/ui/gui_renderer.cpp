@@ -77,6 +77,14 @@ bool drawsInto(const ImDrawList& list, const Box& box) {
     return false;
 }
 
+// True when a command of `list` draws texture `texture`.
+bool drawsTexture(const ImDrawList& list, ImTextureID texture) {
+    if (texture == ImTextureID_Invalid) return false;
+    for (const ImDrawCmd& c : list.CmdBuffer)
+        if (!c.UserCallback && c.ElemCount > 0 && c.GetTexID() == texture) return true;
+    return false;
+}
+
 template <typename T>
 bool sameContents(const std::vector<T>& seen, const ImVector<T>& now) {
     return seen.size() == static_cast<std::size_t>(now.Size) &&
@@ -166,7 +174,7 @@ void GuiRenderer::blit(const SeenList& kept, int framebufferHeight) const {
     copyRect(kept.framebuffer, 0, 0, 0, kept.x, framebufferHeight - kept.y - kept.height, kept.width, kept.height);
 }
 
-void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
+void GuiRenderer::render(ImDrawData* data, ImTextureID live) {
     const ImVec2 scale = data->FramebufferScale;
     const int framebufferWidth = static_cast<int>(data->DisplaySize.x * scale.x);
     const int framebufferHeight = static_cast<int>(data->DisplaySize.y * scale.y);
@@ -174,9 +182,6 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
     Box display;
     display.min = data->DisplayPos;
     display.max = ImVec2(data->DisplayPos.x + data->DisplaySize.x, data->DisplayPos.y + data->DisplaySize.y);
-    Box scene;
-    scene.min = sceneMin;
-    scene.max = sceneMax;
     listsCopied_ = 0;
     for (SeenList& k : seen_) k.inFrame = false;
     // Another set or order of lists (a window opened or closed): what is under a list may have
@@ -202,7 +207,8 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
                           sameContents(seen.commands, list->CmdBuffer) && seen.displayMin.x == display.min.x &&
                           seen.displayMin.y == display.min.y && seen.displayMax.x == display.max.x &&
                           seen.displayMax.y == display.max.y;
-        unchanged_[static_cast<std::size_t>(i)] = same && sameLists;
+        // A list over the live texture shows new pixels with the same triangles: changed.
+        unchanged_[static_cast<std::size_t>(i)] = same && sameLists && !drawsTexture(*list, live);
         if (!sameLists) seen.pixelsValid = false;
         if (same) continue;
         seen.vertices.assign(list->VtxBuffer.Data, list->VtxBuffer.Data + list->VtxBuffer.Size);
@@ -216,8 +222,8 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
     int pending = 0;  // first list not drawn yet
     for (int i = 0; i < data->CmdLists.Size; ++i) {
         ImDrawList* list = data->CmdLists[i];
-        // Kept: a big list, unchanged since the last frame, not over the 3D view, and over
-        // nothing that changed since then.
+        // Kept: a big list, unchanged since the last frame (the 3D view's list never is), and
+        // over nothing that changed since then.
         if (!unchanged_[static_cast<std::size_t>(i)] || list->IdxBuffer.Size / 3 < kMinKeptTriangles) continue;
         SeenList& kept = entryFor(list->_OwnerName);
         if (!kept.pixelsValid) {
@@ -236,7 +242,7 @@ void GuiRenderer::render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax) {
         Box pixels;
         pixels.min = ImVec2(display.min.x + kept.x / scale.x, display.min.y + kept.y / scale.y);
         pixels.max = ImVec2(display.min.x + (kept.x + kept.width) / scale.x, display.min.y + (kept.y + kept.height) / scale.y);
-        bool steady = scene.empty() || !scene.overlaps(pixels);
+        bool steady = true;
         for (int j = 0; steady && j < i; ++j)
             steady = unchanged_[static_cast<std::size_t>(j)] || !drawsInto(*data->CmdLists[j], pixels);
         if (!steady) {

@@ -11,16 +11,18 @@ namespace app {
 // draw list is the same as in the frame before instead of drawing its triangles again. Software
 // GL (llvmpipe) pays per small triangle (about 2 us for a glyph quad): the keyframe sheet and the
 // velocity plot have hundreds to thousands of them, and copying their rectangle is one blit.
-// The copy is exact: a list is kept only where nothing under it changed either (no 3D view, no
-// earlier list that changed, the same lists in the same order). A list that changes is drawn
+// The copy is exact: a list is kept only where nothing under it changed either (no earlier list
+// that changed, the same lists in the same order). A list that draws the live texture (the 3D
+// view's, whose pixels change while the list stays the same) counts as changed in every frame:
+// it is always drawn, and no list over it is kept. A list that changes is drawn
 // directly; once it stays the same for a frame, its rectangle is copied to a texture right after
 // it is drawn, and copied back from there while it stays so. A continuous edit therefore costs
 // what it did before plus comparing the lists.
 class GuiRenderer {
 public:
-    // Draw `data` into the default framebuffer. [sceneMin, sceneMax): the rectangle (ImGui display
-    // coordinates) drawn by something other than ImGui that changes on its own (the 3D view).
-    void render(ImDrawData* data, ImVec2 sceneMin, ImVec2 sceneMax);
+    // Draw `data` into the default framebuffer. `live`: a texture whose contents change on their
+    // own (the 3D view's; ImTextureID_Invalid for none): the lists that draw it are never kept.
+    void render(ImDrawData* data, ImTextureID live);
     // Delete the GL objects; needs the context current.
     void destroy();
     // How many lists the last render() copied back instead of drawing them.

@@ -277,16 +277,50 @@ TEST_CASE("frame stats: median and 95th percentile") {
 
 TEST_CASE("config: text round trip, bad lines ignored") {
     app::EditorConfig c;
-    c.sheetWidth = 400;
-    c.velocityHeight = 250;
+    c.windowWidth = 1000;
     app::rememberRecentFile(c, "/a.json");
     app::rememberRecentFile(c, "/b.json");
     app::rememberRecentFile(c, "/a.json");
-    const app::EditorConfig back = app::parseConfig(app::formatConfig(c) + "garbage\nsheetWidth=oops\n");
-    CHECK(back.sheetWidth == 400);
-    CHECK(back.velocityHeight == 250);
+    const app::EditorConfig back = app::parseConfig(app::formatConfig(c) + "garbage\nwindowHeight=oops\n");
+    CHECK(back.windowWidth == 1000);
+    CHECK(back.windowHeight == 720);
     REQUIRE(back.recentFiles.size() == 2);
     CHECK(back.recentFiles[0] == "/a.json");
+}
+
+TEST_CASE("config: every panel's visibility round-trips alone; bad values keep the default") {
+    // Each panel closed on its own: exactly that one comes back closed.
+    bool app::PanelVisibility::*flags[] = {&app::PanelVisibility::viewport, &app::PanelVisibility::sheet,
+                                           &app::PanelVisibility::keyframes, &app::PanelVisibility::velocity,
+                                           &app::PanelVisibility::settings};
+    for (auto closed : flags) {
+        app::EditorConfig c;
+        c.panels.*closed = false;
+        const app::EditorConfig back = app::parseConfig(app::formatConfig(c));
+        for (auto flag : flags) CHECK(back.panels.*flag == (flag != closed));
+    }
+    struct Row {
+        const char* line;
+        bool sheet;  // panels.sheet after parsing it
+    } rows[] = {{"panel.sheet=0", false}, {"panel.sheet=1", true}, {"panel.sheet=yes", true},
+                {"panel.sheet=", true},   {"panel.sheet=00", true}, {"panel.sheets=0", true}};
+    for (const Row& r : rows) {
+        CAPTURE(r.line);
+        CHECK(app::parseConfig(std::string(r.line) + "\n").panels.sheet == r.sheet);
+    }
+}
+
+TEST_CASE("config: an editor.ini of the splitter layout still reads, its panel sizes ignored") {
+    const char* old = "# camera-editor settings, rewritten on exit\nwindowWidth=1500\nwindowHeight=900\n"
+                      "sheetWidth=440\nvelocityHeight=210\nsliderStripWidth=380\nrecent=/x.json\n";
+    const app::EditorConfig c = app::parseConfig(old);
+    CHECK(c.windowWidth == 1500);
+    CHECK(c.windowHeight == 900);
+    REQUIRE(c.recentFiles.size() == 1);
+    CHECK(c.recentFiles[0] == "/x.json");
+    CHECK(app::formatConfig(c).find("sheetWidth") == std::string::npos);
+    CHECK(c.panels.viewport);
+    CHECK(c.panels.settings);
 }
 
 TEST_CASE("options: screenshot, frames, bench, file") {

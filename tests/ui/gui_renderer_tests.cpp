@@ -1,6 +1,7 @@
 // app::GuiRenderer against ImGui's OpenGL3 backend drawing the same frames: the pixels must be the
-// same in every frame while windows stay, change, move, open, and while the "3D view" under one
-// of them changes. Runs under xvfb-run (see CMakeLists.txt).
+// same in every frame while windows stay, change, move, open, and while the "3D view" texture one
+// of them shows (ImGui::Image, as the editor's viewport window does) changes under an unchanged
+// draw list. Runs under Xvfb (tests/support/with_xvfb.sh, see CMakeLists.txt).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -22,8 +23,41 @@ constexpr int kWidth = 640;
 constexpr int kHeight = 360;
 // Background the frame is cleared to (RGBA).
 constexpr float kBackground[4] = {0.075f, 0.078f, 0.086f, 1.0f};
-// Where the stand-in for the 3D view is (display coordinates): under the window "Scene side".
-const ImVec2 kSceneMin(330, 10), kSceneMax(630, 300);
+// Size of the stand-in for the 3D view's texture (pixels).
+constexpr int kSceneWidth = 300;
+constexpr int kSceneHeight = 290;
+
+// The stand-in for the 3D view: a texture with a framebuffer, cleared to another colour in every
+// frame (the editor draws the scene into its texture the same way, after the GUI is built).
+struct LiveTexture {
+    GLuint texture = 0, framebuffer = 0;
+    LiveTexture() {
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kSceneWidth, kSceneHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glGenFramebuffers(1, &framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+        REQUIRE(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    ~LiveTexture() {
+        glDeleteFramebuffers(1, &framebuffer);
+        glDeleteTextures(1, &texture);
+    }
+    ImTextureID id() const { return static_cast<ImTextureID>(texture); }
+    // Fill it with this frame's colour.
+    void update(int frame) const {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glViewport(0, 0, kSceneWidth, kSceneHeight);
+        glClearColor(0.2f + 0.05f * static_cast<float>(frame % 10), 0.5f, 0.7f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+};
 
 // A GL 3.3 window with an ImGui context using the OpenGL3 backend (no platform backend: the
 // display size is set by hand).
@@ -57,8 +91,8 @@ void manyLines(const char* word, int count) {
     for (int i = 0; i < count; ++i) ImGui::Text("%s %d: the quick brown fox", word, i);
 }
 
-// The frame's windows; `frame` decides what changes.
-void buildFrame(int frame) {
+// The frame's windows; `frame` decides what changes. `scene`: the live texture.
+void buildFrame(int frame, ImTextureID scene) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
@@ -77,9 +111,16 @@ void buildFrame(int frame) {
     ImGui::EndChild();
     ImGui::End();
 
+    // The viewport: the live texture, and an overlay of text over it in the same list (the same
+    // every frame, while the texture is not).
     ImGui::SetNextWindowPos(ImVec2(330, 10));
-    ImGui::SetNextWindowSize(ImVec2(300, 290));
-    ImGui::Begin("Scene side", nullptr, fixed | ImGuiWindowFlags_NoBackground);
+    ImGui::SetNextWindowSize(ImVec2(kSceneWidth, kSceneHeight));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::Begin("Scene", nullptr, fixed | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
+    ImGui::PopStyleVar();
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::Image(ImTextureRef(scene), ImVec2(kSceneWidth, kSceneHeight), ImVec2(0, 1), ImVec2(1, 0));
+    ImGui::SetCursorScreenPos(origin);
     manyLines("over the scene", 14);
     ImGui::End();
     // A tooltip over the panel in frames 10 to 13 (ImGui shows it from its second frame on).
@@ -92,18 +133,12 @@ void buildFrame(int frame) {
     ImGui::Render();
 }
 
-// Clear the frame and draw the changing stand-in for the 3D view.
-void clearFrame(int frame) {
+// Clear the frame.
+void clearFrame() {
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, kWidth, kHeight);
     glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(static_cast<GLint>(kSceneMin.x), kHeight - static_cast<GLint>(kSceneMax.y),
-              static_cast<GLsizei>(kSceneMax.x - kSceneMin.x), static_cast<GLsizei>(kSceneMax.y - kSceneMin.y));
-    glClearColor(0.2f + 0.05f * static_cast<float>(frame % 10), 0.5f, 0.7f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
 }
 
 std::vector<unsigned char> readFrame() {
@@ -113,35 +148,63 @@ std::vector<unsigned char> readFrame() {
     return pixels;
 }
 
-}  // namespace
 
-TEST_CASE("the same pixels as the backend in every frame; unchanged big windows are copied") {
-    GuiContext context;
+// What 20 frames drawn through a GuiRenderer told that `live` is the live texture did, compared
+// with the backend drawing the same frames.
+struct Run {
+    std::vector<int> copied;               // per frame: lists copied back instead of drawn
+    std::vector<std::size_t> differing;    // per frame: bytes that differ from the backend's frame
+};
+
+Run runFrames(const GuiContext& context, const LiveTexture& scene, ImTextureID live) {
     app::GuiRenderer renderer;
-    std::vector<int> copied;
+    Run run;
     for (int frame = 0; frame < 20; ++frame) {
-        CAPTURE(frame);
-        buildFrame(frame);
-        clearFrame(frame);
-        renderer.render(ImGui::GetDrawData(), kSceneMin, kSceneMax);
+        buildFrame(frame, scene.id());
+        scene.update(frame);
+        clearFrame();
+        renderer.render(ImGui::GetDrawData(), live);
         const std::vector<unsigned char> kept = readFrame();
-        copied.push_back(renderer.listsCopied());
-        clearFrame(frame);
+        run.copied.push_back(renderer.listsCopied());
+        clearFrame();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         const std::vector<unsigned char> direct = readFrame();
         REQUIRE(kept.size() == direct.size());
         std::size_t differing = 0;
         for (std::size_t i = 0; i < kept.size(); ++i) differing += kept[i] != direct[i] ? 1 : 0;
-        CHECK(differing == 0);
+        run.differing.push_back(differing);
         glfwSwapBuffers(context.window);
     }
-    // Per frame: ImGui lays windows out in frames 0 and 1, so a list is first unchanged in frame 2:
-    // drawn once more and its pixels taken, then copied (3). The window over the scene is never
-    // copied, so at most the panel and its child are. 4: the panel's text changes (its child is
-    // then over a changed list); 5: taken again; 6: the text changes back; 7: taken; 8: the panel
-    // draws another colour under the child; 9: taken; 10: copied (the tooltip is not drawn in its
-    // first frame); 11: the tooltip shows (another set of lists: nothing copied); 12: taken;
-    // 13: copied under the tooltip; 14: the tooltip closes; 15: the panel moves; 16: taken.
-    CHECK(copied == std::vector<int>{0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 2, 0, 0, 2, 0, 0, 0, 2, 2, 2});
     renderer.destroy();
+    return run;
+}
+
+}  // namespace
+
+TEST_CASE("the same pixels as the backend in every frame; unchanged big windows are copied") {
+    GuiContext context;
+    LiveTexture scene;
+    const Run run = runFrames(context, scene, scene.id());
+    CHECK(run.differing == std::vector<std::size_t>(20, 0));
+    // Per frame: ImGui lays windows out in frames 0 and 1, so a list is first unchanged in frame 2:
+    // drawn once more and its pixels taken, then copied (3). The scene window (its texture changes
+    // under the same list) is never copied, so at most the panel and its child are. 4: the panel's
+    // text changes (its child is then over a changed list); 5: taken again; 6: the text changes
+    // back; 7: taken; 8: the panel draws another colour under the child; 9: taken; 10: copied (the
+    // tooltip is not drawn in its first frame); 11: the tooltip shows (another set of lists:
+    // nothing copied); 12: taken; 13: copied under the tooltip; 14: the tooltip closes; 15: the
+    // panel moves; 16: taken.
+    CHECK(run.copied == std::vector<int>{0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 2, 0, 0, 2, 0, 0, 0, 2, 2, 2});
+}
+
+TEST_CASE("not told which texture is live, the renderer keeps the scene window's stale pixels") {
+    // The comparison above can fail: without the live texture the scene window's list (the same
+    // every frame) is copied back with an old colour of its texture.
+    GuiContext context;
+    LiveTexture scene;
+    const Run run = runFrames(context, scene, ImTextureID_Invalid);
+    std::size_t framesWrong = 0;
+    for (std::size_t d : run.differing) framesWrong += d > 0 ? 1 : 0;
+    CHECK(framesWrong > 0);
+    CHECK(run.copied[3] == 3);  // the panel, its child and the scene window
 }

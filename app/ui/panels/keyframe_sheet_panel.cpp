@@ -8,9 +8,9 @@
 
 #include <imgui.h>
 
-#include "campath/path_settings.h"
 #include "campath/tangents.h"
 #include "model/document_edits.h"
+#include "ui/panels/number_fields.h"
 #include "ui/panels/widget_edit.h"
 
 namespace app {
@@ -20,19 +20,11 @@ namespace {
 constexpr double kCoordinateLimit = 1e5;
 constexpr double kVelocityLimit = 1e4;
 constexpr double kTangentLimit = 1e4;
-constexpr double kMinDuration = 1e-3;    // seconds: a pinned segment or total duration
-constexpr double kDurationLimit = 1e6;   // seconds: durations and holds
-// A new pin's duration when the segment has none to start from (length 0, never arrives).
-constexpr double kDefaultPin = 1.0;
 
 bool dragVector(const char* label, glm::dvec3& v) {
     const double lo = -kCoordinateLimit, hi = kCoordinateLimit;
     return ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 3, 0.05f, &lo, &hi, "%.3f",
                               ImGuiSliderFlags_AlwaysClamp);
-}
-
-bool dragNumber(const char* label, double& v, float speed, double lo, double hi, const char* format) {
-    return ImGui::DragScalar(label, ImGuiDataType_Double, &v, speed, &lo, &hi, format, ImGuiSliderFlags_AlwaysClamp);
 }
 
 void navigationRow(EditorState& s) {
@@ -61,24 +53,6 @@ void navigationRow(EditorState& s) {
     if (ImGui::Button("Delete")) deleteCurrentKeyframe(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the current keyframe (Delete)");
     ImGui::EndDisabled();
-}
-
-// A "pin" checkbox and a seconds field for an optional duration: unpinned, the field shows
-// `computed` greyed; checking the box pins `computed` (or kDefaultPin when that is 0).
-bool optionalDuration(const char* pinLabel, const char* fieldId, std::optional<double>& duration, double computed) {
-    bool pinned = duration.has_value();
-    bool changed = ImGui::Checkbox(pinLabel, &pinned);
-    if (changed) duration = pinned ? std::optional<double>(computed > 0.0 ? computed : kDefaultPin) : std::nullopt;
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    double shown = duration.value_or(computed);
-    ImGui::BeginDisabled(!duration);
-    if (dragNumber(fieldId, shown, 0.01f, kMinDuration, kDurationLimit, "%.3f s") && duration) {
-        duration = shown;
-        changed = true;
-    }
-    ImGui::EndDisabled();
-    return changed;
 }
 
 // The current key's segment duration (pinned or computed) and its hold.
@@ -128,69 +102,9 @@ void segmentLine(const EditorState& s, const char* label, std::size_t segment) {
         ImGui::TextColored(ImVec4(1, 0.75f, 0.25f, 1), "  view turns %.1f deg: ambiguous direction", info.viewTurnDegrees);
 }
 
-// Set one field of the path settings (the others as the document has them).
-template <typename T>
-void setPathSetting(EditorState& s, T campath::PathSettings::*field, T value) {
-    campath::PathSettings settings = s.document.settings;
-    settings.*field = value;
-    setPathSettings(s, settings);
-}
-
-template <typename Enum, std::size_t N>
-void enumCombo(EditorState& s, const char* label, Enum campath::PathSettings::*field, const Enum (&values)[N]) {
-    const Enum current = s.document.settings.*field;
-    if (ImGui::BeginCombo(label, std::string(campath::settingName(current)).c_str())) {
-        for (const Enum v : values) {
-            if (ImGui::Selectable(std::string(campath::settingName(v)).c_str(), v == current) && v != current)
-                setPathSetting(s, field, v);
-        }
-        ImGui::EndCombo();
-    }
-}
-
-void settingsSection(EditorState& s) {
-    campath::PathSettings settings = s.document.settings;
-    ImGui::PushItemWidth(-110);
-    const double lo = 0.0, hi = 0.5;
-    const bool easeChanged = ImGui::DragScalar("ease fraction", ImGuiDataType_Double, &settings.easeFraction, 0.002f,
-                                               &lo, &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    applyWidgetEdit(s, easeChanged, [&] { setPathSetting(s, &campath::PathSettings::easeFraction, settings.easeFraction); });
-    enumCombo(s, "speed profile", &campath::PathSettings::speedProfile,
-              {campath::SpeedProfile::Linear, campath::SpeedProfile::Sine});
-    enumCombo(s, "tangent mode", &campath::PathSettings::tangentMode,
-              {campath::TangentMode::View, campath::TangentMode::CatmullRom});
-    enumCombo(s, "view interp.", &campath::PathSettings::viewInterpolation,
-              {campath::ViewInterpolation::Slerp, campath::ViewInterpolation::Smooth});
-    enumCombo(s, "arc length", &campath::PathSettings::arcLength,
-              {campath::ArcLengthMethod::Accurate, campath::ArcLengthMethod::Table});
-    if (s.document.settings.arcLength == campath::ArcLengthMethod::Table) {
-        const bool changed = ImGui::DragInt("table samples", &settings.arcLengthSamples, 0.5f, 1, 1000, "%d",
-                                            ImGuiSliderFlags_AlwaysClamp);
-        applyWidgetEdit(s, changed,
-                        [&] { setPathSetting(s, &campath::PathSettings::arcLengthSamples, settings.arcLengthSamples); });
-    }
-    ImGui::BeginDisabled(s.document.settings.tangentMode != campath::TangentMode::CatmullRom);
-    const double tLo = -1.0, tHi = 1.0;
-    const bool tensionChanged = ImGui::SliderScalar("tension", ImGuiDataType_Double, &settings.tension, &tLo, &tHi,
-                                                    "%.2f", ImGuiSliderFlags_AlwaysClamp);
-    applyWidgetEdit(s, tensionChanged, [&] { setPathSetting(s, &campath::PathSettings::tension, settings.tension); });
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-        ImGui::SetTooltip("Kochanek-Bartels tension of catmullRom tangents: 0 plain, 1 zero tangents, -1 doubled");
-    applyWidgetEdit(s, ImGui::Checkbox("closed loop", &settings.closed),
-                    [&] { setPathSetting(s, &campath::PathSettings::closed, settings.closed); });
-    applyWidgetEdit(s, optionalDuration("total duration", "##total duration", settings.duration, s.path.duration()),
-                    [&] { setPathSetting(s, &campath::PathSettings::duration, settings.duration); });
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Total duration, holds included; set, the free velocities are scaled to reach it");
-    ImGui::PopItemWidth();
-}
-
 }  // namespace
 
-void drawKeyframeSheetPanel(EditorState& s, const PanelRect& rect) {
-    placeNextWindow(rect);
-    ImGui::Begin("Keyframe", nullptr, kPanelFlags);
+void drawKeyframeSheetContent(EditorState& s) {
     const campath::KeyframeList& keys = s.document.keyframes;
     if (keys.empty()) ImGui::TextUnformatted("No keyframes");
     else ImGui::Text("Keyframe %zu of %zu", keys.current() + 1, keys.size());
@@ -207,9 +121,6 @@ void drawKeyframeSheetPanel(EditorState& s, const PanelRect& rect) {
     } else {
         ImGui::TextWrapped("Fly the camera (right mouse + W/A/S/D) and press Ctrl+N to add a keyframe.");
     }
-    ImGui::Spacing();
-    if (ImGui::CollapsingHeader("Path settings", ImGuiTreeNodeFlags_DefaultOpen)) settingsSection(s);
-    ImGui::End();
 }
 
 }  // namespace app

@@ -7,6 +7,7 @@
 
 #include "model/document_edits.h"
 #include "model/view_framing.h"
+#include "ui/dock_layout.h"
 
 namespace app {
 namespace {
@@ -63,6 +64,23 @@ void viewMenu(EditorState& s) {
     ImGui::EndMenu();
 }
 
+// Show or hide each dockable panel; Reset layout docks them all as on the first start.
+void windowMenu(EditorState& s, EditorUi& ui) {
+    if (!ImGui::BeginMenu("Window")) return;
+    PanelVisibility& p = s.config.panels;
+    ImGui::MenuItem(kViewportWindow, nullptr, &p.viewport);
+    ImGui::MenuItem(kSheetWindow, nullptr, &p.sheet);
+    ImGui::MenuItem(kKeyframeListWindow, nullptr, &p.keyframes);
+    ImGui::MenuItem(kVelocityWindow, nullptr, &p.velocity);
+    ImGui::MenuItem(kPathSettingsWindow, nullptr, &p.settings);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) {
+        p = PanelVisibility{};
+        ui.resetLayout = true;
+    }
+    ImGui::EndMenu();
+}
+
 void playbackMenu(EditorState& s) {
     if (!ImGui::BeginMenu("Playback")) return;
     if (ImGui::MenuItem(s.playback.playing ? "Pause" : "Play", "Space")) togglePlay(s.playback, s.path.duration());
@@ -80,6 +98,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         editMenu(s);
         viewMenu(s);
         playbackMenu(s);
+        windowMenu(s, ui);
         if (ImGui::BeginMenu("Help")) {
             if (ImGui::MenuItem("Shortcuts", "F1")) ui.showShortcuts = true;
             ImGui::EndMenu();

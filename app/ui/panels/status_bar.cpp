@@ -6,11 +6,7 @@
 
 namespace app {
 
-void drawStatusBar(EditorState& s, const PanelRect& rect) {
-    placeNextWindow(rect);
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 2));
-    ImGui::Begin("##status", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
-    ImGui::PopStyleVar();
+void drawStatusBarContent(EditorState& s) {
     if (!s.diagnostics.empty()) {
         const campath::Diagnostic* shown = campath::firstError(s.diagnostics);
         if (!shown) shown = &s.diagnostics.front();
@@ -39,9 +35,8 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
     std::snprintf(right, sizeof right, "%zu keyframes | %.2f s | %.1f fps", s.document.keyframes.size(),
                   s.path.duration(), ImGui::GetIO().Framerate);
     const float width = ImGui::CalcTextSize(right).x;
-    ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f, rect.size.x - width - 10.0f));
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f, ImGui::GetWindowWidth() - width - 10.0f));
     ImGui::TextDisabled("%s", right);
-    ImGui::End();
 }
 
 }  // namespace app

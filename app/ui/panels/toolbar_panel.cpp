@@ -6,11 +6,7 @@
 
 namespace app {
 
-void drawToolbarPanel(EditorState& s, const PanelRect& rect) {
-    placeNextWindow(rect);
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 5));
-    ImGui::Begin("##toolbar", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
-    ImGui::PopStyleVar();
+void drawToolbarContent(EditorState& s) {
     const double duration = s.path.duration();
     Playback& p = s.playback;
     if (ImGui::Button(p.playing ? "Pause" : "Play", ImVec2(56, 0))) togglePlay(p, duration);
@@ -39,7 +35,6 @@ void drawToolbarPanel(EditorState& s, const PanelRect& rect) {
     ImGui::SameLine();
     if (ImGui::Button("+ Key")) insertKeyframeFromView(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Insert a keyframe from the view after the current one (Ctrl+N)");
-    ImGui::End();
 }
 
 }  // namespace app

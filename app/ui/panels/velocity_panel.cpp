@@ -18,6 +18,8 @@ constexpr float kSliderWidth = 22.0f;
 constexpr float kSliderGap = 6.0f;
 constexpr float kPointRadius = 4.0f;
 constexpr float kPickRadius = 8.0f;
+// Width of the per-key slider strip at the left (pixels; at most 60% of the panel).
+constexpr float kSliderStripWidth = 380.0f;
 
 // A round number >= 1.25 * v (and >= 5) for the top of the velocity scale.
 double niceTop(double v) {
@@ -294,20 +296,17 @@ void velocityPlot(EditorState& s, ImVec2 size) {
 
 }  // namespace
 
-void drawVelocityPanel(EditorState& s, const PanelRect& rect) {
-    placeNextWindow(rect);
-    ImGui::Begin("Velocity", nullptr, kPanelFlags);
+void drawVelocityContent(EditorState& s) {
     updateScale(s);
     ImGui::Text("Velocity (units/s) per keyframe");
     ImGui::SameLine();
     ImGui::Checkbox("s(t)", &s.velocityView.showDistance);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Also plot the distance travelled, scaled to the path length (blue)");
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float strip = std::clamp(s.config.sliderStripWidth, 80.0f, std::max(80.0f, avail.x * 0.6f));
+    const float strip = std::clamp(kSliderStripWidth, 80.0f, std::max(80.0f, avail.x * 0.6f));
     sliderStrip(s, ImVec2(strip, avail.y));
     ImGui::SameLine();
     velocityPlot(s, ImVec2(0, avail.y));
-    ImGui::End();
 }
 
 }  // namespace app

@@ -1,12 +1,12 @@
 #pragma once
 #include "model/editor_state.h"
-#include "ui/panels/panel_layout.h"
 
 namespace app {
 
 // The thesis' velocity window: one vertical slider per keyframe at the left, and at the right a
 // plot of v(t) over the whole animation (and s(t) normalised), keyframe times marked, the
 // playhead; drag a key's point to change its velocity, click elsewhere to scrub, hover for values.
-void drawVelocityPanel(EditorState& state, const PanelRect& rect);
+// Drawn into the current window.
+void drawVelocityContent(EditorState& state);
 
 }  // namespace app

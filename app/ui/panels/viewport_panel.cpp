@@ -120,7 +120,7 @@ void pickKeyframe(EditorState& s, ImVec2 mouse) {
     if (best != campath::KeyframeList::npos) selectKeyframe(s, best);
 }
 
-void handleMouse(EditorState& s, const PanelRect& rect) {
+void handleMouse(EditorState& s) {
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 mouse = io.MousePos;
     const bool active = ImGui::IsItemActive();
@@ -164,16 +164,16 @@ void handleMouse(EditorState& s, const PanelRect& rect) {
             endWidgetEdit(s);
         }
     }
-    (void)rect;
 }
 
 ImU32 colourU32(const float c[3], float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha)); }
 
-void drawOverlay(EditorState& s, const PanelRect& rect) {
+// The overlay over the 3D image at [lo, lo + size) (window coordinates).
+void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const campath::KeyframeList& keys = s.document.keyframes;
     const ViewportFrame& v = s.viewport;
-    const ImVec2 lo = rect.pos, hi(rect.pos.x + rect.size.x, rect.pos.y + rect.size.y);
+    const ImVec2 hi(lo.x + size.x, lo.y + size.y);
     if (s.view.keyframes) {
         // Numbers: skip a label that would sit on the previous one (dense paths stay readable).
         ImVec2 last(-1e9f, -1e9f);
@@ -222,7 +222,7 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
         dl->AddText(ImVec2(lo.x + 8, lo.y + 26), IM_COL32(255, 255, 200, 255), hint);
     }
     if (!s.view.lookThroughPathCamera) {  // screen-centre cross: the focus point of Ctrl+N
-        const ImVec2 c(lo.x + rect.size.x * 0.5f, lo.y + rect.size.y * 0.5f);
+        const ImVec2 c(lo.x + size.x * 0.5f, lo.y + size.y * 0.5f);
         dl->AddLine(ImVec2(c.x - 6, c.y), ImVec2(c.x + 7, c.y), IM_COL32(255, 255, 255, 140));
         dl->AddLine(ImVec2(c.x, c.y - 6), ImVec2(c.x, c.y + 7), IM_COL32(255, 255, 255, 140));
     }
@@ -230,11 +230,11 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
 
 }  // namespace
 
-void updateViewportCamera(EditorState& s, const PanelRect& rect) {
+void updateViewportCamera(EditorState& s, ImVec2 pos, ImVec2 size) {
     ViewportFrame& v = s.viewport;
-    v.origin = glm::vec2(rect.pos.x, rect.pos.y);
-    v.size = glm::vec2(std::max(1.0f, rect.size.x), std::max(1.0f, rect.size.y));
-    v.visible = rect.size.x >= 1.0f && rect.size.y >= 1.0f;
+    v.origin = glm::vec2(pos.x, pos.y);
+    v.size = glm::vec2(std::max(1.0f, size.x), std::max(1.0f, size.y));
+    v.visible = size.x >= 1.0f && size.y >= 1.0f;
     if (s.view.lookThroughPathCamera && !s.document.keyframes.empty()) {
         const campath::CameraPose pose = s.path.evaluate(s.playback.time);
         v.eye = pose.position;
@@ -252,23 +252,27 @@ void updateViewportCamera(EditorState& s, const PanelRect& rect) {
     v.viewProjection = v.projection * v.view;
 }
 
-void drawViewportPanel(EditorState& s, const PanelRect& rect, double seconds) {
-    placeNextWindow(rect);
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
-    ImGui::Begin("##viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
-    ImGui::PopStyleVar(2);
+void drawViewportContent(EditorState& s, double seconds) {
+    // The whole content region is the 3D image (the window pushes no padding, see editor_frame).
+    const ImVec2 pos = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 size(std::floor(std::max(0.0f, avail.x)), std::floor(std::max(0.0f, avail.y)));
     handleKeyboardFlight(s, seconds);
-    updateViewportCamera(s, rect);
-    if (rect.size.x >= 1.0f && rect.size.y >= 1.0f) {
-        ImGui::InvisibleButton("##view", rect.size,
-                               ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                                   ImGuiButtonFlags_MouseButtonMiddle);
-        handleMouse(s, rect);
-        updateViewportCamera(s, rect);  // the mouse may have moved the camera
-        drawOverlay(s, rect);
-    }
-    ImGui::End();
+    updateViewportCamera(s, pos, size);
+    if (size.x < 1.0f || size.y < 1.0f) return;
+    ImGui::InvisibleButton("##view", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    handleMouse(s);
+    updateViewportCamera(s, pos, size);  // the mouse may have moved the camera
+    // The texture is drawn after the GUI is built (gfx/viewport_renderer), before ImGui renders:
+    // this frame's view. GL rows are bottom-up, hence the flipped v.
+    if (s.viewport.texture != 0)
+        ImGui::GetWindowDrawList()->AddImage(ImTextureRef(static_cast<ImTextureID>(s.viewport.texture)), pos,
+                                             ImVec2(pos.x + size.x, pos.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
+    drawOverlay(s, pos, size);
 }
+
+void hideViewport(EditorState& s) { s.viewport.visible = false; }
 
 }  // namespace app
