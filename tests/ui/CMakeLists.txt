@@ -37,13 +37,13 @@ if(XVFB_RUN)
     add_test(NAME "gui: autosave, SIGKILL, restore with Enter, save"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recovery_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: autosave, SIGKILL, restore with Enter, save" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
-    # Mouse: look (right drag), orbit (middle drag, Alt + left drag), a tangent handle drag, the
-    # sheet splitter (editor.ini); each checks what the editor saved.
+    # Mouse: look (right drag), orbit (middle drag, Alt + left drag), a tangent handle drag;
+    # each checks what the editor saved. The dock case (a tab dragged to another dock node, kept
+    # after a restart) is below: it checks screen captures too.
     set(MOUSE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/mouse_test.sh)
     foreach(mouse_case IN ITEMS "look|right drag turns the view 15 degrees"
                                 "orbit|middle drag orbits the point under the cursor"
-                                "orbit-alt|Alt + left drag orbits the point under the cursor"
-                                "splitter|dragging the sheet splitter persists in editor.ini")
+                                "orbit-alt|Alt + left drag orbits the point under the cursor")
       string(REPLACE "|" ";" parts "${mouse_case}")
       list(GET parts 0 name)
       list(GET parts 1 what)
@@ -55,6 +55,9 @@ if(XVFB_RUN)
       add_test(NAME "gui: mouse: dragging a tangent handle lengthens the tangent"
         COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${CMAKE_CURRENT_SOURCE_DIR}/tangent_scene.json tangent)
       set_tests_properties("gui: mouse: dragging a tangent handle lengthens the tangent" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+      add_test(NAME "gui: mouse: a panel's tab dragged to another dock node stays there after a restart"
+        COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${GUI_SCENE} dock)
+      set_tests_properties("gui: mouse: a panel's tab dragged to another dock node stays there after a restart" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
     endif()
     add_test(NAME "gui: File > Render, progress modal, Escape cancels"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})

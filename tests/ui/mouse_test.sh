@@ -11,9 +11,12 @@
 #             apart in that view); the handles found in a screen capture by their colour
 #             (find_handles.py); drag one 40 px outward, Ctrl+S: only key 1's tangentLength
 #             changed, and it grew.
-#   splitter  drag the bar between the 3D view and the keyframe sheet 100 px left, Ctrl+Q: the
-#             sheet is 100 px wider in $XDG_CONFIG_HOME/camera-editor/editor.ini, and stays so
-#             after a second run.
+#   dock      drag the Velocity panel's tab (bottom dock node) onto the keyframe sheet's node
+#             (mousedown, mousemove in steps, mouseup), Ctrl+Q, start again: the panel is still
+#             tabbed with the sheet, seen both in $XDG_CONFIG_HOME/camera-editor/layout.ini (the
+#             two windows share a DockId after each run, not before) and in screen captures (the
+#             bottom of the window shows the 3D view instead of the panel, and the restarted
+#             editor looks as the first did after the drag).
 #   mouse_test.sh EDITOR SCENE CASE
 set -euo pipefail
 editor=$1 scene=$2 case=$3
@@ -29,9 +32,16 @@ cat > "$work/drive.sh" <<'DRIVE'
 set -euo pipefail
 work=$1 editor=$2 case=$3 here=$4
 log() { echo "mouse_test($case): $*"; }
-# Layout of the default 1280x720 window (panel_layout.cpp, editor_config.h): the 3D view is
-# x 0..934, y 55..481; the sheet splitter is x 934..940.
-cx=467 cy=268
+# The default docked layout of the 1280x720 window (ui/dock_layout.cpp; the README's screenshot):
+# menu bar, toolbar, then the Viewport window at x 0..938 (its tab bar y 52..73, the 3D image
+# y 73..483: `--screenshot --look-through` prints it), the sheet column at its right (x 940..1280,
+# the sheet's node y 52..300), the Velocity window across the bottom (its tab at x 22..100,
+# y 486..506), the status bar at y 695..720.
+cx=469 cy=278
+capture() {  # the window as it is now, into $1 (PNG), no mouse cursor
+  xdotool mousemove --window "$wid" 1270 712; sleep 1
+  ffmpeg -loglevel error -y -f x11grab -draw_mouse 0 -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"
+}
 start() {
   "$editor" "$@" > "$work/editor.log" 2>&1 &
   pid=$!
@@ -107,13 +117,17 @@ case $case in
     log "dragged the handle to $tx,$ty"
     save
     quit ;;
-  splitter)
+  dock)
     start "$work/scene.json"
-    drag 1 937 268 -100 0 5
-    log "dragged the sheet splitter 100 px left"
+    capture "$work/before.png"
+    # The Velocity tab to the middle of the sheet's node: ImGui's centre drop target docks it as a tab.
+    drag 1 55 495 1055 -319 12
+    log "dragged the Velocity tab onto the keyframe sheet's node"
+    capture "$work/after_drag.png"
     quit
-    cp "$work/config/camera-editor/editor.ini" "$work/after_drag.ini"
+    cp "$work/config/camera-editor/layout.ini" "$work/after_drag.ini"
     start "$work/scene.json"
+    capture "$work/restarted.png"
     quit ;;
 esac
 trap - EXIT
@@ -121,7 +135,7 @@ DRIVE
 chmod +x "$work/drive.sh"
 timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$case" "$here"
 
-python3 - "$work" "$case" <<'CHECK'
+python3 - "$work" "$case" "$here" <<'CHECK'
 import json, math, sys
 work, case = sys.argv[1], sys.argv[2]
 def sub(a, b): return [x - y for x, y in zip(a, b)]
@@ -133,14 +147,53 @@ def unit(a): return mul(a, 1.0 / norm(a))
 def cross(a, b): return [a[1]*b[2] - a[2]*b[1], a[2]*b[0] - a[0]*b[2], a[0]*b[1] - a[1]*b[0]]
 def say(text): print(f"mouse_test({case}): {text}")
 
-if case == "splitter":
-    def ini(path):
-        return dict(l.strip().split("=", 1) for l in open(path) if "=" in l and not l.startswith("#"))
-    first, second = ini(f"{work}/after_drag.ini"), ini(f"{work}/config/camera-editor/editor.ini")
-    say(f"sheetWidth after the drag {first['sheetWidth']}, after a second run {second['sheetWidth']}")
-    assert abs(float(first["sheetWidth"]) - 440.0) <= 3.0, "the sheet did not get 100 px wider (default 340)"
-    assert second["sheetWidth"] == first["sheetWidth"], "the width did not persist across runs"
-    assert first["velocityHeight"] == "210", "the other splitter moved"
+if case == "dock":
+    sys.path.insert(0, sys.argv[3])
+    from find_handles import load
+    def dock_ids(path):
+        # layout.ini: "[Window][NAME]" sections with a "DockId=0x...,ORDER" line when docked.
+        ids, window = {}, None
+        for line in open(path):
+            line = line.strip()
+            if line.startswith("["):
+                window = line[len("[Window]["):-1] if line.startswith("[Window][") else None
+            elif window and line.startswith("DockId="):
+                ids[window] = line.split("=", 1)[1].split(",")[0]
+        return ids
+    first, second = dock_ids(f"{work}/after_drag.ini"), dock_ids(f"{work}/config/camera-editor/layout.ini")
+    say(f"DockIds after the drag {first}, after the restart {second}")
+    for ids, when in ((first, "after the drag"), (second, "after the restart")):
+        assert "Velocity" in ids and "Keyframe sheet" in ids, f"Velocity or the sheet not docked {when}"
+        assert ids["Velocity"] == ids["Keyframe sheet"], f"Velocity is not tabbed with the sheet {when}"
+        assert ids["Viewport"] != ids["Velocity"], f"Velocity is tabbed with the viewport {when}"
+    def pixels(name):
+        # rows[y][x] -> (r, g, b) of a capture.
+        width, height, bpp, raw = load(f"{work}/{name}.png")
+        assert (width, height) == (1280, 720), f"{name}.png is {width}x{height}"
+        return [[tuple(row[x * bpp:x * bpp + 3]) for x in range(width)] for row in raw]
+    before, after, restarted = (pixels(n) for n in ("before", "after_drag", "restarted"))
+    background = (19, 20, 22)  # kPanelBackground, the docked panels' background
+    def share_background(rows):
+        # Of the band where the Velocity panel was (y 520..680, x 20..900): pixels of the background.
+        band = [rows[y][x] for y in range(520, 680, 2) for x in range(20, 900, 2)]
+        return sum(1 for p in band if all(abs(a - b) <= 3 for a, b in zip(p, background))) / len(band)
+    def mean_difference(a, b):
+        # Over the window without the status bar (its fps changes), per channel.
+        total = count = 0
+        for y in range(0, 690, 2):
+            for x in range(0, 1280, 2):
+                total += sum(abs(p - q) for p, q in zip(a[y][x], b[y][x]))
+                count += 3
+        return total / count
+    shares = [share_background(r) for r in (before, after, restarted)]
+    say(f"background share of the bottom band: before {shares[0]:.2f}, after the drag {shares[1]:.2f}, "
+        f"restarted {shares[2]:.2f}")
+    assert shares[0] > 0.3, "the Velocity panel was not at the bottom before the drag"
+    assert shares[1] < 0.05 and shares[2] < 0.05, "the bottom does not show the 3D view after the drag / restart"
+    same, changed = mean_difference(after, restarted), mean_difference(before, restarted)
+    say(f"mean difference restarted vs after the drag {same:.2f}, vs before the drag {changed:.2f}")
+    assert same < 1.0, "the restarted editor does not look as the first did after the drag"
+    assert changed > 5.0 * max(same, 0.2), "the restarted editor looks as before the drag"
     say("ok")
     sys.exit(0)
 
