@@ -73,4 +73,5 @@ def main():
     print(" ".join(str(round(v)) for c in centres for v in c))
 
 
-main()
+if __name__ == "__main__":  # also imported for load() (mouse_test.sh dock)
+    main()

@@ -120,8 +120,8 @@ case $case in
   dock)
     start "$work/scene.json"
     capture "$work/before.png"
-    # The Velocity tab to the middle of the sheet's node: ImGui's centre drop target docks it as a tab.
-    drag 1 55 495 1055 -319 12
+    # The Velocity tab onto the tab bar of the sheet's node (right of its tabs): docked there as a tab.
+    drag 1 55 495 1165 -433 12
     log "dragged the Velocity tab onto the keyframe sheet's node"
     capture "$work/after_drag.png"
     quit
@@ -135,6 +135,11 @@ DRIVE
 chmod +x "$work/drive.sh"
 timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$case" "$here"
 
+# MOUSE_TEST_KEEP=DIR keeps the screen captures and layout files there to look at.
+if [ -n "${MOUSE_TEST_KEEP:-}" ]; then
+  mkdir -p "$MOUSE_TEST_KEEP"
+  cp "$work"/*.png "$work"/*.ini "$work"/config/camera-editor/* "$MOUSE_TEST_KEEP"/ 2>/dev/null || true
+fi
 python3 - "$work" "$case" "$here" <<'CHECK'
 import json, math, sys
 work, case = sys.argv[1], sys.argv[2]
