@@ -105,7 +105,7 @@ bool initWindow(Editor& e, const app::EditorOptions& options) {
         e.window.close();
         return false;
     }
-    e.state.viewport.texture = e.renderer.texture();
+    e.state.viewport.framebuffer = e.renderer.framebuffer();
     // The docking layout of the last run; none (first start) or automated: the default layout.
     if (!e.state.automated) app::loadLayout();
     return true;
@@ -130,8 +130,8 @@ bool loadDocument(Editor& e, const app::EditorOptions& options) {
 }
 
 // Build and draw one editor frame into the back buffer: the GUI, then the 3D view into its
-// texture (this frame's camera and size, which the GUI just set), then the GUI over the cleared
-// back buffer (the viewport window shows the texture). `seconds` is the wall time the editor's
+// framebuffer (this frame's camera and size, which the GUI just set), then the GUI over the
+// cleared back buffer (the viewport window's draw callback copies the 3D view in). `seconds` is the wall time the editor's
 // clock advances by.
 void drawFrame(Editor& e, double seconds) {
     e.window.beginFrame();
@@ -147,7 +147,7 @@ void drawFrame(Editor& e, double seconds) {
     glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
     // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    e.window.renderGui(static_cast<ImTextureID>(e.renderer.texture()));
+    e.window.renderGui();
 }
 
 // --screenshot: write the back buffer to the PNG (and the 3D view's place for --look-through).

@@ -7,16 +7,17 @@
 
 namespace app {
 
-// The GL side of the viewport: the scene and the path overlay, drawn into a colour texture of its
-// own (with a depth-stencil buffer) that the GUI's viewport window shows with ImGui::Image.
+// The GL side of the viewport: the scene and the path overlay, drawn into a framebuffer of its own
+// (colour texture, depth-stencil buffer) that the GUI's viewport window copies to the screen.
 class ViewportRenderer {
 public:
     // Compile the programs and create the texture (its name stays the same for the renderer's
     // life: a resize re-specifies it). False with `error` set when GL refuses.
     bool init(const DemoScene& scene, std::string& error);
     void destroy();
-    // GL name of the colour texture the 3D view is drawn into (0 before init). Its rows are
-    // bottom-up (GL): show it with uv (0,1)..(1,0).
+    // GL names of the framebuffer the 3D view is drawn into and of its colour texture (0 before
+    // init; the same for the renderer's life). The texture's rows are bottom-up (GL).
+    unsigned framebuffer() const { return framebuffer_; }
     unsigned texture() const { return colour_; }
     // Upload changed path geometry and draw state.viewport's view into the texture, sized to the
     // viewport's size (window pixels) times `framebufferScale` (framebuffer pixels per window

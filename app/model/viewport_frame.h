@@ -25,9 +25,9 @@ struct ViewportFrame {
     glm::mat4 viewProjection{1.0f};
     // False while the viewport has no area or its window is closed or hidden (nothing is drawn).
     bool visible = false;
-    // GL name of the texture the 3D view is drawn into (gfx/viewport_renderer; 0: none yet). The
-    // viewport window shows it; the model only passes the number on.
-    std::uint32_t texture = 0;
+    // GL name of the framebuffer the 3D view is drawn into (gfx/viewport_renderer; 0: none yet).
+    // The viewport window copies it to the screen; the model only passes the number on.
+    std::uint32_t framebuffer = 0;
 };
 
 }  // namespace app

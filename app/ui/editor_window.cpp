@@ -138,7 +138,7 @@ void EditorWindow::beginFrame() {
     ImGui::NewFrame();
 }
 
-void EditorWindow::renderGui(ImTextureID live) {
+void EditorWindow::renderGui() {
     ImDrawData* data = ImGui::GetDrawData();
     // ImGui 1.92 builds the font atlas as glyphs are needed and asks the renderer to create,
     // update or replace its texture (ImGuiBackendFlags_RendererHasTextures). Done here, before
@@ -155,7 +155,7 @@ void EditorWindow::renderGui(ImTextureID live) {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
             glBindTexture(GL_TEXTURE_2D, 0);
         }
-    guiRenderer_.render(data, live);
+    guiRenderer_.render(data);
 }
 
 void EditorWindow::swapBuffers() { glfwSwapBuffers(window_); }

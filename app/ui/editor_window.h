@@ -29,9 +29,9 @@ public:
     void pollEvents(bool idle);
     // Start an ImGui frame.
     void beginFrame();
-    // Draw ImGui's frame over the back buffer. `live`: the 3D view's texture, whose pixels change
-    // while the viewport window's draw list stays the same (never kept by the GuiRenderer).
-    void renderGui(ImTextureID live);
+    // Draw ImGui's frame over the back buffer (lists with draw callbacks, the viewport's, are
+    // always drawn: see GuiRenderer).
+    void renderGui();
     void swapBuffers();
     // Wall time of the last input event (glfwGetTime seconds).
     double lastInputTime() const { return lastInput_; }

@@ -77,11 +77,12 @@ bool drawsInto(const ImDrawList& list, const Box& box) {
     return false;
 }
 
-// True when a command of `list` draws texture `texture`.
-bool drawsTexture(const ImDrawList& list, ImTextureID texture) {
-    if (texture == ImTextureID_Invalid) return false;
+// True when `list` has a draw callback other than the backend's render-state reset: it draws
+// something ImGui does not know, which may change while the list stays the same.
+bool hasCallback(const ImDrawList& list) {
+    const ImDrawCallback reset = ImGui::GetPlatformIO().DrawCallback_ResetRenderState;
     for (const ImDrawCmd& c : list.CmdBuffer)
-        if (!c.UserCallback && c.ElemCount > 0 && c.GetTexID() == texture) return true;
+        if (c.UserCallback && c.UserCallback != reset) return true;
     return false;
 }
 
@@ -174,7 +175,7 @@ void GuiRenderer::blit(const SeenList& kept, int framebufferHeight) const {
     copyRect(kept.framebuffer, 0, 0, 0, kept.x, framebufferHeight - kept.y - kept.height, kept.width, kept.height);
 }
 
-void GuiRenderer::render(ImDrawData* data, ImTextureID live) {
+void GuiRenderer::render(ImDrawData* data) {
     const ImVec2 scale = data->FramebufferScale;
     const int framebufferWidth = static_cast<int>(data->DisplaySize.x * scale.x);
     const int framebufferHeight = static_cast<int>(data->DisplaySize.y * scale.y);
@@ -207,8 +208,8 @@ void GuiRenderer::render(ImDrawData* data, ImTextureID live) {
                           sameContents(seen.commands, list->CmdBuffer) && seen.displayMin.x == display.min.x &&
                           seen.displayMin.y == display.min.y && seen.displayMax.x == display.max.x &&
                           seen.displayMax.y == display.max.y;
-        // A list over the live texture shows new pixels with the same triangles: changed.
-        unchanged_[static_cast<std::size_t>(i)] = same && sameLists && !drawsTexture(*list, live);
+        // A list with a callback may show new pixels with the same commands: changed.
+        unchanged_[static_cast<std::size_t>(i)] = same && sameLists && !hasCallback(*list);
         if (!sameLists) seen.pixelsValid = false;
         if (same) continue;
         seen.vertices.assign(list->VtxBuffer.Data, list->VtxBuffer.Data + list->VtxBuffer.Size);
@@ -222,7 +223,7 @@ void GuiRenderer::render(ImDrawData* data, ImTextureID live) {
     int pending = 0;  // first list not drawn yet
     for (int i = 0; i < data->CmdLists.Size; ++i) {
         ImDrawList* list = data->CmdLists[i];
-        // Kept: a big list, unchanged since the last frame (the 3D view's list never is), and
+        // Kept: a big list, unchanged since the last frame (one with a callback never is), and
         // over nothing that changed since then.
         if (!unchanged_[static_cast<std::size_t>(i)] || list->IdxBuffer.Size / 3 < kMinKeptTriangles) continue;
         SeenList& kept = entryFor(list->_OwnerName);

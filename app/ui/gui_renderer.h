@@ -12,17 +12,18 @@ namespace app {
 // GL (llvmpipe) pays per small triangle (about 2 us for a glyph quad): the keyframe sheet and the
 // velocity plot have hundreds to thousands of them, and copying their rectangle is one blit.
 // The copy is exact: a list is kept only where nothing under it changed either (no earlier list
-// that changed, the same lists in the same order). A list that draws the live texture (the 3D
-// view's, whose pixels change while the list stays the same) counts as changed in every frame:
-// it is always drawn, and no list over it is kept. A list that changes is drawn
+// that changed, the same lists in the same order). A list with a draw callback (the viewport's,
+// which copies the 3D view in: new pixels from the same list) counts as changed in every frame:
+// it is always drawn, and no list over it is kept. (A texture whose contents change must be shown
+// through a callback: an ImGui::Image of it in an unchanged list would be kept with stale
+// pixels.) A list that changes is drawn
 // directly; once it stays the same for a frame, its rectangle is copied to a texture right after
 // it is drawn, and copied back from there while it stays so. A continuous edit therefore costs
 // what it did before plus comparing the lists.
 class GuiRenderer {
 public:
-    // Draw `data` into the default framebuffer. `live`: a texture whose contents change on their
-    // own (the 3D view's; ImTextureID_Invalid for none): the lists that draw it are never kept.
-    void render(ImDrawData* data, ImTextureID live);
+    // Draw `data` into the default framebuffer.
+    void render(ImDrawData* data);
     // Delete the GL objects; needs the context current.
     void destroy();
     // How many lists the last render() copied back instead of drawing them.

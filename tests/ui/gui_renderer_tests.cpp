@@ -1,7 +1,7 @@
 // app::GuiRenderer against ImGui's OpenGL3 backend drawing the same frames: the pixels must be the
-// same in every frame while windows stay, change, move, open, and while the "3D view" texture one
-// of them shows (ImGui::Image, as the editor's viewport window does) changes under an unchanged
-// draw list. Runs under Xvfb (tests/support/with_xvfb.sh, see CMakeLists.txt).
+// same in every frame while windows stay, change, move, open, and while the "3D view" one of them
+// shows changes under an unchanged draw list (copied in by a draw callback, as the editor's
+// viewport window does). Runs under Xvfb (tests/support/with_xvfb.sh, see CMakeLists.txt).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -49,6 +49,20 @@ struct LiveTexture {
         glDeleteTextures(1, &texture);
     }
     ImTextureID id() const { return static_cast<ImTextureID>(texture); }
+    // Draw callback: copy it to its place in the default framebuffer (the scene window's content).
+    static void blit(const ImDrawList*, const ImDrawCmd* cmd) {
+        const LiveTexture& self = *static_cast<const LiveTexture*>(cmd->UserCallbackData);
+        const int x = 330, y = kHeight - 10 - kSceneHeight;
+        // The backend sets no scissor for a callback: clip to the command's rectangle ourselves.
+        const ImVec4 clip = cmd->ClipRect;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(static_cast<GLint>(clip.x), kHeight - static_cast<GLint>(clip.w), static_cast<GLsizei>(clip.z - clip.x),
+                  static_cast<GLsizei>(clip.w - clip.y));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, self.framebuffer);
+        glBlitFramebuffer(0, 0, kSceneWidth, kSceneHeight, x, y, x + kSceneWidth, y + kSceneHeight,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    }
     // Fill it with this frame's colour.
     void update(int frame) const {
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -91,8 +105,11 @@ void manyLines(const char* word, int count) {
     for (int i = 0; i < count; ++i) ImGui::Text("%s %d: the quick brown fox", word, i);
 }
 
+// How the scene window shows the live texture.
+enum class Show { Callback, Image };
+
 // The frame's windows; `frame` decides what changes. `scene`: the live texture.
-void buildFrame(int frame, ImTextureID scene) {
+void buildFrame(int frame, const LiveTexture& scene, Show show) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
@@ -119,7 +136,8 @@ void buildFrame(int frame, ImTextureID scene) {
     ImGui::Begin("Scene", nullptr, fixed | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
     ImGui::PopStyleVar();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
-    ImGui::Image(ImTextureRef(scene), ImVec2(kSceneWidth, kSceneHeight), ImVec2(0, 1), ImVec2(1, 0));
+    if (show == Show::Callback) ImGui::GetWindowDrawList()->AddCallback(LiveTexture::blit, const_cast<LiveTexture*>(&scene));
+    else ImGui::Image(ImTextureRef(scene.id()), ImVec2(kSceneWidth, kSceneHeight), ImVec2(0, 1), ImVec2(1, 0));
     ImGui::SetCursorScreenPos(origin);
     manyLines("over the scene", 14);
     ImGui::End();
@@ -149,21 +167,21 @@ std::vector<unsigned char> readFrame() {
 }
 
 
-// What 20 frames drawn through a GuiRenderer told that `live` is the live texture did, compared
-// with the backend drawing the same frames.
+// What 20 frames drawn through a GuiRenderer did, the scene shown as `show` says, compared with
+// the backend drawing the same frames.
 struct Run {
     std::vector<int> copied;               // per frame: lists copied back instead of drawn
     std::vector<std::size_t> differing;    // per frame: bytes that differ from the backend's frame
 };
 
-Run runFrames(const GuiContext& context, const LiveTexture& scene, ImTextureID live) {
+Run runFrames(const GuiContext& context, const LiveTexture& scene, Show show) {
     app::GuiRenderer renderer;
     Run run;
     for (int frame = 0; frame < 20; ++frame) {
-        buildFrame(frame, scene.id());
+        buildFrame(frame, scene, show);
         scene.update(frame);
         clearFrame();
-        renderer.render(ImGui::GetDrawData(), live);
+        renderer.render(ImGui::GetDrawData());
         const std::vector<unsigned char> kept = readFrame();
         run.copied.push_back(renderer.listsCopied());
         clearFrame();
@@ -184,11 +202,11 @@ Run runFrames(const GuiContext& context, const LiveTexture& scene, ImTextureID l
 TEST_CASE("the same pixels as the backend in every frame; unchanged big windows are copied") {
     GuiContext context;
     LiveTexture scene;
-    const Run run = runFrames(context, scene, scene.id());
+    const Run run = runFrames(context, scene, Show::Callback);
     CHECK(run.differing == std::vector<std::size_t>(20, 0));
     // Per frame: ImGui lays windows out in frames 0 and 1, so a list is first unchanged in frame 2:
-    // drawn once more and its pixels taken, then copied (3). The scene window (its texture changes
-    // under the same list) is never copied, so at most the panel and its child are. 4: the panel's
+    // drawn once more and its pixels taken, then copied (3). The scene window (a callback: its
+    // pixels change under the same list) is never copied, so at most the panel and its child are. 4: the panel's
     // text changes (its child is then over a changed list); 5: taken again; 6: the text changes
     // back; 7: taken; 8: the panel draws another colour under the child; 9: taken; 10: copied (the
     // tooltip is not drawn in its first frame); 11: the tooltip shows (another set of lists:
@@ -197,12 +215,12 @@ TEST_CASE("the same pixels as the backend in every frame; unchanged big windows 
     CHECK(run.copied == std::vector<int>{0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 2, 0, 0, 2, 0, 0, 0, 2, 2, 2});
 }
 
-TEST_CASE("not told which texture is live, the renderer keeps the scene window's stale pixels") {
-    // The comparison above can fail: without the live texture the scene window's list (the same
-    // every frame) is copied back with an old colour of its texture.
+TEST_CASE("a changing texture shown by ImGui::Image, not a callback, is kept with stale pixels") {
+    // The comparison above can fail: shown as an image, the scene window's list is the same every
+    // frame and is copied back with an old colour of its texture (why the viewport uses a callback).
     GuiContext context;
     LiveTexture scene;
-    const Run run = runFrames(context, scene, ImTextureID_Invalid);
+    const Run run = runFrames(context, scene, Show::Image);
     std::size_t framesWrong = 0;
     for (std::size_t d : run.differing) framesWrong += d > 0 ? 1 : 0;
     CHECK(framesWrong > 0);

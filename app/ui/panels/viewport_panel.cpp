@@ -7,6 +7,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <glad/gl.h>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -166,6 +167,39 @@ void handleMouse(EditorState& s) {
     }
 }
 
+// Draw callback (ImGui's OpenGL3 backend, default framebuffer bound): copy the 3D view's
+// framebuffer (ViewportFrame::framebuffer, sized by gfx/viewport_renderer) to the viewport's
+// rectangle. A blit, not a textured quad (ImGui::Image): software GL (llvmpipe) samples a
+// 938x410 texture in about 4 ms of one core, copies it in less. The backend sets no scissor for a
+// callback (the last command's is left): the copy is clipped to the command's clip rectangle
+// here.
+void blitViewport(const ImDrawList*, const ImDrawCmd* cmd) {
+    const ViewportFrame& v = *static_cast<const ViewportFrame*>(cmd->UserCallbackData);
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (!v.visible || !v.framebuffer || !data) return;
+    const ImVec2 scale = data->FramebufferScale;
+    const int framebufferHeight = static_cast<int>(data->DisplaySize.y * scale.y);
+    // The same size as ViewportRenderer::render gives the framebuffer.
+    const int w = std::max(1, static_cast<int>(std::lround(v.size.x * scale.x)));
+    const int h = std::max(1, static_cast<int>(std::lround(v.size.y * scale.y)));
+    const int x = static_cast<int>(std::lround((v.origin.x - data->DisplayPos.x) * scale.x));
+    const int y = framebufferHeight - static_cast<int>(std::lround((v.origin.y - data->DisplayPos.y) * scale.y)) - h;
+    // Only what the command's clip rectangle (the window's) lets through; without a scissor,
+    // which would turn the copy into a textured draw in Mesa.
+    const ImVec4 c = cmd->ClipRect;
+    const int cx0 = static_cast<int>(std::floor((c.x - data->DisplayPos.x) * scale.x));
+    const int cx1 = static_cast<int>(std::ceil((c.z - data->DisplayPos.x) * scale.x));
+    const int cy0 = framebufferHeight - static_cast<int>(std::ceil((c.w - data->DisplayPos.y) * scale.y));
+    const int cy1 = framebufferHeight - static_cast<int>(std::floor((c.y - data->DisplayPos.y) * scale.y));
+    const int x0 = std::max(x, cx0), x1 = std::min(x + w, cx1), y0 = std::max(y, cy0), y1 = std::min(y + h, cy1);
+    if (x1 <= x0 || y1 <= y0) return;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, v.framebuffer);
+    glBlitFramebuffer(x0 - x, y0 - y, x1 - x, y1 - y, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glEnable(GL_SCISSOR_TEST);  // the backend's state for its next commands
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
 ImU32 colourU32(const float c[3], float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha)); }
 
 // The overlay over the 3D image at [lo, lo + size) (window coordinates).
@@ -265,11 +299,9 @@ void drawViewportContent(EditorState& s, double seconds) {
                                ImGuiButtonFlags_MouseButtonMiddle);
     handleMouse(s);
     updateViewportCamera(s, pos, size);  // the mouse may have moved the camera
-    // The texture is drawn after the GUI is built (gfx/viewport_renderer), before ImGui renders:
-    // this frame's view. GL rows are bottom-up, hence the flipped v.
-    if (s.viewport.texture != 0)
-        ImGui::GetWindowDrawList()->AddImage(ImTextureRef(static_cast<ImTextureID>(s.viewport.texture)), pos,
-                                             ImVec2(pos.x + size.x, pos.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
+    // The 3D view is drawn into its framebuffer after the GUI is built (gfx/viewport_renderer) and
+    // copied under the overlay by a draw callback: this frame's view.
+    if (s.viewport.framebuffer != 0) ImGui::GetWindowDrawList()->AddCallback(blitViewport, &s.viewport);
     drawOverlay(s, pos, size);
 }
 
