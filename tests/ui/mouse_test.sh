@@ -17,6 +17,9 @@
 #             two windows share a DockId after each run, not before) and in screen captures (the
 #             bottom of the window shows the 3D view instead of the panel, and the restarted
 #             editor looks as the first did after the drag).
+#   window-menu  Window > Velocity hides the panel (the 3D view takes the bottom), Ctrl+Q, start
+#             again: still hidden (editor.ini: panel.velocity=0); Window > Reset layout brings it
+#             back at the bottom (panel.velocity=1 after quitting).
 #   mouse_test.sh EDITOR SCENE CASE
 set -euo pipefail
 editor=$1 scene=$2 case=$3
@@ -129,6 +132,24 @@ case $case in
     start "$work/scene.json"
     capture "$work/restarted.png"
     quit ;;
+  window-menu)
+    # The Window menu's items (menu bar y 0..21): Viewport y 37, Keyframe sheet 57, Keyframes 77,
+    # Velocity 97, Path settings 117, Reset layout 142.
+    menu() { xdotool mousemove --window "$wid" 221 10; sleep 0.5; xdotool click 1; sleep 0.8
+             xdotool mousemove --window "$wid" 230 "$1"; sleep 0.5; xdotool click 1; sleep 1; }
+    start "$work/scene.json"
+    capture "$work/before.png"
+    menu 97
+    log "Window > Velocity"
+    capture "$work/hidden.png"
+    quit
+    cp "$work/config/camera-editor/editor.ini" "$work/hidden.ini"
+    start "$work/scene.json"
+    capture "$work/restarted.png"
+    menu 142
+    log "Window > Reset layout"
+    capture "$work/reset.png"
+    quit ;;
 esac
 trap - EXIT
 DRIVE
@@ -152,9 +173,37 @@ def unit(a): return mul(a, 1.0 / norm(a))
 def cross(a, b): return [a[1]*b[2] - a[2]*b[1], a[2]*b[0] - a[0]*b[2], a[0]*b[1] - a[1]*b[0]]
 def say(text): print(f"mouse_test({case}): {text}")
 
+sys.path.insert(0, sys.argv[3])
+from find_handles import load
+def pixels(name):
+    # rows[y][x] -> (r, g, b) of a capture.
+    width, height, bpp, raw = load(f"{work}/{name}.png")
+    assert (width, height) == (1280, 720), f"{name}.png is {width}x{height}"
+    return [[tuple(row[x * bpp:x * bpp + 3]) for x in range(width)] for row in raw]
+def share_background(rows):
+    # Of the band where the Velocity panel is by default (y 520..680, x 20..900): pixels of the
+    # docked panels' background (kPanelBackground), not of the 3D view.
+    background = (19, 20, 22)
+    band = [rows[y][x] for y in range(520, 680, 2) for x in range(20, 900, 2)]
+    return sum(1 for p in band if all(abs(a - b) <= 3 for a, b in zip(p, background))) / len(band)
+
+if case == "window-menu":
+    def panels(path):
+        return {l.split("=")[0]: l.strip().split("=")[1] for l in open(path) if l.startswith("panel.")}
+    hidden, final = panels(f"{work}/hidden.ini"), panels(f"{work}/config/camera-editor/editor.ini")
+    say(f"editor.ini after hiding {hidden}, after the reset {final}")
+    assert hidden.get("panel.velocity") == "0", "hiding Velocity was not kept in editor.ini"
+    assert all(v == "1" for k, v in hidden.items() if k != "panel.velocity"), "another panel was hidden"
+    assert final.get("panel.velocity") == "1", "Reset layout did not show Velocity again"
+    shares = {n: share_background(pixels(n)) for n in ("before", "hidden", "restarted", "reset")}
+    say("background share of the bottom band: " + ", ".join(f"{n} {v:.2f}" for n, v in shares.items()))
+    assert shares["before"] > 0.3 and shares["reset"] > 0.3, "the Velocity panel is not at the bottom by default"
+    assert shares["hidden"] < 0.05, "the bottom does not show the 3D view with Velocity hidden"
+    assert shares["restarted"] < 0.05, "Velocity is back after a restart"
+    say("ok")
+    sys.exit(0)
+
 if case == "dock":
-    sys.path.insert(0, sys.argv[3])
-    from find_handles import load
     def dock_ids(path):
         # layout.ini: "[Window][NAME]" sections with a "DockId=0x...,ORDER" line when docked.
         ids, window = {}, None
@@ -171,17 +220,7 @@ if case == "dock":
         assert "Velocity" in ids and "Keyframe sheet" in ids, f"Velocity or the sheet not docked {when}"
         assert ids["Velocity"] == ids["Keyframe sheet"], f"Velocity is not tabbed with the sheet {when}"
         assert ids["Viewport"] != ids["Velocity"], f"Velocity is tabbed with the viewport {when}"
-    def pixels(name):
-        # rows[y][x] -> (r, g, b) of a capture.
-        width, height, bpp, raw = load(f"{work}/{name}.png")
-        assert (width, height) == (1280, 720), f"{name}.png is {width}x{height}"
-        return [[tuple(row[x * bpp:x * bpp + 3]) for x in range(width)] for row in raw]
     before, after, restarted = (pixels(n) for n in ("before", "after_drag", "restarted"))
-    background = (19, 20, 22)  # kPanelBackground, the docked panels' background
-    def share_background(rows):
-        # Of the band where the Velocity panel was (y 520..680, x 20..900): pixels of the background.
-        band = [rows[y][x] for y in range(520, 680, 2) for x in range(20, 900, 2)]
-        return sum(1 for p in band if all(abs(a - b) <= 3 for a, b in zip(p, background))) / len(band)
     def mean_difference(a, b):
         # Over the window without the status bar (its fps changes), per channel.
         total = count = 0
