@@ -91,13 +91,14 @@ void viewportPanel(EditorState& s, double seconds) {
     bool& open = s.config.panels.viewport;
     hideViewport(s);  // until its content is drawn this frame
     if (!open) return;
-    // No padding and no scrolling: the 3D image fills the content region, the wheel is the fly
-    // speed's.
+    // No padding, no border over the image's edges and no scrolling: the 3D image fills the
+    // content region, the wheel is the fly speed's.
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
     const bool shown = beginPanel(kViewportWindow, open,
                                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
                                       ImGuiWindowFlags_NoBackground);
-    ImGui::PopStyleVar();
+    ImGui::PopStyleVar(2);
     if (shown) drawViewportContent(s, seconds);
     ImGui::End();
 }
