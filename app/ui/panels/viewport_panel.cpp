@@ -8,6 +8,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <glad/gl.h>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -130,7 +131,7 @@ void pickKeyframe(EditorState& s, ImVec2 mouse) {
     if (best != campath::KeyframeList::npos) selectKeyframe(s, best);
 }
 
-void handleMouse(EditorState& s, const PanelRect& rect) {
+void handleMouse(EditorState& s) {
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 mouse = io.MousePos;
     const bool active = ImGui::IsItemActive();
@@ -190,17 +191,50 @@ void handleMouse(EditorState& s, const PanelRect& rect) {
             endWidgetEdit(s);
         }
     }
-    (void)rect;
+}
+
+// Draw callback (ImGui's OpenGL3 backend, default framebuffer bound): copy the 3D view's
+// framebuffer (ViewportFrame::framebuffer, sized by gfx/viewport_renderer) to the viewport's
+// rectangle. A blit, not a textured quad (ImGui::Image): software GL (llvmpipe) samples a
+// 938x410 texture in about 4 ms of one core, copies it in less. The backend sets no scissor for a
+// callback (the last command's is left): the copy is clipped to the command's clip rectangle
+// here.
+void blitViewport(const ImDrawList*, const ImDrawCmd* cmd) {
+    const ViewportFrame& v = *static_cast<const ViewportFrame*>(cmd->UserCallbackData);
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (!v.visible || !v.framebuffer || !data) return;
+    const ImVec2 scale = data->FramebufferScale;
+    const int framebufferHeight = static_cast<int>(data->DisplaySize.y * scale.y);
+    // The same size as ViewportRenderer::render gives the framebuffer.
+    const int w = std::max(1, static_cast<int>(std::lround(v.size.x * scale.x)));
+    const int h = std::max(1, static_cast<int>(std::lround(v.size.y * scale.y)));
+    const int x = static_cast<int>(std::lround((v.origin.x - data->DisplayPos.x) * scale.x));
+    const int y = framebufferHeight - static_cast<int>(std::lround((v.origin.y - data->DisplayPos.y) * scale.y)) - h;
+    // Only what the command's clip rectangle (the window's) lets through; without a scissor,
+    // which would turn the copy into a textured draw in Mesa.
+    const ImVec4 c = cmd->ClipRect;
+    const int cx0 = static_cast<int>(std::floor((c.x - data->DisplayPos.x) * scale.x));
+    const int cx1 = static_cast<int>(std::ceil((c.z - data->DisplayPos.x) * scale.x));
+    const int cy0 = framebufferHeight - static_cast<int>(std::ceil((c.w - data->DisplayPos.y) * scale.y));
+    const int cy1 = framebufferHeight - static_cast<int>(std::floor((c.y - data->DisplayPos.y) * scale.y));
+    const int x0 = std::max(x, cx0), x1 = std::min(x + w, cx1), y0 = std::max(y, cy0), y1 = std::min(y + h, cy1);
+    if (x1 <= x0 || y1 <= y0) return;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, v.framebuffer);
+    glBlitFramebuffer(x0 - x, y0 - y, x1 - x, y1 - y, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glEnable(GL_SCISSOR_TEST);  // the backend's state for its next commands
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }
 
 ImU32 colourU32(const float c[3], float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha)); }
 
-void drawOverlay(EditorState& s, const PanelRect& rect) {
+// The overlay over the 3D image at [lo, lo + size) (window coordinates).
+void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ViewToggles shown = shownOverlays(s.view);  // none while looking through, unless asked for
     const campath::KeyframeList& keys = s.document.keyframes;
     const ViewportFrame& v = s.viewport;
-    const ImVec2 lo = rect.pos, hi(rect.pos.x + rect.size.x, rect.pos.y + rect.size.y);
+    const ImVec2 hi(lo.x + size.x, lo.y + size.y);
     if (shown.keyframes) {
         // Numbers: skip a label that would sit on the previous one (dense paths stay readable).
         ImVec2 last(-1e9f, -1e9f);
@@ -251,7 +285,7 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
         dl->AddText(ImVec2(lo.x + 8, lo.y + 26), IM_COL32(255, 255, 200, 255), hint);
     }
     if (!s.view.lookThroughPathCamera) {  // screen-centre cross: the focus point of Ctrl+N
-        const ImVec2 c(lo.x + rect.size.x * 0.5f, lo.y + rect.size.y * 0.5f);
+        const ImVec2 c(lo.x + size.x * 0.5f, lo.y + size.y * 0.5f);
         dl->AddLine(ImVec2(c.x - 6, c.y), ImVec2(c.x + 7, c.y), IM_COL32(255, 255, 255, 140));
         dl->AddLine(ImVec2(c.x, c.y - 6), ImVec2(c.x, c.y + 7), IM_COL32(255, 255, 255, 140));
     }
@@ -259,11 +293,11 @@ void drawOverlay(EditorState& s, const PanelRect& rect) {
 
 }  // namespace
 
-void updateViewportCamera(EditorState& s, const PanelRect& rect) {
+void updateViewportCamera(EditorState& s, ImVec2 pos, ImVec2 size) {
     ViewportFrame& v = s.viewport;
-    v.origin = glm::vec2(rect.pos.x, rect.pos.y);
-    v.size = glm::vec2(std::max(1.0f, rect.size.x), std::max(1.0f, rect.size.y));
-    v.visible = rect.size.x >= 1.0f && rect.size.y >= 1.0f;
+    v.origin = glm::vec2(pos.x, pos.y);
+    v.size = glm::vec2(std::max(1.0f, size.x), std::max(1.0f, size.y));
+    v.visible = size.x >= 1.0f && size.y >= 1.0f;
     if (s.view.lookThroughPathCamera && !s.document.keyframes.empty()) {
         const campath::CameraPose pose = s.path.evaluate(s.playback.time);
         v.eye = pose.position;
@@ -281,25 +315,27 @@ void updateViewportCamera(EditorState& s, const PanelRect& rect) {
     v.viewProjection = v.projection * v.view;
 }
 
-void drawViewportPanel(EditorState& s, const PanelRect& rect, double seconds) {
-    placeNextWindow(rect);
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
-    ImGui::Begin("##viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
-    ImGui::PopStyleVar(2);
+void drawViewportContent(EditorState& s, double seconds) {
     // Letter keys reach the 3D view while the mouse is over it or its window has the focus.
     s.viewport.hasKeyboard = ImGui::IsWindowHovered() || ImGui::IsWindowFocused();
+    // The whole content region is the 3D image (the window pushes no padding, see editor_frame).
+    const ImVec2 pos = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 size(std::floor(std::max(0.0f, avail.x)), std::floor(std::max(0.0f, avail.y)));
     handleKeyboardFlight(s, seconds);
-    updateViewportCamera(s, rect);
-    if (rect.size.x >= 1.0f && rect.size.y >= 1.0f) {
-        ImGui::InvisibleButton("##view", rect.size,
-                               ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                                   ImGuiButtonFlags_MouseButtonMiddle);
-        handleMouse(s, rect);
-        updateViewportCamera(s, rect);  // the mouse may have moved the camera
-        drawOverlay(s, rect);
-    }
-    ImGui::End();
+    updateViewportCamera(s, pos, size);
+    if (size.x < 1.0f || size.y < 1.0f) return;
+    ImGui::InvisibleButton("##view", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    handleMouse(s);
+    updateViewportCamera(s, pos, size);  // the mouse may have moved the camera
+    // The 3D view is drawn into its framebuffer after the GUI is built (gfx/viewport_renderer) and
+    // copied under the overlay by a draw callback: this frame's view.
+    if (s.viewport.framebuffer != 0) ImGui::GetWindowDrawList()->AddCallback(blitViewport, &s.viewport);
+    drawOverlay(s, pos, size);
 }
+
+void hideViewport(EditorState& s) { s.viewport.visible = false; }
 
 }  // namespace app
