@@ -182,10 +182,12 @@ def pixels(name):
     return [[tuple(row[x * bpp:x * bpp + 3]) for x in range(width)] for row in raw]
 def share_background(rows):
     # Of the band where the Velocity panel is by default (y 520..680, x 20..900): pixels of the
-    # docked panels' background (kPanelBackground), not of the 3D view.
-    background = (19, 20, 22)
+    # docked panels' background (kPanelBackground) or of the velocity plot's (ImPlot's dark
+    # style), not of the 3D view.
+    backgrounds = ((19, 20, 22), (31, 49, 76))
     band = [rows[y][x] for y in range(520, 680, 2) for x in range(20, 900, 2)]
-    return sum(1 for p in band if all(abs(a - b) <= 3 for a, b in zip(p, background))) / len(band)
+    def panel(p): return any(all(abs(a - b) <= 3 for a, b in zip(p, bg)) for bg in backgrounds)
+    return sum(1 for p in band if panel(p)) / len(band)
 
 if case == "window-menu":
     def panels(path):
