@@ -1,6 +1,6 @@
 # camera-editor: one executable built from one library per layer. Each library links only what
 # its folder really uses, so an include that reaches up a layer fails to link:
-#   model   editor state, document edits, undo, autosave, config      campath, export-free, no GL/ImGui
+#   model   editor state, document edits, undo, autosave, config      campath, scene, export-free, no GL/ImGui
 #   gfx     GL programs, scene, path and viewport renderers           model + GL loader
 #   render  the offscreen flythrough, the ffmpeg pipe                 gfx + GLFW (hidden window)
 #   ui      panels, dialogs, window, shortcuts (Dear ImGui)           model, gfx, render, export
@@ -29,11 +29,13 @@ add_library(editor_model STATIC
   model/path_revision.cpp
   model/playback.cpp
   model/recovery.cpp
+  model/scene_loader.cpp
   model/undo_history.cpp
+  model/user_scene.cpp
   model/view_framing.cpp
 )
 target_include_directories(editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(editor_model PUBLIC campath::campath Threads::Threads)
+target_link_libraries(editor_model PUBLIC campath::campath editor_scene Threads::Threads)
 target_compile_options(editor_model PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 # The user's scene: meshes through Assimp, point clouds and splats through our own PLY reader.
@@ -45,6 +47,7 @@ add_library(editor_scene STATIC
   scene/scene_load.cpp
   scene/scene_model.cpp
   scene/scene_placement.cpp
+  scene/scene_raycast.cpp
   scene/texture_image.cpp
 )
 target_include_directories(editor_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,6 +56,7 @@ target_compile_options(editor_scene PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_gfx STATIC
   gfx/gl_program.cpp
+  gfx/model_renderer.cpp
   gfx/path_renderer.cpp
   gfx/scene_renderer.cpp
   gfx/screenshot.cpp
@@ -83,6 +87,7 @@ add_library(editor_ui STATIC
   ui/panels/keyframe_sheet_panel.cpp
   ui/panels/main_menu.cpp
   ui/panels/panel_layout.cpp
+  ui/panels/scene_panel.cpp
   ui/panels/status_bar.cpp
   ui/panels/toolbar_panel.cpp
   ui/panels/velocity_panel.cpp

@@ -23,6 +23,8 @@
 #include "ui/dialogs/file_actions.h"
 #include "model/frame_stats.h"
 #include "ui/panels/panel_layout.h"
+#include "ui/panels/scene_panel.h"
+#include "model/user_scene.h"
 #include "ui/dialogs/render_dialog.h"
 #include "gfx/screenshot.h"
 #include "model/view_framing.h"
@@ -123,6 +125,15 @@ bool loadDocument(Editor& e, const app::EditorOptions& options) {
         std::cerr << "camera-editor: " << e.ui.files.errorMessage << "\n";
         return false;
     }
+    state.userScene.overridePath = options.scenePath;
+    // The document's scene (or --scene): screenshots and benchmarks wait for it, the editor loads it
+    // in the background. A missing or unreadable model is a warning in the status bar, not a refusal.
+    if (state.automated) {
+        app::waitForUserScene(state, e.ui.sceneLoader);
+        if (!state.userScene.problem.empty()) std::cerr << "camera-editor: warning: " << state.userScene.problem << "\n";
+    } else {
+        app::syncUserScene(state, e.ui.sceneLoader);
+    }
     if (options.overview || state.document.keyframes.empty()) app::frameWholePath(state);
     else app::viewFromCurrentKeyframe(state);
     state.playback.time = options.time;
@@ -190,6 +201,14 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
         previous = start;
 
         if (rendering) state.keyPresses.clear();  // no shortcuts (edits, other dialogs) while rendering
+        if (!rendering) {
+            for (const std::string& dropped : state.droppedFiles) app::openDroppedFile(state, e.ui, dropped);
+            state.droppedFiles.clear();
+        }
+        // A finished background load of the user's scene: installed here, uploaded by the renderer.
+        // With no keys yet the view frames the newly loaded scene.
+        if (app::syncUserScene(state, e.ui.sceneLoader) && state.userScene.model && state.document.keyframes.empty())
+            app::frameWholePath(state);
         if (options.benchFrames > 0) app::orbitAroundPath(state, kBenchDegreesPerFrame);
         drawFrame(e, rendering ? 0.0 : seconds);  // the editor's clock stands still while rendering
         ++frame;

@@ -1,6 +1,8 @@
 #include "cli/render_command.h"
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -11,7 +13,11 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "campath/scene_file.h"
 #include "cli/command_line.h"
+#include "scene/scene_load.h"
+#include "scene/scene_placement.h"
+#include "scene/scene_raycast.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/flythrough.h"
 
@@ -21,9 +27,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kRenderHelp =
-    "usage: camera-editor render FILE --fps N --size WxH -o DIR|OUT.mp4\n"
-    "Renders the flythrough of the test scene along the path of FILE offscreen (needs a display;\n"
-    "use xvfb-run without one). Frame k shows the camera at t = k/N, plus a last frame at the\n"
+    "usage: camera-editor render FILE --fps N --size WxH [--scene MODEL] -o DIR|OUT.mp4\n"
+    "Renders the flythrough along the path of FILE offscreen (needs a display; use xvfb-run\n"
+    "without one): of the model FILE's \"scene\" names (or --scene MODEL, placed as FILE's scene\n"
+    "says), over the ground grid, else of the test scene. A model that cannot be read is a\n"
+    "warning: the grid alone is drawn. Frame k shows the camera at t = k/N, plus a last frame at the\n"
     "path's end: the poses `camera-editor sample FILE --fps N` prints, one frame per row.\n"
     "  -o DIR       numbered PNGs DIR/frame_000000.png, frame_000001.png, ... (DIR is created)\n"
     "  -o OUT.mp4   a video encoded by ffmpeg (libx264, else mpeg4; .mkv and .mov work too);\n"
@@ -34,6 +42,38 @@ constexpr const char* kRenderHelp =
 // Bad usage of this command: the message and the help, exit 2.
 int usageError(const std::string& message) { return app::usageError(message, kRenderHelp); }
 
+// The scene FILE names (or `override`), loaded in the foreground, into `scene`. A model that cannot
+// be read is a warning (the grid alone is drawn), as in the editor. False only when FILE itself
+// cannot be read again.
+bool loadRenderScene(const std::string& file, const std::string& override, RenderScene& scene) {
+    const campath::LoadResult loaded = campath::loadSceneFile(file);
+    if (!loaded.document) return false;  // loadPathForCommand said why
+    const std::optional<campath::SceneReference>& ref = loaded.document->scene;
+    if (!ref && override.empty()) return true;  // the test scene
+    SceneLoadOptions placement;
+    if (ref) {
+        placement.upAxis = ref->upAxis == campath::SceneReference::UpAxis::Z ? SceneUpAxis::Z : SceneUpAxis::Y;
+        placement.scale = ref->scale;
+        placement.translate = ref->translate;
+    }
+    const std::string model = override.empty() ? campath::resolveScenePath(file, ref->file) : override;
+    scene.user = true;
+    scene.placement = glm::mat4(placementMatrix(placement));
+    SceneLoadResult r = loadScene(model);
+    for (const campath::Diagnostic& d : r.diagnostics)
+        if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
+    if (!r.ok()) {
+        std::cerr << "warning: " << r.errorText() << " (the scene is left out: the grid alone is drawn)\n";
+        return true;
+    }
+    const SceneBounds b = placeBounds(r.model->bounds, glm::dmat4(scene.placement));
+    double extent = 0.0;
+    if (!b.empty()) extent = std::max({std::abs(b.min.x), std::abs(b.max.x), std::abs(b.min.z), std::abs(b.max.z)});
+    scene.groundHalfSize = static_cast<float>(std::max(30.0, 1.25 * extent));
+    scene.model = std::make_shared<const SceneModel>(std::move(*r.model));
+    return true;
+}
+
 }  // namespace
 
 const char* renderHelp() { return kRenderHelp; }
@@ -43,12 +83,12 @@ int runRenderCommand(const std::vector<std::string>& args) {
         std::cout << kRenderHelp;
         return 0;
     }
-    std::string file, out;
+    std::string file, out, sceneOverride;
     RenderOptions options;
     std::optional<double> fps;
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
-        const bool takesValue = a == "--fps" || a == "--size" || a == "-o" || a == "--output";
+        const bool takesValue = a == "--fps" || a == "--size" || a == "-o" || a == "--output" || a == "--scene";
         if (takesValue && i + 1 >= args.size()) return usageError(a + " needs a value");
         if (a == "--fps") {
             fps = parsePositiveNumber(args[++i]);
@@ -60,6 +100,9 @@ int runRenderCommand(const std::vector<std::string>& args) {
                 return usageError("--size must be WxH with 1 <= W, H <= " + std::to_string(kMaxRenderSize) + ", got '" + v + "'");
             options.width = size->width;
             options.height = size->height;
+        } else if (a == "--scene") {
+            sceneOverride = args[++i];
+            if (sceneOverride.empty()) return usageError("--scene needs a model file");
         } else if (a == "-o" || a == "--output") {
             out = args[++i];
             if (out.empty()) return usageError("-o needs a folder or a video file name");
@@ -88,6 +131,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
                   << ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg), or render PNG frames with -o DIR\n";
         return 1;
     }
+    if (!loadRenderScene(file, sceneOverride, options.scene)) return 1;
     if (!glfwInit()) {
         std::cerr << "error: cannot start GLFW (is there a display? try xvfb-run)\n";
         return 1;

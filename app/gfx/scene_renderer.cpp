@@ -44,10 +44,11 @@ void main() {
 const char* kGroundVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 uniform mat4 uViewProjection;
+uniform float uHalfSize;
 out vec3 vWorld;
 void main() {
-    vWorld = aPosition;
-    gl_Position = uViewProjection * vec4(aPosition, 1.0);
+    vWorld = aPosition * uHalfSize;
+    gl_Position = uViewProjection * vec4(vWorld, 1.0);
 }
 )";
 
@@ -149,7 +150,7 @@ bool SceneRenderer::init(const DemoScene& scene, std::string& error) {
     glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
 
     groundHalfSize_ = static_cast<float>(scene.groundHalfSize);
-    const float h = groundHalfSize_;
+    const float h = 1.0f;  // scaled by uHalfSize
     const float ground[] = {-h, 0, -h, -h, 0, h, h, 0, h, -h, 0, -h, h, 0, h, h, 0, -h};
     glGenVertexArrays(1, &groundVao_);
     glGenBuffers(1, &groundVbo_);
@@ -174,10 +175,22 @@ void SceneRenderer::destroy() {
     boxProgram_ = groundProgram_ = skyProgram_ = boxVao_ = boxVbo_ = groundVao_ = groundVbo_ = skyVao_ = 0;
 }
 
-void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye) const {
+void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye, bool boxes, float groundHalfSize) const {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
+    if (boxes) drawBoxes(viewProjection, eye);
+    glUseProgram(groundProgram_);
+    glUniformMatrix4fv(glGetUniformLocation(groundProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform1f(glGetUniformLocation(groundProgram_, "uHalfSize"), groundHalfSize > 0.0f ? groundHalfSize : groundHalfSize_);
+    glUniform3fv(glGetUniformLocation(groundProgram_, "uEye"), 1, glm::value_ptr(eye));
+    glUniform3fv(glGetUniformLocation(groundProgram_, "uSky"), 1, kSky);
+    glBindVertexArray(groundVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    glBindVertexArray(0);
+}
+
+void SceneRenderer::drawBoxes(const glm::mat4& viewProjection, const glm::vec3& eye) const {
     // Boxes first: the ground's dearer shader then skips the pixels the boxes already cover.
     glUseProgram(boxProgram_);
     glUniformMatrix4fv(glGetUniformLocation(boxProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
@@ -185,14 +198,6 @@ void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye) 
     glUniform3fv(glGetUniformLocation(boxProgram_, "uSky"), 1, kSky);
     glBindVertexArray(boxVao_);
     glDrawArrays(GL_TRIANGLES, 0, boxVertices_);
-
-    glUseProgram(groundProgram_);
-    glUniformMatrix4fv(glGetUniformLocation(groundProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform3fv(glGetUniformLocation(groundProgram_, "uEye"), 1, glm::value_ptr(eye));
-    glUniform3fv(glGetUniformLocation(groundProgram_, "uSky"), 1, kSky);
-    glBindVertexArray(groundVao_);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
-    glBindVertexArray(0);
 }
 
 void SceneRenderer::drawSky() const {

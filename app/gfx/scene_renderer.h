@@ -17,8 +17,10 @@ public:
     // on failure.
     bool init(const DemoScene& scene, std::string& error);
     void destroy();
-    // Draw into the bound framebuffer and viewport with depth testing; `eye` for the fog.
-    void draw(const glm::mat4& viewProjection, const glm::vec3& eye) const;
+    // Draw into the bound framebuffer and viewport with depth testing; `eye` for the fog. `boxes`
+    // false: only the ground and its grid (under a user's scene); `groundHalfSize` > 0 replaces the
+    // test scene's half side of the ground square (scene units).
+    void draw(const glm::mat4& viewProjection, const glm::vec3& eye, bool boxes = true, float groundHalfSize = 0.0f) const;
     // Fill the pixels of the bound viewport whose depth is still the cleared 1 (the far plane) with
     // kSky. Call after everything else that writes depth, instead of clearing to the sky colour.
     void drawSky() const;
@@ -27,6 +29,8 @@ public:
     static constexpr float kSky[3] = {0.62f, 0.71f, 0.80f};
 
 private:
+    void drawBoxes(const glm::mat4& viewProjection, const glm::vec3& eye) const;
+
     GLuint boxProgram_ = 0, groundProgram_ = 0, skyProgram_ = 0;
     GLuint boxVao_ = 0, boxVbo_ = 0, groundVao_ = 0, groundVbo_ = 0;
     GLuint skyVao_ = 0;  // empty vertex array of drawSky

@@ -6,16 +6,18 @@
 namespace app {
 
 bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
-    return scene_.init(scene, error) && path_.init(error);
+    return scene_.init(scene, error) && model_.init(error) && path_.init(error);
 }
 
 void ViewportRenderer::destroy() {
     scene_.destroy();
+    model_.destroy();
     path_.destroy();
 }
 
 void ViewportRenderer::render(const EditorState& s, float sx, float sy, int framebufferHeight) {
     path_.update(s.path, s.document, s.pathRevision);
+    model_.upload(s.userScene.model, s.userScene.revision);  // on the main thread, once per load
     const ViewportFrame& v = s.viewport;
     if (!v.visible) return;
     const GLint x = static_cast<GLint>(std::lround(v.origin.x * sx));
@@ -28,7 +30,12 @@ void ViewportRenderer::render(const EditorState& s, float sx, float sy, int fram
     // The caller cleared the whole window (colour, depth and stencil): no second clear of the
     // viewport, the sky pass fills what the scene leaves uncovered.
     glDisable(GL_BLEND);
-    scene_.draw(v.viewProjection, glm::vec3(v.eye));
+    if (userSceneActive(s)) {
+        scene_.draw(v.viewProjection, glm::vec3(v.eye), false, static_cast<float>(groundHalfSize(s)));
+        model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize);
+    } else {
+        scene_.draw(v.viewProjection, glm::vec3(v.eye));
+    }
     scene_.drawSky();  // before the overlay, which draws some lines without writing depth
     std::optional<campath::CameraPose> pathCamera;
     if (s.view.pathCamera && !s.view.lookThroughPathCamera && s.path.keyframeCount() >= 2)

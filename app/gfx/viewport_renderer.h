@@ -2,13 +2,15 @@
 #include <string>
 
 #include "model/editor_state.h"
+#include "gfx/model_renderer.h"
 #include "gfx/path_renderer.h"
 #include "gfx/scene_renderer.h"
 
 namespace app {
 
-// The GL side of the viewport: the scene and the path overlay, drawn into the viewport rectangle
-// of the default framebuffer before the GUI is drawn over it.
+// The GL side of the viewport: the scene (the user's model or point cloud when the document names
+// one, over the ground grid; else the test scene) and the path overlay, drawn into the viewport
+// rectangle of the default framebuffer before the GUI is drawn over it.
 class ViewportRenderer {
 public:
     bool init(const DemoScene& scene, std::string& error);
@@ -20,6 +22,7 @@ public:
 
 private:
     SceneRenderer scene_;
+    ModelRenderer model_;
     PathRenderer path_;
 };
 

@@ -5,6 +5,7 @@
 
 #include "model/keyframe_capture.h"
 #include "model/demo_scene.h"
+#include "model/user_scene.h"
 
 namespace app {
 namespace {
@@ -110,8 +111,13 @@ void deleteCurrentKeyframe(EditorState& s) {
     applyEdit(s, [](campath::Document& d) { d.keyframes.removeCurrent(); });
 }
 
+void setSceneReference(EditorState& s, const std::optional<campath::SceneReference>& scene) {
+    s.userScene.overridePath.clear();
+    applyEdit(s, [&](campath::Document& d) { d.scene = scene; });
+}
+
 std::optional<double> focusDistance(const EditorState& s) {
-    return castRay(s.scene, s.camera.position, cameraForward(s.camera));
+    return castSceneRay(s, s.camera.position, cameraForward(s.camera));
 }
 
 void insertKeyframeFromView(EditorState& s) {

@@ -63,6 +63,11 @@ void stepSelection(EditorState& state, KeyStep step);
 // now the document's file and has no unsaved changes.
 void markSaved(EditorState& state, const std::string& filePath);
 
+// Scene > ... and File > Open scene: set (or, with nullopt, clear: the test scene) the document's
+// "scene" reference -- file, up axis, scale, translate. One undo step; no change, no step. Also ends
+// a --scene override, so the document's choice is what the viewport shows.
+void setSceneReference(EditorState& state, const std::optional<campath::SceneReference>& scene);
+
 // Distance from the free camera to the scene point at the centre of the view, if any.
 std::optional<double> focusDistance(const EditorState& state);
 

@@ -29,6 +29,9 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
         } else if (a == "--bench-frames") {
             if (!hasValue || !parseCount(args[++i], o.benchFrames))
                 return error = "--bench-frames needs a count >= 1", std::nullopt;
+        } else if (a == "--scene") {
+            if (!hasValue || args[i + 1].empty()) return error = "--scene needs a model file", std::nullopt;
+            o.scenePath = args[++i];
         } else if (a == "--overview") {
             o.overview = true;
         } else if (a == "--look-through") {

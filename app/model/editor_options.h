@@ -5,11 +5,14 @@
 
 namespace app {
 
-// How the editor was started: camera-editor [--screenshot OUT.png] [--frames N]
+// How the editor was started: camera-editor [--scene MODEL] [--screenshot OUT.png] [--frames N]
 // [--bench-frames N] [--overview] [--look-through [--time T]] [FILE].
 struct EditorOptions {
     // Scene to open; empty starts with a new, untitled document.
     std::string file;
+    // --scene MODEL: show this model instead of the document's scene (placed by the document's
+    // up axis, scale and translate when it names a scene); empty: the document's.
+    std::string scenePath;
     // Non-empty: render `frames` frames, write the window to this PNG and exit.
     std::string screenshotPath;
     // Frames rendered before the screenshot (>= 1).

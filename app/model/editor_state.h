@@ -14,6 +14,7 @@
 #include "model/demo_scene.h"
 #include "model/disk_watch.h"
 #include "model/undo_history.h"
+#include "model/user_scene.h"
 #include "model/view_toggles.h"
 #include "model/viewport_frame.h"
 
@@ -86,7 +87,8 @@ struct EditorState {
     DiskWatch disk;
 
     // --- view
-    DemoScene scene = makeDemoScene();
+    DemoScene scene = makeDemoScene();  // the test scene, shown when the document names no scene
+    UserScene userScene;                 // the document's own model or point cloud (user_scene.h)
     FlyCamera camera;
     ViewToggles view;
     Playback playback;
@@ -98,6 +100,7 @@ struct EditorState {
     // --- shell
     EditorConfig config;
     std::vector<KeyPress> keyPresses;  // this frame's key presses, cleared after handling
+    std::vector<std::string> droppedFiles;  // files dropped on the window, handled and cleared by the main loop
     std::string statusMessage;  // the last action's result, shown in the status bar
     bool quit = false;          // the main loop ends after this frame
     bool automated = false;     // screenshot/benchmark run: no prompts, no config writes

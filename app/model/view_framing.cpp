@@ -12,15 +12,21 @@ namespace app {
 void frameWholePath(EditorState& s) {
     const auto& keys = s.document.keyframes.keys();
     glm::dvec3 lo(-20.0, 0.0, -20.0), hi(20.0, 8.0, 20.0);
+    // The user's scene when it is shown and loaded (else the test scene's area), and the path.
+    const SceneBounds scene = userSceneBounds(s);
+    if (!scene.empty()) {
+        lo = scene.min;
+        hi = scene.max;
+    }
     if (!keys.empty()) {
-        lo = hi = keys[0].position;
+        if (scene.empty()) lo = hi = keys[0].position;
         for (const campath::Keyframe& k : keys) {
             lo = glm::min(lo, glm::min(k.position, k.lookAt));
             hi = glm::max(hi, glm::max(k.position, k.lookAt));
         }
     }
     const glm::dvec3 centre = 0.5 * (lo + hi);
-    const double radius = std::max(5.0, 0.5 * glm::length(hi - lo));
+    const double radius = std::max(scene.empty() ? 5.0 : 1e-3, 0.5 * glm::length(hi - lo));
     const double distance = radius / std::tan(s.camera.fovDegrees * 0.5 * 3.14159265358979323846 / 180.0) * 0.9;
     const glm::dvec3 direction = glm::normalize(glm::dvec3(0.35, -0.55, -0.76));  // from behind, above
     s.camera.position = centre - direction * distance;

@@ -3,8 +3,9 @@
 
 namespace app {
 
-// Move the free camera so it sees every keyframe (and look-at point), from above and behind the
-// path's centre; the test scene when there are no keys.
+// Move the free camera so it sees every keyframe (and look-at point) and the user's scene when one
+// is shown, from above and behind their centre (the test scene's area when there is neither); the
+// fly speed follows the framed size.
 void frameWholePath(EditorState& state);
 // Put the free camera at the current keyframe, looking along its view direction (nothing when
 // the list is empty).

@@ -198,7 +198,7 @@ void FlythroughJob::cancel() {
 bool FlythroughJob::open() {
     Run& r = *run_;
     r.opened = true;
-    if (!r.renderer.open(makeDemoScene(), r.options.width, r.options.height, result_.message)) return false;
+    if (!r.renderer.open(makeDemoScene(), r.options.width, r.options.height, result_.message, r.options.scene)) return false;
     if (r.video) {
         std::string encoders;
         captureOutput({r.ffmpeg, "-hide_banner", "-encoders"}, encoders);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "campath/camera_path.h"
+#include "render/offscreen_renderer.h"
 
 namespace app {
 
@@ -13,6 +14,7 @@ struct RenderOptions {
     double fps = 30.0;   // frames per second, finite and > 0
     int width = 1280;    // frame size in pixels, 1..kMaxRenderSize (even for video)
     int height = 720;
+    RenderScene scene;   // the user's scene to draw; default: the test scene
 };
 
 // Largest frame side accepted (the GL implementation may allow less; renderPath then fails).
@@ -36,7 +38,7 @@ using RenderProgress = std::function<bool(std::size_t done, std::size_t total, d
 // True when `out` names a video file (ends with .mp4, .mkv or .mov, any case) rather than a folder.
 bool isVideoOutput(const std::string& out);
 
-// Renders the flythrough of the test scene (makeDemoScene, drawn by SceneRenderer exactly as the
+// Renders the flythrough of options.scene (default the test scene, makeDemoScene, drawn by SceneRenderer exactly as the
 // editor's viewport draws it when looking through the path camera, without the path overlay) at
 // options.fps: frame k shows the camera at the k-th time of campath::frameTimes -- t = k / fps,
 // plus a last frame at the path's end -- the poses `camera-editor sample` prints.

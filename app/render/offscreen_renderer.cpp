@@ -14,7 +14,7 @@ glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspec
     return projectionMatrix(pose.fov, aspect) * viewMatrix(pose.position, pose.frame.forward, pose.frame.up);
 }
 
-bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std::string& error) {
+bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std::string& error, const RenderScene& user) {
     close();
     caller_ = glfwGetCurrentContext();
     glfwDefaultWindowHints();
@@ -71,12 +71,15 @@ bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std:
         close();
         return false;
     }
-    if (!scene_.init(scene, error)) {
+    if (!scene_.init(scene, error) || !model_.init(error)) {
         error = "OpenGL setup failed: " + error;
+        sceneReady_ = true;  // destroy what was made
         close();
         return false;
     }
     sceneReady_ = true;
+    user_ = user;
+    if (user_.user) model_.upload(user_.model, 1);
     restoreCaller();
     return true;
 }
@@ -84,7 +87,10 @@ bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std:
 void OffscreenRenderer::close() {
     if (!window_) return;
     makeCurrent();
-    if (sceneReady_) scene_.destroy();
+    if (sceneReady_) {
+        scene_.destroy();
+        model_.destroy();
+    }
     sceneReady_ = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
@@ -117,7 +123,13 @@ void OffscreenRenderer::draw(const campath::CameraPose& pose) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_BLEND);
     const double aspect = static_cast<double>(static_cast<float>(width_)) / static_cast<float>(height_);
-    scene_.draw(pathCameraViewProjection(pose, aspect), glm::vec3(pose.position));
+    const glm::mat4 viewProjection = pathCameraViewProjection(pose, aspect);
+    if (user_.user) {
+        scene_.draw(viewProjection, glm::vec3(pose.position), false, user_.groundHalfSize);
+        model_.draw(viewProjection, user_.placement, user_.pointSize);
+    } else {
+        scene_.draw(viewProjection, glm::vec3(pose.position));
+    }
     glDisable(GL_DEPTH_TEST);
     glFinish();
 }

@@ -6,12 +6,25 @@
 #include <glm/mat4x4.hpp>
 
 #include "campath/camera_path.h"
+#include <memory>
+
+#include "gfx/model_renderer.h"
 #include "gfx/scene_renderer.h"
 #include "model/demo_scene.h"
 
 struct GLFWwindow;
 
 namespace app {
+
+// The user's scene a render draws instead of the test scene, as the editor's viewport does: the
+// model placed by `placement` over the ground grid (a null model: the grid alone, e.g. a missing file).
+struct RenderScene {
+    bool user = false;                         // false: the test scene (the rest is unused)
+    std::shared_ptr<const SceneModel> model;   // file coordinates
+    glm::mat4 placement{1.0f};                 // file -> world
+    float pointSize = 2.0f;                    // pixels, > 0
+    float groundHalfSize = 0.0f;               // > 0: half side of the ground square; 0: the test scene's
+};
 
 // World-to-clip matrix of the path camera at `pose` for a viewport of aspect width / height: the
 // same view (eye at the position, looking along frame.forward with frame.up) and projection
@@ -30,7 +43,8 @@ public:
 
     // Create the context, the width x height colour (RGBA8) and depth (24-bit) buffers and the
     // scene's GL objects. Leaves the caller's context current. False with `error` set on failure.
-    bool open(const DemoScene& scene, int width, int height, std::string& error);
+    // `user`: draw that scene instead (see RenderScene).
+    bool open(const DemoScene& scene, int width, int height, std::string& error, const RenderScene& user = {});
     void close();
 
     // Make the renderer's context current (before draw/read) or the caller's again (after).
@@ -51,6 +65,8 @@ private:
     GLFWwindow* window_ = nullptr;
     GLFWwindow* caller_ = nullptr;
     SceneRenderer scene_;
+    ModelRenderer model_;
+    RenderScene user_;
     bool sceneReady_ = false;
     GLuint fbo_ = 0, colour_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;

@@ -1,5 +1,6 @@
 #pragma once
 #include "model/autosave.h"
+#include "model/scene_loader.h"
 #include "ui/dialogs/export_dialog.h"
 #include "ui/dialogs/file_actions.h"
 #include "ui/dialogs/render_dialog.h"
@@ -14,6 +15,8 @@ struct EditorUi {
     RenderDialog renderDialog;  // File > Render
     Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
     bool showShortcuts = false; // the F1 window is open
+    FileBrowser sceneBrowser;   // File > Open scene... (a model or point cloud)
+    SceneLoader sceneLoader;    // the user's scene, loaded in the background (model/user_scene.h)
 };
 
 }  // namespace app

@@ -81,6 +81,12 @@ bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, s
     glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { inputCallback(w); });
     glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { inputCallback(w); });
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { inputCallback(w); });
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+        auto* self = static_cast<EditorWindow*>(glfwGetWindowUserPointer(w));
+        if (!self) return;
+        inputCallback(w);
+        for (int i = 0; i < count; ++i) self->state_->droppedFiles.emplace_back(paths[i]);
+    });
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();

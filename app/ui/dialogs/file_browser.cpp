@@ -56,7 +56,7 @@ void openFileBrowser(FileBrowser& b, FileBrowser::Purpose purpose, const std::st
     if (folder.empty() || !fs::is_directory(folder, ec)) folder = fs::current_path(ec);
     enterFolder(b, folder);
     if (!startPath.empty() && !fs::is_directory(start, ec)) b.pathField = start.string();
-    if (purpose == FileBrowser::Purpose::Output) {
+    if (purpose == FileBrowser::Purpose::Output || purpose == FileBrowser::Purpose::Model) {
         b.showAllFiles = true;
         listFolder(b);
     }
@@ -80,6 +80,7 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
     const FileBrowser::Purpose purpose = b.purpose;
     ImGui::TextUnformatted(purpose == FileBrowser::Purpose::Open     ? "Open scene"
                            : purpose == FileBrowser::Purpose::SaveAs ? "Save scene as"
+                           : purpose == FileBrowser::Purpose::Model  ? "Open a model or point cloud (glTF, OBJ, PLY, STL, FBX, ...)"
                                                                      : "Output file");
     ImGui::TextDisabled("%s", b.folder.c_str());
     if (ImGui::Button("Up")) enterFolder(b, fs::path(b.folder).parent_path());
@@ -109,7 +110,7 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
     ImGui::SetNextItemWidth(-1);
     const bool entered = ImGui::InputText("##path", &b.pathField, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
-    const char* okLabel = purpose == FileBrowser::Purpose::Open ? "Open" : purpose == FileBrowser::Purpose::SaveAs ? "Save" : "Choose";
+    const char* okLabel = purpose == FileBrowser::Purpose::Open || purpose == FileBrowser::Purpose::Model ? "Open" : purpose == FileBrowser::Purpose::SaveAs ? "Save" : "Choose";
     if (ImGui::Button(okLabel, ImVec2(90, 0)) || entered) {
         std::error_code ec;
         const fs::path typed = fs::absolute(b.pathField, ec);

@@ -8,8 +8,9 @@ namespace app {
 // The in-app file browser (no native dialog is packaged): a modal with a path field, the folders
 // and .json files of one folder, and OK / Cancel.
 struct FileBrowser {
-    // Open and SaveAs a scene (.json); Output: any output file (an export), every file listed.
-    enum class Purpose { Open, SaveAs, Output };
+    // Open and SaveAs a scene (.json); Output: any output file (an export), every file listed;
+    // Model: a model or point cloud to open (File > Open scene...), every file listed.
+    enum class Purpose { Open, SaveAs, Output, Model };
     struct Entry {
         std::string name;
         bool folder = false;

@@ -170,6 +170,9 @@ void stepRender(EditorState& s, RenderDialog& d) {
         options.fps = d.fps;
         options.width = d.width;
         options.height = d.height;
+        if (userSceneActive(s))  // what the viewport shows: the user's scene over the grid
+            options.scene = RenderScene{true, s.userScene.model, glm::mat4(userScenePlacement(s)), s.userScene.pointSize,
+                                        static_cast<float>(groundHalfSize(s))};
         // Nothing is drawn yet: the editor shows the progress modal before the first (slowest) frame.
         if (!d.job.start(s.path, options, d.runningPath)) d.error = "Could not render: " + d.job.result().message;
         return;

@@ -7,6 +7,7 @@
 
 #include "model/document_edits.h"
 #include "model/view_framing.h"
+#include "ui/panels/scene_panel.h"
 
 namespace app {
 namespace {
@@ -24,6 +25,7 @@ void fileMenu(EditorState& s, EditorUi& ui) {
         ImGui::EndMenu();
         if (!chosen.empty()) requestOpenFile(s, ui.files, chosen);
     }
+    drawOpenSceneItem(s, ui);
     ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, ui.files);
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s, ui.files);
@@ -80,6 +82,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         editMenu(s);
         viewMenu(s);
         playbackMenu(s);
+        drawSceneMenu(s, ui);
         if (ImGui::BeginMenu("Help")) {
             if (ImGui::MenuItem("Shortcuts", "F1")) ui.showShortcuts = true;
             ImGui::EndMenu();
@@ -87,6 +90,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         height = ImGui::GetWindowSize().y;
         ImGui::EndMainMenuBar();
     }
+    drawSceneDialogs(s, ui);
     return height;
 }
 

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "model/diagnostic_text.h"
+#include "ui/panels/scene_panel.h"
 
 namespace app {
 
@@ -34,6 +35,12 @@ void drawStatusBar(EditorState& s, const PanelRect& rect) {
         }
     } else {
         ImGui::TextUnformatted(s.statusMessage.empty() ? "Ready. F1 shows the shortcuts." : s.statusMessage.c_str());
+    }
+    // The user's scene: loading progress, its numbers, or why it is not shown (a warning).
+    if (const std::string scene = sceneStatusText(s); !scene.empty()) {
+        ImGui::SameLine(0.0f, 24.0f);
+        if (sceneStatusIsWarning(s)) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "Warning: %s", scene.c_str());
+        else ImGui::TextDisabled("%s", scene.c_str());
     }
     char right[128];
     std::snprintf(right, sizeof right, "%zu keyframes | %.2f s | %.1f fps", s.document.keyframes.size(),

@@ -133,7 +133,7 @@ void handleMouse(EditorState& s, const PanelRect& rect) {
                                         (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)));
     if (orbitPress) {
         const glm::dvec3 ray = pixelRay(s.viewport, mouse);
-        const auto hit = castRay(s.scene, s.camera.position, ray);
+        const auto hit = castSceneRay(s, s.camera.position, ray);
         s.orbit = {true, s.camera.position + ray * (hit ? *hit : 10.0)};
         // Face the pivot without a jump of the pivot on screen: look at it from where we are.
         lookAlong(s.camera, s.orbit.pivot - s.camera.position);
