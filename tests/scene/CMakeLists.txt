@@ -28,3 +28,16 @@ add_executable(scene_document_tests scene_document_tests.cpp)
 target_link_libraries(scene_document_tests PRIVATE campath::campath doctest::doctest)
 target_compile_options(scene_document_tests PRIVATE -Wall -Wextra)
 doctest_discover_tests(scene_document_tests TEST_PREFIX "scene document: ")
+
+# The user's scene drawn: --screenshot and `render` of documents naming a generated red cube, a green
+# point cloud, a missing file and a +Z-up placement, checked by the colour of their pixels.
+add_executable(scene_view_tool scene_view_tool.cpp)
+target_link_libraries(scene_view_tool PRIVATE scene_test_files stb::stb)
+target_compile_options(scene_view_tool PRIVATE -Wall -Wextra)
+find_program(SCENE_XVFB Xvfb)
+if(SCENE_XVFB)
+  add_test(NAME "scene: the user's scene in --screenshot and render (pixels)"
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh ${CMAKE_CURRENT_SOURCE_DIR}/scene_view_test.sh
+            $<TARGET_FILE:camera-editor> $<TARGET_FILE:scene_view_tool> ${CMAKE_CURRENT_BINARY_DIR}/view)
+  set_tests_properties("scene: the user's scene in --screenshot and render (pixels)" PROPERTIES TIMEOUT 300 LABELS render RUN_SERIAL TRUE)
+endif()
