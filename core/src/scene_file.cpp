@@ -504,7 +504,7 @@ LoadResult loadSceneFile(const std::string& path) {
             result.diagnostics.push_back(Diagnostic::atField(kWarning, Code::FileUnreadable, "scene.file",
                                                              "the model '" + model + "' " +
                                                                  (std::filesystem::exists(model, ec) ? "is not a file" : "does not exist") +
-                                                                 "; showing the test scene"));
+                                                                 "; the grid alone is shown"));
     }
     // Name the file in every message that is placed inside the JSON.
     for (Diagnostic& d : result.diagnostics)

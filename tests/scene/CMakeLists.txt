@@ -41,3 +41,10 @@ if(SCENE_XVFB)
             $<TARGET_FILE:camera-editor> $<TARGET_FILE:scene_view_tool> ${CMAKE_CURRENT_BINARY_DIR}/view)
   set_tests_properties("scene: the user's scene in --screenshot and render (pixels)" PROPERTIES TIMEOUT 300 LABELS render RUN_SERIAL TRUE)
 endif()
+
+# The user's scene in the editor's model: ray cast, placed bounds, the background loader, the
+# undoable scene edits (no GL).
+add_executable(scene_state_tests scene_state_tests.cpp)
+target_link_libraries(scene_state_tests PRIVATE editor_model scene_test_files doctest::doctest)
+target_compile_options(scene_state_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(scene_state_tests TEST_PREFIX "scene state: ")
