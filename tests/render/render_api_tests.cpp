@@ -67,7 +67,7 @@ TEST_CASE("progress once per frame with the caller's context current; frames = f
     const std::size_t n = campath::frameTimes(path, 1.0).size();
     std::size_t calls = 0;
     bool contextOk = true;
-    const app::RenderResult r = app::renderPath(path, {1.0, 64, 36}, folder.string(),
+    const app::RenderResult r = app::renderPath(path, {1.0, 64, 36, {}}, folder.string(),
                                                 [&](std::size_t done, std::size_t total, double secondsLeft) {
                                                     ++calls;
                                                     CHECK(done == calls);
@@ -92,7 +92,7 @@ TEST_CASE("Cancel stops after the frame it answered, keeping the PNGs written") 
     const fs::path victim = fs::path(RENDER_WORK) / "victim.txt";
     { std::ofstream(victim) << "precious\n"; }
     fs::create_symlink(victim, folder / "frame_000000.png.tmp");
-    const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36}, folder.string(),
+    const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36, {}}, folder.string(),
                                                 [](std::size_t done, std::size_t, double) { return done < 3; });
     CHECK_FALSE(r.ok);
     CHECK(r.cancelled);
@@ -113,12 +113,12 @@ TEST_CASE("a cancelled or refused video leaves no file") {
     const fs::path folder = freshFolder("video");
     const fs::path out = folder / "cancelled.mp4";
     if (!app::findFfmpeg().empty()) {
-        const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36}, out.string(),
+        const app::RenderResult r = app::renderPath(demoPath(), {1.0, 64, 36, {}}, out.string(),
                                                     [](std::size_t done, std::size_t, double) { return done < 2; });
         CHECK(r.cancelled);
         CHECK(r.frames == 2);
     }
-    const app::RenderResult odd = app::renderPath(demoPath(), {1.0, 63, 36}, (folder / "odd.mp4").string());
+    const app::RenderResult odd = app::renderPath(demoPath(), {1.0, 63, 36, {}}, (folder / "odd.mp4").string());
     CHECK_FALSE(odd.ok);
     CHECK(odd.message.find("even width and height") != std::string::npos);
     CHECK(countFiles(folder) == 0);
