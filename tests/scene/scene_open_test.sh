@@ -21,15 +21,17 @@ timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
 sleep 2
 # saved_scene: what the saved plain.json names as its scene ("none" without one).
 saved_scene() { python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d.get("scene", {}).get("file", "none"))' "$work/plain.json"; }
-save_and_wait() {  # Ctrl+S, then wait until the file names $1
-  xdotool key ctrl+s
-  for _ in $(seq 1 100); do [ "$(saved_scene)" = "$1" ] && return 0; sleep 0.2; done
+save_and_wait() {  # Ctrl+S (again every 5 s: a loaded machine may still be loading), until the file names $1
+  for _ in $(seq 1 8); do
+    xdotool key ctrl+s
+    for _ in $(seq 1 25); do [ "$(saved_scene)" = "$1" ] && return 0; sleep 0.2; done
+  done
   log "after Ctrl+S the document names '$(saved_scene)', expected '$1'"; cat "$work/editor.log"; exit 1
 }
 xdotool mousemove 215 10 click 1      # the Scene menu
-sleep 1
+sleep 3
 xdotool mousemove 240 33 click 1      # its first item, Open scene...
-sleep 1.5
+sleep 4
 xdotool key ctrl+a
 xdotool type --delay 20 "$work/cube.glb"
 xdotool key Return
@@ -38,7 +40,7 @@ sleep 2
 save_and_wait cube.glb
 log "saved with the scene"
 xdotool key ctrl+z
-sleep 1
+sleep 2
 save_and_wait none
 log "undone and saved without it"
 xdotool key ctrl+q
