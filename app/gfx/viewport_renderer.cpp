@@ -7,7 +7,7 @@
 namespace app {
 
 bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
-    if (!scene_.init(scene, error) || !path_.init(error)) return false;
+    if (!scene_.init(scene, error) || !model_.init(error) || !path_.init(error)) return false;
     glGenFramebuffers(1, &framebuffer_);
     glGenTextures(1, &colour_);
     glGenRenderbuffers(1, &depthStencil_);
@@ -20,6 +20,7 @@ bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
 
 void ViewportRenderer::destroy() {
     scene_.destroy();
+    model_.destroy();
     path_.destroy();
     if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
     if (colour_) glDeleteTextures(1, &colour_);
@@ -54,6 +55,7 @@ bool ViewportRenderer::resize(int width, int height) {
 
 bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     path_.update(s.path, s.document, s.pathRevision);
+    model_.upload(s.userScene.model, s.userScene.revision);  // on the main thread, once per load
     const ViewportFrame& v = s.viewport;
     if (!v.visible || !framebuffer_) return true;
     const int w = std::max(1, static_cast<int>(std::lround(v.size.x * sx)));
@@ -68,7 +70,12 @@ bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_BLEND);
-    scene_.draw(v.viewProjection, glm::vec3(v.eye));
+    if (userSceneActive(s)) {
+        scene_.draw(v.viewProjection, glm::vec3(v.eye), false, static_cast<float>(groundHalfSize(s)));
+        model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize);
+    } else {
+        scene_.draw(v.viewProjection, glm::vec3(v.eye));
+    }
     scene_.drawSky();  // before the overlay, which draws some lines without writing depth
     const ViewToggles shown = shownOverlays(s.view);  // none while looking through, unless asked for
     std::optional<campath::CameraPose> pathCamera;

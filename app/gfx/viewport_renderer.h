@@ -2,13 +2,15 @@
 #include <string>
 
 #include "model/editor_state.h"
+#include "gfx/model_renderer.h"
 #include "gfx/path_renderer.h"
 #include "gfx/scene_renderer.h"
 
 namespace app {
 
-// The GL side of the viewport: the scene and the path overlay, drawn into a framebuffer of its own
-// (colour texture, depth-stencil buffer) that the GUI's viewport window copies to the screen.
+// The GL side of the viewport: the scene (the user's model or point cloud when the document names
+// one, over the ground grid; else the test scene) and the path overlay, drawn into a framebuffer of
+// its own (colour texture, depth-stencil buffer) that the GUI's viewport window copies to the screen.
 class ViewportRenderer {
 public:
     // Compile the programs and create the texture (its name stays the same for the renderer's
@@ -33,6 +35,7 @@ private:
     bool resize(int width, int height);
 
     SceneRenderer scene_;
+    ModelRenderer model_;
     PathRenderer path_;
     GLuint framebuffer_ = 0, colour_ = 0, depthStencil_ = 0;
     int width_ = 0, height_ = 0;

@@ -8,6 +8,7 @@
 #include "model/edit_description.h"
 #include "model/keyframe_capture.h"
 #include "model/path_insertion.h"
+#include "model/user_scene.h"
 
 namespace app {
 
@@ -166,8 +167,14 @@ void deleteCurrentKeyframe(EditorState& s) {
     s.statusMessage = "deleted " + keyName(index);
 }
 
+void setSceneReference(EditorState& s, const std::optional<campath::SceneReference>& scene) {
+    s.userScene.overridePath.clear();
+    applyEdit(s, scene ? "scene " + scene->file : std::string("use the test scene"), [&](campath::Document& d) { d.scene = scene; });
+    s.statusMessage = scene ? "scene: " + scene->file : "using the test scene";
+}
+
 std::optional<double> focusDistance(const EditorState& s) {
-    return castRay(s.scene, s.camera.position, cameraForward(s.camera));
+    return castSceneRay(s, s.camera.position, cameraForward(s.camera));
 }
 
 bool insertKeyframeFromView(EditorState& s) {

@@ -33,6 +33,9 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
             const std::optional<BenchEdit> edit = hasValue ? parseBenchEdit(args[++i]) : std::nullopt;
             if (!edit) return error = "--bench-edit needs what to edit: velocity", std::nullopt;
             o.benchEdit = *edit;
+        } else if (a == "--scene") {
+            if (!hasValue || args[i + 1].empty()) return error = "--scene needs a model file", std::nullopt;
+            o.scenePath = args[++i];
         } else if (a == "--overview") {
             o.overview = true;
         } else if (a == "--look-through") {

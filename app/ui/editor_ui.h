@@ -1,5 +1,6 @@
 #pragma once
 #include "model/autosave.h"
+#include "model/scene_loader.h"
 #include "ui/dialogs/export_dialog.h"
 #include "ui/dialogs/file_actions.h"
 #include "ui/dialogs/render_dialog.h"
@@ -15,6 +16,8 @@ struct EditorUi {
     Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
     bool showShortcuts = false; // the F1 window is open
     bool resetLayout = false;   // Window > Reset layout: rebuild the default docking next frame
+    FileBrowser sceneBrowser;   // File > Open scene... (a model or point cloud)
+    SceneLoader sceneLoader;    // the user's scene, loaded in the background (model/user_scene.h)
 };
 
 }  // namespace app

@@ -7,7 +7,7 @@
 
 #include "model/document_edits.h"
 #include "model/view_framing.h"
-#include "ui/dock_layout.h"
+#include "ui/panels/scene_panel.h"
 
 namespace app {
 namespace {
@@ -25,6 +25,7 @@ void fileMenu(EditorState& s, EditorUi& ui) {
         ImGui::EndMenu();
         if (!chosen.empty()) requestOpenFile(s, ui.files, chosen);
     }
+    drawOpenSceneItem(s, ui);
     ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, ui.files);
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s, ui.files);
@@ -104,7 +105,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         editMenu(s);
         viewMenu(s);
         playbackMenu(s);
-        windowMenu(s, ui);
+        drawSceneMenu(s, ui);
         if (ImGui::BeginMenu("Help")) {
             if (ImGui::MenuItem("Shortcuts", "F1")) ui.showShortcuts = true;
             ImGui::EndMenu();
@@ -112,6 +113,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         height = ImGui::GetWindowSize().y;
         ImGui::EndMainMenuBar();
     }
+    drawSceneDialogs(s, ui);
     return height;
 }
 

@@ -7,6 +7,7 @@
 
 #include "model/count_text.h"
 #include "model/diagnostic_text.h"
+#include "ui/panels/scene_panel.h"
 
 namespace app {
 
@@ -47,6 +48,12 @@ void drawStatusBarContent(EditorState& s) {
         }
     } else if (s.statusMessage.empty()) {
         ImGui::TextUnformatted("Ready. F1 shows the shortcuts.");
+    }
+    // The user's scene: loading progress, its numbers, or why it is not shown (a warning).
+    if (const std::string scene = sceneStatusText(s); !scene.empty()) {
+        ImGui::SameLine(0.0f, 24.0f);
+        if (sceneStatusIsWarning(s)) ImGui::TextColored(ImVec4(1, 0.78f, 0.3f, 1), "Warning: %s", scene.c_str());
+        else ImGui::TextDisabled("%s", scene.c_str());
     }
     ImGui::PopClipRect();
     ImGui::SameLine(std::max(0.0f, size.x - width - 10.0f));

@@ -148,7 +148,7 @@ void handleMouse(EditorState& s) {
     // Wheel: dolly towards the point under the cursor (Blender's habit).
     if (hovered && wheel != 0.0f && !io.KeyShift) {
         const glm::dvec3 ray = pixelRay(s.viewport, mouse);
-        dollyCamera(s.camera, ray, castRay(s.scene, s.camera.position, ray), wheel);
+        dollyCamera(s.camera, ray, castSceneRay(s, s.camera.position, ray), wheel);
     }
 
     // Orbit: middle drag or Alt + left drag, around the scene point under the cursor at the press
@@ -157,7 +157,7 @@ void handleMouse(EditorState& s) {
                                         (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)));
     if (orbitPress) {
         const glm::dvec3 ray = pixelRay(s.viewport, mouse);
-        const auto hit = castRay(s.scene, s.camera.position, ray);
+        const auto hit = castSceneRay(s, s.camera.position, ray);
         const campath::KeyframeList& keys = s.document.keyframes;
         const std::optional<glm::dvec3> lookAt =
             keys.empty() ? std::nullopt : std::optional<glm::dvec3>(keys[keys.current()].lookAt);
