@@ -7,6 +7,7 @@
 
 #include "model/document_edits.h"
 #include "model/view_framing.h"
+#include "ui/dock_layout.h"
 #include "ui/panels/scene_panel.h"
 
 namespace app {
@@ -106,6 +107,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         viewMenu(s);
         playbackMenu(s);
         drawSceneMenu(s, ui);
+        windowMenu(s, ui);
         if (ImGui::BeginMenu("Help")) {
             if (ImGui::MenuItem("Shortcuts", "F1")) ui.showShortcuts = true;
             ImGui::EndMenu();
