@@ -135,8 +135,8 @@ case $case in
   window-menu)
     # The Window menu's items (menu bar y 0..21): Viewport y 37, Keyframe sheet 57, Keyframes 77,
     # Velocity 97, Path settings 117, Reset layout 142.
-    menu() { xdotool mousemove --window "$wid" 221 10; sleep 0.5; xdotool click 1; sleep 0.8
-             xdotool mousemove --window "$wid" 230 "$1"; sleep 0.5; xdotool click 1; sleep 1; }
+    menu() { xdotool mousemove --window "$wid" 273 10; sleep 0.5; xdotool click 1; sleep 0.8
+             xdotool mousemove --window "$wid" 282 "$1"; sleep 0.5; xdotool click 1; sleep 1; }
     start "$work/scene.json"
     capture "$work/before.png"
     menu 97
