@@ -98,6 +98,10 @@ struct VertexLayout {
     int x = -1, y = -1, z = -1;
     int red = -1, green = -1, blue = -1, alpha = -1;
     int dc0 = -1, dc1 = -1, dc2 = -1, opacity = -1;
+    int scale[3] = {-1, -1, -1};
+    int rot[4] = {-1, -1, -1, -1};
+    std::vector<int> rest;  // f_rest_0 .. f_rest_{n-1}, n the largest run present from 0
+    int shDegree = 0;       // 0..3: the largest degree whose 3 * ((d + 1)^2 - 1) f_rest values are all there
 };
 
 VertexLayout layoutOf(const PlyElement& vertex) {
@@ -116,15 +120,61 @@ VertexLayout layoutOf(const PlyElement& vertex) {
         else if (n == "f_dc_1") l.dc1 = k;
         else if (n == "f_dc_2") l.dc2 = k;
         else if (n == "opacity") l.opacity = k;
+        else if (n.size() == 7 && n.rfind("scale_", 0) == 0 && n[6] >= '0' && n[6] <= '2') l.scale[n[6] - '0'] = k;
+        else if (n.size() == 5 && n.rfind("rot_", 0) == 0 && n[4] >= '0' && n[4] <= '3') l.rot[n[4] - '0'] = k;
     }
+    // f_rest_i by number (exporters write them in order, but the names are what counts).
+    for (int i = 0; i < 45; ++i) {
+        int found = -1;
+        const std::string want = "f_rest_" + std::to_string(i);
+        for (std::size_t j = 0; j < vertex.properties.size(); ++j)
+            if (vertex.properties[j].name == want) found = static_cast<int>(j);
+        if (found < 0) break;
+        l.rest.push_back(found);
+    }
+    for (int d = 3; d >= 1; --d)
+        if (l.rest.size() >= static_cast<std::size_t>(3 * ((d + 1) * (d + 1) - 1))) {
+            l.shDegree = d;
+            break;
+        }
+    l.rest.resize(static_cast<std::size_t>(3 * ((l.shDegree + 1) * (l.shDegree + 1) - 1)));
     return l;
+}
+
+// Appends one splat's Gaussian (activated, docs/splats.md) to `g`. `value(i)` gives property i.
+// Non-finite scale or rotation values give the fallback (exp(-4) isotropic, identity); a zero
+// quaternion the identity; SH values that are not finite count as 0.
+template <class Value>
+void appendGaussian(const VertexLayout& l, const Value& value, double opacity, SceneSplats& g) {
+    glm::vec3 scale(std::exp(-4.0f));
+    if (l.scale[0] >= 0 && l.scale[1] >= 0 && l.scale[2] >= 0)
+        for (int a = 0; a < 3; ++a) {
+            const double s = std::exp(value(l.scale[a]));
+            scale[a] = std::isfinite(s) && s > 0.0 ? static_cast<float>(s) : std::exp(-4.0f);
+        }
+    glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
+    if (l.rot[0] >= 0 && l.rot[1] >= 0 && l.rot[2] >= 0 && l.rot[3] >= 0) {
+        const glm::dvec4 r(value(l.rot[0]), value(l.rot[1]), value(l.rot[2]), value(l.rot[3]));
+        const double n = std::sqrt(glm::dot(r, r));
+        if (std::isfinite(n) && n > 1e-30) q = glm::quat(float(r.x / n), float(r.y / n), float(r.z / n), float(r.w / n));
+    }
+    g.scales.push_back(scale);
+    g.rotations.push_back(q);
+    g.opacities.push_back(static_cast<float>(opacity));
+    const auto finiteOr0 = [](double v) { return std::isfinite(v) ? static_cast<float>(v) : 0.0f; };
+    g.sh.push_back(finiteOr0(value(l.dc0)));
+    g.sh.push_back(finiteOr0(value(l.dc1)));
+    g.sh.push_back(finiteOr0(value(l.dc2)));
+    const std::size_t perChannel = l.rest.size() / 3;  // K - 1
+    for (std::size_t k = 0; k < perChannel; ++k)
+        for (std::size_t c = 0; c < 3; ++c) g.sh.push_back(finiteOr0(value(l.rest[c * perChannel + k])));
 }
 
 // Turns one vertex's values into a point; false when it is dropped (low splat opacity).
 // `value(i)` gives property i as a double. Sets `bad` when the position is not finite.
 template <class Value>
 bool makePoint(const VertexLayout& l, const PlyElement& vertex, const Value& value, double minOpacity,
-               glm::vec3& position, glm::u8vec4& colour, bool& bad) {
+               glm::vec3& position, glm::u8vec4& colour, bool& bad, double* splatOpacity = nullptr) {
     const double x = value(l.x), y = value(l.y), z = value(l.z);
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
         bad = true;
@@ -139,6 +189,7 @@ bool makePoint(const VertexLayout& l, const PlyElement& vertex, const Value& val
             a = 1.0 / (1.0 + std::exp(-o));
             if (!(a >= minOpacity)) return false;  // also NaN
         }
+        if (splatOpacity) *splatOpacity = a;
         colour = glm::u8vec4(toByte(0.5 + kSh0 * value(l.dc0)), toByte(0.5 + kSh0 * value(l.dc1)),
                              toByte(0.5 + kSh0 * value(l.dc2)), toByte(a));
         return true;
@@ -406,6 +457,16 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
     out.splats = layout.dc0 >= 0 && layout.dc1 >= 0 && layout.dc2 >= 0;
     out.points.positions.reserve(count);
     out.points.colours.reserve(count);
+    const bool keep = out.splats && options.keepGaussians;
+    if (keep) {
+        SceneSplats& g = out.gaussians;
+        g.shDegree = layout.shDegree;
+        g.scales.reserve(count);
+        g.rotations.reserve(count);
+        g.opacities.reserve(count);
+        g.sh.reserve(count * g.coefficients() * 3);
+    }
+    double opacity = 1.0;
     const auto stopped = [&] { return cancel && cancel->load(std::memory_order_relaxed); };
     const auto report = [&](std::uint64_t readBytes) {
         if (progress) progress(std::min(1.0, static_cast<double>(readBytes) / static_cast<double>(std::max<std::uint64_t>(fileBytes, 1))));
@@ -442,6 +503,11 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
         for (int k : {layout.x, layout.y, layout.z, layout.red, layout.green, layout.blue, layout.alpha, layout.dc0,
                       layout.dc1, layout.dc2, layout.opacity})
             if (k >= 0) needed[k] = true;
+        if (keep) {
+            for (int k : layout.scale) if (k >= 0) needed[k] = true;
+            for (int k : layout.rot) if (k >= 0) needed[k] = true;
+            for (int k : layout.rest) needed[k] = true;
+        }
         const auto value = [&](int i) { return values[i]; };
         for (std::uint64_t k = 0; k < count; ++k) {
             for (std::size_t i = 0; i < values.size(); ++i) {
@@ -453,9 +519,10 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
                     return fail("vertex " + std::to_string(k) + ": '" + std::string(t) + "' is not a number");
             }
             bool bad = false;
-            if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad)) {
+            if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad, &opacity)) {
                 out.points.positions.push_back(position);
                 out.points.colours.push_back(colour);
+                if (keep) appendGaussian(layout, value, opacity, out.gaussians);
             } else if (bad) {
                 return finiteError(k);
             } else {
@@ -489,9 +556,10 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
             for (std::size_t j = 0; j < n; ++j) {
                 record = block.data() + j * stride;
                 bool bad = false;
-                if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad)) {
+                if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad, &opacity)) {
                     out.points.positions.push_back(position);
                     out.points.colours.push_back(colour);
+                    if (keep) appendGaussian(layout, value, opacity, out.gaussians);
                 } else if (bad) {
                     return finiteError(done + j);
                 } else {

@@ -68,6 +68,7 @@ bool plyBodyCanHold(const PlyHeader& header, std::uint64_t bodyBytes, std::strin
 struct PlyPointOptions {
     double splatMinOpacity = 0.05;      // splats with sigmoid(opacity) below are dropped; [0, 1]
     std::size_t maxPoints = 100'000'000;
+    bool keepGaussians = true;          // splats: also keep scale, rotation, opacity and SH (SceneSplats)
 };
 
 // What readPlyPoints produced.
@@ -76,6 +77,9 @@ struct PlyPoints {
                                   // splats: clamp(0.5 + 0.2820948 * f_dc), alpha sigmoid(opacity);
                                   // none: white
     bool splats = false;
+    SceneSplats gaussians;        // splats with keepGaussians: the kept splats' Gaussians, parallel to
+                                  // points (a file without scale_* / rot_* gets isotropic, unrotated
+                                  // splats of exp(-4) units; without f_rest_* degree 0)
     std::size_t dropped = 0;      // splats under the opacity threshold
 };
 

@@ -92,7 +92,9 @@ SceneLoadResult loadScene(const std::string& path, const SceneLoadOptions& optio
             model->points = std::move(points->points);
             model->splats = points->splats;
             model->droppedSplats = points->dropped;
+            model->gaussians = std::move(points->gaussians);
             model->bounds = placePoints(model->points, placement);
+            placeSplats(model->gaussians, placement);
         }
     } else if (ext == ".gltf" || ext == ".glb") {
         // Our own glTF reader: Assimp 5.2 takes ~3 s for 1M triangles and drops out-of-range faces.

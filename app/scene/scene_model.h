@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace app {
 
@@ -54,6 +55,37 @@ struct ScenePoints {
     std::optional<float> pointSize;            // in pixels, > 0; none: the renderer's default
 };
 
+// The Gaussians of a 3D Gaussian Splatting PLY, parallel to ScenePoints::positions (entry i belongs to
+// the splat at points.positions[i]); all empty for other point clouds. Activations are applied at
+// load (docs/splats.md): what is kept is what the renderer draws with.
+struct SceneSplats {
+    std::vector<glm::vec3> scales;     // standard deviations along the splat's own axes, exp(scale_0..2)
+                                       // times the placement's scale (scene units, > 0, finite)
+    std::vector<glm::quat> rotations;  // unit quaternions, splat axes -> world: normalize(rot_0..3) with
+                                       // rot_0 = w, turned by the placement's rotation
+    std::vector<float> opacities;      // sigmoid(opacity), in [0, 1]
+    int shDegree = 0;                  // spherical-harmonic degree kept, 0..3 (from the f_rest_* count)
+    std::vector<float> sh;             // per splat K = (shDegree + 1)^2 RGB coefficients, coefficient-major:
+                                       // sh[(i * K + k) * 3 + c], k = 0 is f_dc_c, k >= 1 is
+                                       // f_rest_{c * (K - 1) + k - 1} (the reference exporter's order)
+    glm::mat3 shFrame{1.0f};           // world direction -> the file's axes, where the SH were fitted
+                                       // (the inverse of the placement's rotation)
+
+    std::size_t count() const { return opacities.size(); }
+    // (shDegree + 1)^2: RGB coefficients a splat has.
+    std::size_t coefficients() const { return static_cast<std::size_t>((shDegree + 1) * (shDegree + 1)); }
+    // True when every array has count() entries (sh: count() * coefficients() * 3).
+    bool consistent() const {
+        const std::size_t n = count();
+        return scales.size() == n && rotations.size() == n && sh.size() == n * coefficients() * 3;
+    }
+    // Heap bytes the arrays hold (for the memory figures).
+    std::size_t bytes() const {
+        return scales.capacity() * sizeof(glm::vec3) + rotations.capacity() * sizeof(glm::quat) +
+               opacities.capacity() * sizeof(float) + sh.capacity() * sizeof(float);
+    }
+};
+
 // Everything a file held that the editor draws: meshes, points, their textures, and the box around
 // them. A value type (copyable, no GL handles).
 struct SceneModel {
@@ -63,6 +95,7 @@ struct SceneModel {
     ScenePoints points;
     SceneBounds bounds;                  // of every mesh vertex and point, in scene coordinates
     bool splats = false;                 // the points came from a 3D Gaussian Splatting PLY
+    SceneSplats gaussians;               // their Gaussians (splats only), parallel to points.positions
     std::size_t droppedSplats = 0;       // splats left out for their low opacity
 
     std::size_t meshCount() const { return meshes.size(); }

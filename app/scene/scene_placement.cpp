@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace app {
 
@@ -32,6 +33,18 @@ SceneBounds placePoints(ScenePoints& points, const glm::dmat4& placement) {
     b.add(glm::dvec3(lo));
     b.add(glm::dvec3(hi));
     return b;
+}
+
+void placeSplats(SceneSplats& splats, const glm::dmat4& placement) {
+    const glm::dmat3 linear(placement);
+    const double det = glm::determinant(linear);
+    if (splats.count() == 0 || !(det > 0.0)) return;
+    const double s = std::cbrt(det);
+    const glm::dmat3 rotation = linear / s;
+    const glm::quat turn = glm::quat_cast(glm::mat3(rotation));
+    for (glm::vec3& v : splats.scales) v *= static_cast<float>(s);
+    for (glm::quat& q : splats.rotations) q = glm::normalize(turn * q);
+    splats.shFrame = glm::mat3(glm::transpose(rotation)) * splats.shFrame;
 }
 
 }  // namespace app

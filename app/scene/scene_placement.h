@@ -16,3 +16,12 @@ bool isIdentityPlacement(const SceneLoadOptions& options);
 SceneBounds placePoints(ScenePoints& points, const glm::dmat4& placement);
 
 }  // namespace app
+
+namespace app {
+
+// Places the Gaussians of splats by `placement` (translate * uniform scale * rotation, as
+// placementMatrix makes): scales times the uniform scale, rotations turned by the rotation, and
+// shFrame set to its inverse (the SH stay in the file's axes). Positions go through placePoints.
+void placeSplats(SceneSplats& splats, const glm::dmat4& placement);
+
+}  // namespace app

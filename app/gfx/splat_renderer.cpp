@@ -1,0 +1,420 @@
+#include "gfx/splat_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "gfx/gl_program.h"
+
+namespace app {
+namespace {
+
+// One instance per splat (aIndex, in back-to-front order), four corners each (a triangle strip).
+// Everything a splat needs for its pixels is computed here (the same values for its four corners):
+// the projection to a 2D conic (docs/splats.md, equations 1-4), its extent and its SH colour.
+const char* kSplatVertex = R"(#version 330 core
+layout(location = 0) in uint aIndex;
+uniform samplerBuffer uData;   // 3 texels a splat: (x, y, z, opacity), (S00, S01, S02, S11), (S12, S22, -, -)
+uniform samplerBuffer uSh;     // uShTexels texels a splat: 3 * (degree + 1)^2 floats, coefficient-major
+uniform mat4 uView;
+uniform mat4 uProj;
+uniform vec2 uFocal;           // fx, fy in pixels
+uniform vec2 uTanFov;          // tan(fovx / 2), tan(fovy / 2)
+uniform vec2 uViewport;        // width, height in pixels
+uniform vec3 uEye;
+uniform mat3 uShFrame;
+uniform int uShDegree;
+uniform int uShTexels;
+flat out vec3 vConic;          // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2
+flat out vec4 vColour;         // rgb, opacity
+flat out vec2 vCentre;         // window coordinates of the mean (pixel centres at i + 0.5)
+
+const float C0 = 0.28209479177387814;
+const float C1 = 0.4886025119029199;
+
+vec3 shColour(int index, vec3 dir) {
+    float f[48];
+    int n = 3 * (uShDegree + 1) * (uShDegree + 1);
+    int base = index * uShTexels;
+    for (int t = 0; t < uShTexels; ++t) {
+        vec4 v = texelFetch(uSh, base + t);
+        int k = 4 * t;
+        f[k] = v.x;
+        if (k + 1 < 48) f[k + 1] = v.y;
+        if (k + 2 < 48) f[k + 2] = v.z;
+        if (k + 3 < 48) f[k + 3] = v.w;
+    }
+    vec3 c = C0 * vec3(f[0], f[1], f[2]);
+    if (uShDegree > 0) {
+        float x = dir.x, y = dir.y, z = dir.z;
+        c += -C1 * y * vec3(f[3], f[4], f[5]) + C1 * z * vec3(f[6], f[7], f[8]) - C1 * x * vec3(f[9], f[10], f[11]);
+        if (uShDegree > 1) {
+            float xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, xz = x * z;
+            c += 1.0925484305920792 * xy * vec3(f[12], f[13], f[14]) +
+                 -1.0925484305920792 * yz * vec3(f[15], f[16], f[17]) +
+                 0.31539156525252005 * (2.0 * zz - xx - yy) * vec3(f[18], f[19], f[20]) +
+                 -1.0925484305920792 * xz * vec3(f[21], f[22], f[23]) +
+                 0.5462742152960396 * (xx - yy) * vec3(f[24], f[25], f[26]);
+            if (uShDegree > 2) {
+                c += -0.5900435899266435 * y * (3.0 * xx - yy) * vec3(f[27], f[28], f[29]) +
+                     2.890611442640554 * xy * z * vec3(f[30], f[31], f[32]) +
+                     -0.4570457994644658 * y * (4.0 * zz - xx - yy) * vec3(f[33], f[34], f[35]) +
+                     0.3731763325901154 * z * (2.0 * zz - 3.0 * xx - 3.0 * yy) * vec3(f[36], f[37], f[38]) +
+                     -0.4570457994644658 * x * (4.0 * zz - xx - yy) * vec3(f[39], f[40], f[41]) +
+                     1.445305721320277 * z * (xx - yy) * vec3(f[42], f[43], f[44]) +
+                     -0.5900435899266435 * x * (xx - 3.0 * yy) * vec3(f[45], f[46], f[47]);
+            }
+        }
+    }
+    return clamp(c + 0.5, 0.0, 1.0);
+}
+
+void cull() {
+    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // outside the clip volume: no fragments
+    vConic = vec3(0.0);
+    vColour = vec4(0.0);
+    vCentre = vec2(0.0);
+}
+
+void main() {
+    int index = int(aIndex);
+    vec4 t0 = texelFetch(uData, 3 * index);
+    vec4 t1 = texelFetch(uData, 3 * index + 1);
+    vec4 t2 = texelFetch(uData, 3 * index + 2);
+    vec4 cam = uView * vec4(t0.xyz, 1.0);
+    float d = -cam.z;  // view depth
+    if (d <= 0.2) { cull(); return; }
+    vec4 clip = uProj * cam;
+    vec3 ndc = clip.xyz / clip.w;
+    // Jacobian of the perspective projection at the mean (window pixels per camera unit), with the
+    // mean's direction clamped to 1.3 x the half field of view as in the reference implementation.
+    vec2 lim = 1.3 * uTanFov;
+    vec2 t = clamp(cam.xy / d, -lim, lim);
+    mat3 J = mat3(uFocal.x / d, 0.0, 0.0,
+                  0.0, uFocal.y / d, 0.0,
+                  uFocal.x * t.x / d, uFocal.y * t.y / d, 0.0);
+    mat3 S = mat3(t1.x, t1.y, t1.z,
+                  t1.y, t1.w, t2.x,
+                  t1.z, t2.x, t2.y);
+    mat3 M = J * mat3(uView);
+    mat3 cov = M * S * transpose(M);
+    float a = cov[0][0] + 0.3, b = cov[0][1], c = cov[1][1] + 0.3;
+    float det = a * c - b * b;
+    if (det <= 0.0) { cull(); return; }
+    float mid = 0.5 * (a + c);
+    float lambda = mid + sqrt(max(0.1, mid * mid - det));
+    float radius = ceil(3.0 * sqrt(lambda));
+    vec2 centre = (ndc.xy * 0.5 + 0.5) * uViewport;
+    vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
+    vec2 pixel = centre + corner * radius;
+    gl_Position = vec4(pixel / uViewport * 2.0 - 1.0, ndc.z, 1.0);
+    vConic = vec3(c, -b, a) / det;
+    vec3 dir = uShFrame * normalize(t0.xyz - uEye);
+    vColour = vec4(shColour(index, dir), t0.w);
+    vCentre = centre;
+}
+)";
+
+// Premultiplied output for glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA): back-to-front "over".
+const char* kSplatFragment = R"(#version 330 core
+flat in vec3 vConic;
+flat in vec4 vColour;
+flat in vec2 vCentre;
+out vec4 fragColour;
+void main() {
+    vec2 d = gl_FragCoord.xy - vCentre;
+    float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
+    if (power > 0.0) discard;
+    float alpha = min(0.99, vColour.a * exp(power));
+    if (alpha < 1.0 / 255.0) discard;
+    fragColour = vec4(vColour.rgb * alpha, alpha);
+}
+)";
+
+// Points mode: one dot per splat at its mean, colour 0.5 + C0 * f_dc (degree 0), no sort.
+const char* kPointVertex = R"(#version 330 core
+uniform samplerBuffer uData;
+uniform samplerBuffer uSh;
+uniform int uShTexels;
+uniform mat4 uView;
+uniform mat4 uProj;
+out vec3 vColour;
+void main() {
+    vec4 t0 = texelFetch(uData, 3 * gl_VertexID);
+    vec3 dc = texelFetch(uSh, gl_VertexID * uShTexels).xyz;
+    vColour = clamp(0.5 + 0.28209479177387814 * dc, 0.0, 1.0);
+    gl_Position = uProj * uView * vec4(t0.xyz, 1.0);
+    gl_PointSize = 2.0;
+}
+)";
+
+const char* kPointFragment = R"(#version 330 core
+in vec3 vColour;
+out vec4 fragColour;
+void main() { fragColour = vec4(vColour, 1.0); }
+)";
+
+// The view turned by more than this (cosine of 0.25 degrees) or moved by more than this fraction of
+// the scene's radius since the order in use: ask for a new order.
+constexpr float kResortCos = 0.99999048f;
+constexpr float kResortMove = 0.002f;
+
+}  // namespace
+
+SplatRenderer::~SplatRenderer() { sorter_.reset(); }
+
+bool SplatRenderer::init(std::string& error) {
+    splatProgram_ = buildProgram(kSplatVertex, kSplatFragment, error);
+    if (!splatProgram_) return false;
+    pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
+    if (!pointProgram_) return false;
+    const auto loc = [&](const char* name) { return glGetUniformLocation(splatProgram_, name); };
+    uView_ = loc("uView");
+    uProj_ = loc("uProj");
+    uFocal_ = loc("uFocal");
+    uTanFov_ = loc("uTanFov");
+    uViewport_ = loc("uViewport");
+    uEye_ = loc("uEye");
+    uShFrame_ = loc("uShFrame");
+    uShDegree_ = loc("uShDegree");
+    uShTexels_ = loc("uShTexels");
+    glUseProgram(splatProgram_);
+    glUniform1i(loc("uData"), 0);
+    glUniform1i(loc("uSh"), 1);
+    glUseProgram(pointProgram_);
+    glUniform1i(glGetUniformLocation(pointProgram_, "uData"), 0);
+    glUniform1i(glGetUniformLocation(pointProgram_, "uSh"), 1);
+    pView_ = glGetUniformLocation(pointProgram_, "uView");
+    pProj_ = glGetUniformLocation(pointProgram_, "uProj");
+    glUseProgram(0);
+
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &orderBuffer_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, orderBuffer_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, sizeof(std::uint32_t), nullptr);
+    glVertexAttribDivisor(0, 1);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glGenBuffers(1, &dataBuffer_);
+    glGenBuffers(1, &shBuffer_);
+    glGenTextures(1, &dataTexture_);
+    glGenTextures(1, &shTexture_);
+    return true;
+}
+
+void SplatRenderer::destroy() {
+    sorter_.reset();
+    if (splatProgram_) glDeleteProgram(splatProgram_);
+    if (pointProgram_) glDeleteProgram(pointProgram_);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+    const GLuint buffers[3] = {orderBuffer_, dataBuffer_, shBuffer_};
+    glDeleteBuffers(3, buffers);
+    const GLuint textures[2] = {dataTexture_, shTexture_};
+    glDeleteTextures(2, textures);
+    splatProgram_ = pointProgram_ = vao_ = orderBuffer_ = dataBuffer_ = shBuffer_ = dataTexture_ = shTexture_ = 0;
+    count_ = 0;
+}
+
+void SplatRenderer::clear() {
+    sorter_.reset();
+    count_ = 0;
+    order_.clear();
+    haveOrder_ = haveRequest_ = false;
+    stats_ = {};
+}
+
+bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussians, std::string& error) {
+    clear();
+    const std::size_t n = points.positions.size();
+    if (n == 0) return true;
+    if (gaussians.count() != 0 && (gaussians.count() != n || !gaussians.consistent())) {
+        error = "splat data is inconsistent (" + std::to_string(gaussians.count()) + " Gaussians for " +
+                std::to_string(n) + " positions)";
+        return false;
+    }
+    if (gaussians.shDegree < 0 || gaussians.shDegree > 3) {
+        error = "spherical-harmonic degree " + std::to_string(gaussians.shDegree) + " is not in 0..3";
+        return false;
+    }
+    const bool full = gaussians.count() == n;
+    shDegree_ = full ? gaussians.shDegree : 0;
+    const int shFloats = 3 * (shDegree_ + 1) * (shDegree_ + 1);
+    shTexels_ = (shFloats + 3) / 4;
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    if (static_cast<double>(n) * std::max(3, shTexels_) > static_cast<double>(maxTexels)) {
+        error = std::to_string(n) + " splats need more than the GL texture buffer limit of " + std::to_string(maxTexels) +
+                " texels";
+        return false;
+    }
+    // Per splat: position and opacity, then the 3D covariance Sigma = R S S^T R^T (equation 6).
+    std::vector<float> data(n * 12);
+    std::vector<float> sh(n * static_cast<std::size_t>(shTexels_) * 4, 0.0f);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 p = points.positions[i];
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+        float* d = &data[i * 12];
+        d[0] = p.x, d[1] = p.y, d[2] = p.z;
+        glm::mat3 cov;
+        if (full) {
+            d[3] = gaussians.opacities[i];
+            const glm::mat3 r = glm::mat3_cast(glm::normalize(gaussians.rotations[i]));
+            const glm::vec3 s = gaussians.scales[i];
+            const glm::mat3 m = r * glm::mat3(s.x, 0, 0, 0, s.y, 0, 0, 0, s.z);
+            cov = m * glm::transpose(m);
+            const std::size_t k = gaussians.coefficients();
+            std::copy_n(&gaussians.sh[i * k * 3], k * 3, &sh[i * static_cast<std::size_t>(shTexels_) * 4]);
+        } else {
+            // Plain points: opaque isotropic splats of 0.01 units, colour from the point's sRGB.
+            const glm::u8vec4 c = i < points.colours.size() ? points.colours[i] : glm::u8vec4(255);
+            d[3] = c.a / 255.0f;
+            cov = glm::mat3(1e-4f);
+            for (int ch = 0; ch < 3; ++ch) sh[i * shTexels_ * 4 + ch] = (c[ch] / 255.0f - 0.5f) / 0.28209479177387814f;
+        }
+        d[4] = cov[0][0], d[5] = cov[0][1], d[6] = cov[0][2], d[7] = cov[1][1];
+        d[8] = cov[1][2], d[9] = cov[2][2], d[10] = 0.0f, d[11] = 0.0f;
+    }
+    shFrame_ = full ? gaussians.shFrame : glm::mat3(1.0f);
+    sceneRadius_ = std::max(1e-6f, 0.5f * glm::length(hi - lo));
+    glBindBuffer(GL_TEXTURE_BUFFER, dataBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, shBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(sh.size() * sizeof(float)), sh.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, dataBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, shTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, shBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    if (glGetError() != GL_NO_ERROR) {
+        error = "could not allocate the GPU buffers for " + std::to_string(n) + " splats";
+        return false;
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, orderBuffer_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    orderCapacity_ = n;
+    count_ = n;
+    stats_.splats = n;
+    sorter_ = std::make_unique<SplatSorter>(points.positions, kSplatNearCull);
+    return true;
+}
+
+double SplatRenderer::gpuBytesPerSplat() const {
+    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + sizeof(std::uint32_t);
+}
+
+SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
+    const glm::mat3 r(view);
+    SortView v;
+    v.eye = -glm::transpose(r) * glm::vec3(view[3]);
+    v.forward = -glm::vec3(r[0][2], r[1][2], r[2][2]);  // the camera's -Z in world axes
+    return v;
+}
+
+void SplatRenderer::uploadOrder() {
+    if (!orderDirty_) return;
+    glBindBuffer(GL_ARRAY_BUFFER, orderBuffer_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(order_.size() * sizeof(std::uint32_t)), order_.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    orderDirty_ = false;
+}
+
+void SplatRenderer::takeOrder() {
+    SortView v;
+    double ms = 0.0;
+    if (sorter_ && sorter_->take(order_, v, ms)) {
+        orderView_ = v;
+        haveOrder_ = true;
+        orderDirty_ = true;
+        stats_.lastSortMs = ms;
+        ++stats_.sorts;
+    }
+}
+
+void SplatRenderer::sortNow(const glm::mat4& view) {
+    if (count_ == 0) return;
+    waitForSort();  // a late worker order must not replace this one
+    requestedView_ = sortViewOf(view);
+    sorter_->request(requestedView_);
+    haveRequest_ = true;
+    waitForSort();
+}
+
+void SplatRenderer::waitForSort() {
+    if (!sorter_) return;
+    while (sorter_->busy()) std::this_thread::yield();
+    takeOrder();
+}
+
+void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode) {
+    if (count_ == 0 || width <= 0 || height <= 0) return;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, shTexture_);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(vao_);
+    if (mode == SplatMode::Points) {
+        glUseProgram(pointProgram_);
+        glUniformMatrix4fv(pView_, 1, GL_FALSE, glm::value_ptr(view));
+        glUniformMatrix4fv(pProj_, 1, GL_FALSE, glm::value_ptr(projection));
+        glUniform1i(glGetUniformLocation(pointProgram_, "uShTexels"), shTexels_);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        stats_.drawn = count_;
+    } else {
+        // Order: take a finished one, ask for a new one when the view has gone far enough from
+        // the one in use (and from the one already asked for).
+        takeOrder();
+        const SortView now = sortViewOf(view);
+        const auto far = [&](const SortView& a) {
+            return glm::dot(a.forward, now.forward) < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
+        };
+        if (!haveRequest_ || far(requestedView_)) {
+            sorter_->request(now);  // replaces a request the worker has not started
+            requestedView_ = now;
+            haveRequest_ = true;
+        }
+        stats_.orderStale = !haveOrder_ || far(orderView_);
+        uploadOrder();
+        if (!haveOrder_ || order_.empty()) {
+            stats_.drawn = 0;
+            glBindVertexArray(0);
+            return;
+        }
+        glUseProgram(splatProgram_);
+        glUniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(view));
+        glUniformMatrix4fv(uProj_, 1, GL_FALSE, glm::value_ptr(projection));
+        const float tanX = 1.0f / projection[0][0], tanY = 1.0f / projection[1][1];
+        glUniform2f(uFocal_, 0.5f * width / tanX, 0.5f * height / tanY);
+        glUniform2f(uTanFov_, tanX, tanY);
+        glUniform2f(uViewport_, static_cast<float>(width), static_cast<float>(height));
+        glUniform3fv(uEye_, 1, glm::value_ptr(now.eye));
+        glUniformMatrix3fv(uShFrame_, 1, GL_FALSE, glm::value_ptr(shFrame_));
+        glUniform1i(uShDegree_, shDegree_);
+        glUniform1i(uShTexels_, shTexels_);
+        GLboolean depthMask = GL_TRUE;
+        glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+        const GLboolean blend = glIsEnabled(GL_BLEND);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(order_.size()));
+        glDepthMask(depthMask);
+        if (!blend) glDisable(GL_BLEND);
+        stats_.drawn = order_.size();
+    }
+    glUseProgram(0);
+    glBindVertexArray(0);
+}
+
+}  // namespace app

@@ -1,0 +1,105 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glad/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gfx/splat_sort.h"
+#include "scene/scene_model.h"
+
+namespace app {
+
+// The reference implementation's constants (Kerbl et al. 2023, docs/splats.md).
+inline constexpr float kSplatLowPass = 0.3f;          // px^2 added to the 2D covariance's diagonal
+inline constexpr float kSplatNearCull = 0.2f;         // splats at view depth <= this are not drawn (scene units)
+inline constexpr float kSplatMaxAlpha = 0.99f;        // a splat covers at most this much of a pixel
+inline constexpr float kSplatMinAlpha = 1.0f / 255.0f;  // fragments below this are skipped
+inline constexpr float kSplatExtentSigmas = 3.0f;     // quad half size: this many std-devs of the major axis
+
+// How SplatRenderer::draw draws.
+enum class SplatMode {
+    Splats,  // Gaussians, sorted back to front, alpha-blended (the 3DGS forward model)
+    Points,  // one pixel-sized dot per splat in its degree-0 colour (cheap overview)
+};
+
+// What the last frames cost (for the bench mode and the status bar).
+struct SplatStats {
+    std::size_t splats = 0;         // uploaded
+    std::size_t drawn = 0;          // in the order drawn last (in front of the camera when sorted)
+    std::size_t sorts = 0;          // orders taken from the sorter so far
+    double lastSortMs = 0.0;        // the worker's time for the newest order
+    bool orderStale = false;        // the last frame drew with an order made for an older view
+};
+
+// Draws 3D Gaussian splats (GL 3.3 core features: a texture buffer of per-splat data, instanced
+// quads), the forward model of Kerbl et al. 2023: per splat the 3D covariance R S S^T R^T (built
+// once at upload), projected each frame with the view's Jacobian to a 2D conic (+ kSplatLowPass),
+// a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
+// colour from the SH at the view direction, premultiplied "over" blending back to front.
+// Depth-tests against what is in the depth buffer (meshes drawn before), never writes depth.
+class SplatRenderer {
+public:
+    SplatRenderer() = default;
+    SplatRenderer(const SplatRenderer&) = delete;
+    SplatRenderer& operator=(const SplatRenderer&) = delete;
+    ~SplatRenderer();
+
+    // Compile the programs; needs a current GL 3.3 core (or later) context. False with `error`.
+    bool init(std::string& error);
+    // Free GL objects and stop the sorter; the context must be current.
+    void destroy();
+
+    // Upload the splats of a scene (points.positions with gaussians parallel to them; gaussians
+    // empty: points-only data, drawn as small isotropic splats). Replaces what was uploaded. False
+    // with `error` when the data is inconsistent or over GL_MAX_TEXTURE_BUFFER_SIZE.
+    bool upload(const ScenePoints& points, const SceneSplats& gaussians, std::string& error);
+    // Forget the uploaded splats.
+    void clear();
+    bool empty() const { return count_ == 0; }
+
+    // Draw into the bound framebuffer and viewport (`width` x `height` pixels) seen through `view`
+    // (world -> camera, rigid) and `projection` (a symmetric perspective). Splats mode: asks the
+    // worker for a new order when the view turned or moved enough since the order in use, and draws
+    // with the newest finished order (never waits). Call with blending state free: it sets and
+    // restores GL_BLEND, depth mask and the blend function.
+    void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode);
+    // Sort for `view` and wait for it, then use that order from now on (offscreen frames, tests).
+    void sortNow(const glm::mat4& view);
+    // Wait until the worker has no request left and take its order (bench, tests).
+    void waitForSort();
+
+    const SplatStats& stats() const { return stats_; }
+    // Bytes of GPU buffers held per uploaded splat (texture buffers and the order).
+    double gpuBytesPerSplat() const;
+
+private:
+    void takeOrder();
+    void uploadOrder();
+    static SortView sortViewOf(const glm::mat4& view);
+
+    GLuint splatProgram_ = 0, pointProgram_ = 0;
+    GLuint vao_ = 0, orderBuffer_ = 0;
+    GLuint dataBuffer_ = 0, dataTexture_ = 0;  // 3 RGBA32F texels a splat: position+opacity, covariance
+    GLuint shBuffer_ = 0, shTexture_ = 0;      // SH coefficients, shTexels_ RGBA32F texels a splat
+    std::size_t count_ = 0;
+    int shDegree_ = 0, shTexels_ = 1;
+    glm::mat3 shFrame_{1.0f};
+    float sceneRadius_ = 1.0f;
+    std::unique_ptr<SplatSorter> sorter_;
+    std::vector<std::uint32_t> order_;         // CPU copy of the order in orderBuffer_
+    std::size_t orderCapacity_ = 0;
+    bool orderDirty_ = false;
+    SortView orderView_{}, requestedView_{};
+    bool haveOrder_ = false, haveRequest_ = false;
+    SplatStats stats_;
+    GLint uView_ = -1, uProj_ = -1, uFocal_ = -1, uTanFov_ = -1, uViewport_ = -1, uEye_ = -1, uShFrame_ = -1,
+          uShDegree_ = -1, uShTexels_ = -1;
+    GLint pView_ = -1, pProj_ = -1;
+};
+
+}  // namespace app
