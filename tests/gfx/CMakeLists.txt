@@ -1,0 +1,24 @@
+# The splat renderer (app/gfx/splat_*): sorting, the 3DGS reader fields, and the GL output against an
+# independent CPU rasterizer (GL cases under tests/support/with_xvfb.sh).
+add_library(splat_test_support STATIC splat_reference.cpp splat_scenes.cpp)
+target_link_libraries(splat_test_support PUBLIC campath::campath)
+target_include_directories(splat_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(splat_test_support PRIVATE -Wall -Wextra)
+
+add_executable(splat_tests splat_tests.cpp)
+target_link_libraries(splat_tests PRIVATE editor_gfx editor_scene splat_test_support glfw stb::stb doctest::doctest)
+target_compile_options(splat_tests PRIVATE -Wall -Wextra)
+find_program(XVFB_FOR_SPLATS Xvfb)
+if(XVFB_FOR_SPLATS)
+  add_test(NAME "gfx: splat renderer, sorter and 3DGS fields (GL under Xvfb)"
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:splat_tests>)
+  set_tests_properties("gfx: splat renderer, sorter and 3DGS fields (GL under Xvfb)" PROPERTIES TIMEOUT 300 LABELS gfx)
+else()
+  add_skipped_test("gfx: splat renderer, sorter and 3DGS fields (GL under Xvfb)" "Xvfb not found (apt-get install xvfb)")
+endif()
+
+# splat_bench: frame and sort times of N synthetic splats at WxH while the camera flies, the
+# load and draw of a large file, and PNGs of a scene as points and as splats (see --help).
+add_executable(splat_bench splat_bench.cpp)
+target_link_libraries(splat_bench PRIVATE editor_gfx editor_scene splat_test_support glfw stb::stb)
+target_compile_options(splat_bench PRIVATE -Wall -Wextra)

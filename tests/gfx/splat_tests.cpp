@@ -1,0 +1,268 @@
+// The splat renderer (app/gfx/splat_renderer, splat_sort) and the 3DGS fields of the PLY reader:
+// the GL output against an independent CPU rasterizer (splat_reference.cpp) on synthetic scenes.
+// The GL cases need a display: run under tests/support/with_xvfb.sh.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+#include <unistd.h>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <stb/stb_image_write.h>
+
+#include "gl_offscreen.h"
+#include "gfx/splat_renderer.h"
+#include "gfx/splat_sort.h"
+#include "scene/scene_load.h"
+#include "splat_reference.h"
+#include "splat_scenes.h"
+
+namespace fs = std::filesystem;
+using splattest::Kind;
+
+namespace {
+
+fs::path workDir() {
+    const fs::path d = fs::temp_directory_path() / ("splat_tests_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+double psnr(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+    REQUIRE(a.size() == b.size());
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const double d = double(a[i]) - double(b[i]);
+        sum += d * d;
+    }
+    const double mse = sum / double(a.size());
+    return mse == 0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
+}
+
+std::vector<unsigned char> toBytes(const std::vector<glm::dvec3>& image) {
+    std::vector<unsigned char> out;
+    out.reserve(image.size() * 3);
+    for (const glm::dvec3& p : image)
+        for (int c = 0; c < 3; ++c) out.push_back(static_cast<unsigned char>(std::lround(std::clamp(p[c], 0.0, 1.0) * 255.0)));
+    return out;
+}
+
+// PNG (top row first) of bottom-up RGB rows, when SPLAT_TEST_PNG_DIR is set (for looking at them).
+void maybeWritePng(const std::string& name, const std::vector<unsigned char>& rgb, int w, int h) {
+    const char* dir = std::getenv("SPLAT_TEST_PNG_DIR");
+    if (!dir) return;
+    stbi_flip_vertically_on_write(1);
+    stbi_write_png((fs::path(dir) / (name + ".png")).c_str(), w, h, 3, rgb.data(), w * 3);
+}
+
+app::SceneModel loadSplats(const fs::path& file) {
+    app::SceneLoadOptions o;
+    o.splatMinOpacity = 0.0;
+    app::SceneLoadResult r = app::loadScene(file.string(), o);
+    REQUIRE_MESSAGE(r.model, (r.diagnostics.empty() ? std::string("?") : r.diagnostics[0].message));
+    return std::move(*r.model);
+}
+
+std::vector<float> depthsOf(const std::vector<glm::vec3>& p, const app::SortView& v) {
+    std::vector<float> d;
+    for (const glm::vec3& x : p) d.push_back(glm::dot(x - v.eye, v.forward));
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("sortBackToFront: the splats in front, farthest first, ties in index order (random inputs)") {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-50.0f, 50.0f);
+    for (int trial = 0; trial < 60; ++trial) {
+        const std::size_t n = trial == 0 ? 0 : std::size_t(1) << (trial % 16);
+        std::vector<glm::vec3> p(n);
+        for (glm::vec3& x : p) x = {u(rng), u(rng), u(rng)};
+        if (n > 4) p[n - 1] = p[0];  // an exact tie
+        app::SortView v;
+        v.eye = {u(rng) * 0.1f, u(rng) * 0.1f, u(rng) * 0.1f};
+        v.forward = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(1e-3f));
+        const float minDepth = trial % 3 == 0 ? -1e30f : u(rng) * 0.5f;
+        std::vector<std::uint32_t> order;
+        app::sortBackToFront(p, v, minDepth, order);
+        // The reference: a stable comparison sort of the same depths.
+        const std::vector<float> d = depthsOf(p, v);
+        std::vector<std::uint32_t> want;
+        for (std::uint32_t i = 0; i < n; ++i)
+            if (d[i] > minDepth) want.push_back(i);
+        std::stable_sort(want.begin(), want.end(), [&](std::uint32_t a, std::uint32_t b) { return d[a] > d[b]; });
+        CAPTURE(trial);
+        CHECK(order == want);
+    }
+}
+
+TEST_CASE("SplatSorter: request() returns at once, take() gives the newest view's order") {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-10.0f, 10.0f);
+    std::vector<glm::vec3> p(200000);
+    for (glm::vec3& x : p) x = {u(rng), u(rng), u(rng)};
+    app::SplatSorter sorter(p, -1e30f);
+    std::vector<std::uint32_t> order;
+    app::SortView got;
+    double ms = 0;
+    CHECK_FALSE(sorter.take(order, got, ms));  // nothing asked yet
+    app::SortView last;
+    for (int i = 0; i < 5; ++i) {  // requests pile up: only the newest needs sorting
+        last.forward = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+        sorter.request(last);
+    }
+    while (sorter.busy()) std::this_thread::yield();
+    REQUIRE(sorter.take(order, got, ms));
+    if (got.forward != last.forward) {  // the worker may have finished an older one first
+        while (sorter.busy()) std::this_thread::yield();
+        REQUIRE(sorter.take(order, got, ms));
+    }
+    CHECK(got.forward == last.forward);
+    std::vector<std::uint32_t> want;
+    app::sortBackToFront(p, last, -1e30f, want);
+    CHECK(order == want);
+    CHECK(ms > 0.0);
+    CHECK_FALSE(sorter.take(order, got, ms));
+}
+
+TEST_CASE("3DGS PLY: scale (exp), rotation (normalized, w first), opacity (sigmoid) and SH in the exporter's order") {
+    const fs::path dir = workDir();
+    struct Case {
+        int degree;
+        splattest::Kind kind;
+    };
+    for (const Case c : {Case{0, Kind::Isotropic}, Case{1, Kind::Rotated}, Case{2, Kind::Elongated}, Case{3, Kind::Mixed}}) {
+        CAPTURE(c.degree);
+        const auto raw = splattest::makeScene(c.kind, 20, c.degree, 11 + c.degree);
+        const fs::path file = dir / ("deg" + std::to_string(c.degree) + ".ply");
+        splattest::writeSplatPly(file.string(), raw, c.degree);
+        const app::SceneModel m = loadSplats(file);
+        const app::SceneSplats& g = m.gaussians;
+        REQUIRE(m.splats);
+        REQUIRE(g.count() == raw.size());
+        REQUIRE(g.consistent());
+        CHECK(g.shDegree == c.degree);
+        for (std::size_t i = 0; i < raw.size(); ++i) {
+            CAPTURE(i);
+            for (int a = 0; a < 3; ++a) CHECK(g.scales[i][a] == doctest::Approx(std::exp(raw[i].logScale[a])).epsilon(1e-5));
+            const glm::dvec4 q = raw[i].rotation / glm::length(raw[i].rotation);
+            CHECK(g.rotations[i].w == doctest::Approx(q.x).epsilon(1e-5));
+            CHECK(g.rotations[i].x == doctest::Approx(q.y).epsilon(1e-5));
+            CHECK(g.rotations[i].y == doctest::Approx(q.z).epsilon(1e-5));
+            CHECK(g.rotations[i].z == doctest::Approx(q.w).epsilon(1e-5));
+            CHECK(g.opacities[i] == doctest::Approx(1.0 / (1.0 + std::exp(-raw[i].opacityLogit))).epsilon(1e-5));
+            for (std::size_t k = 0; k < raw[i].sh.size(); ++k)
+                CHECK(g.sh[i * raw[i].sh.size() + k] == doctest::Approx(raw[i].sh[k]).epsilon(1e-5));
+        }
+    }
+    SUBCASE("an f_rest count between degrees keeps the largest whole degree (10 values: degree 1)") {
+        auto raw = splattest::makeScene(Kind::Isotropic, 3, 1, 5);
+        const fs::path file = dir / "rest10.ply";
+        {
+            std::ofstream out(file, std::ios::binary);
+            out << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                   "property float f_dc_0\nproperty float f_dc_1\nproperty float f_dc_2\n";
+            for (int i = 0; i < 10; ++i) out << "property float f_rest_" << i << "\n";
+            out << "property float opacity\nend_header\n1 2 3 0.1 0.2 0.3";
+            for (int i = 0; i < 10; ++i) out << " " << i + 1;
+            out << " 0\n";
+        }
+        const app::SceneModel m = loadSplats(file);
+        REQUIRE(m.gaussians.count() == 1);
+        CHECK(m.gaussians.shDegree == 1);
+        // Coefficient k of channel c is f_rest_{c * 3 + k - 1}: red 1 2 3, green 4 5 6, blue 7 8 9.
+        const std::vector<float> want = {0.1f, 0.2f, 0.3f, 1, 4, 7, 2, 5, 8, 3, 6, 9};
+        for (std::size_t k = 0; k < want.size(); ++k) CHECK(m.gaussians.sh[k] == doctest::Approx(want[k]));
+        // No scale_* / rot_*: the fallback isotropic, unrotated splat.
+        CHECK(m.gaussians.scales[0].x == doctest::Approx(std::exp(-4.0)));
+        CHECK(m.gaussians.rotations[0].w == 1.0f);
+        CHECK(m.gaussians.opacities[0] == doctest::Approx(0.5));
+    }
+    SUBCASE("placement: Z up and scale 2 double the scales, turn the rotations, keep SH in file axes") {
+        const auto raw = splattest::makeScene(Kind::Rotated, 5, 1, 9);
+        const fs::path file = dir / "placed.ply";
+        splattest::writeSplatPly(file.string(), raw, 1);
+        app::SceneLoadOptions o;
+        o.splatMinOpacity = 0.0;
+        o.upAxis = app::SceneUpAxis::Z;
+        o.scale = 2.0;
+        const app::SceneLoadResult r = app::loadScene(file.string(), o);
+        REQUIRE(r.model);
+        const app::SceneSplats& g = r.model->gaussians;
+        const glm::mat3 turn(glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));  // file -> world
+        for (std::size_t i = 0; i < raw.size(); ++i) {
+            CHECK(g.scales[i].x == doctest::Approx(2.0 * std::exp(raw[i].logScale.x)).epsilon(1e-5));
+            // The splat's first axis in the world is the file's first axis turned.
+            const glm::dvec4 q = raw[i].rotation / glm::length(raw[i].rotation);
+            const glm::mat3 fileR = glm::mat3_cast(glm::quat(float(q.x), float(q.y), float(q.z), float(q.w)));
+            const glm::vec3 want = turn * fileR[0];
+            const glm::vec3 got = glm::mat3_cast(g.rotations[i])[0];
+            CHECK(glm::length(want - got) < 1e-5f);
+        }
+        // World +y (up) is the file's +z.
+        const glm::vec3 up = g.shFrame * glm::vec3(0, 1, 0);
+        CHECK(glm::length(up - glm::vec3(0, 0, 1)) < 1e-6f);
+    }
+}
+
+TEST_CASE("GL splats match the CPU reference rasterizer: PSNR >= 40 dB at 320x240") {
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    app::SplatRenderer renderer;
+    REQUIRE_MESSAGE(renderer.init(error), error);
+    const fs::path dir = workDir();
+    const glm::dvec3 bg(0.62, 0.71, 0.80);
+    struct Case {
+        const char* name;
+        Kind kind;
+        std::size_t count;
+        int degree;
+    };
+    const Case cases[] = {
+        {"isotropic", Kind::Isotropic, 300, 0},
+        {"elongated", Kind::Elongated, 300, 0},
+        {"rotated", Kind::Rotated, 300, 1},
+        {"semi-transparent", Kind::Transparent, 300, 0},
+        {"overlapping", Kind::Overlapping, 300, 2},
+        {"behind the camera", Kind::BehindCamera, 300, 0},
+        {"partly off screen", Kind::OffScreen, 300, 1},
+        {"mixed, SH degree 3", Kind::Mixed, 400, 3},
+    };
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    for (const Case& c : cases) {
+        const std::string name = c.name;
+        CAPTURE(name);
+        const auto raw = splattest::makeScene(c.kind, c.count, c.degree, 1234);
+        const fs::path file = dir / (std::string("scene_") + std::to_string(int(c.kind)) + ".ply");
+        splattest::writeSplatPly(file.string(), raw, c.degree);
+        const app::SceneModel m = loadSplats(file);
+        REQUIRE(renderer.upload(m.points, m.gaussians, error));
+        renderer.sortNow(view);
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        renderer.draw(view, proj, W, H, app::SplatMode::Splats);
+        const std::vector<unsigned char> got = gl.read();
+        const std::vector<unsigned char> want = toBytes(splatref::render(raw, c.degree, cam, bg));
+        const double db = psnr(got, want);
+        MESSAGE(name << ": " << db << " dB, " << renderer.stats().drawn << " of " << raw.size() << " splats sorted in");
+        CHECK(db >= 40.0);
+        // Not a blank image: the splats changed many pixels from the background.
+        const std::vector<unsigned char> plain = toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg));
+        CHECK(psnr(got, plain) < 30.0);
+        CHECK_FALSE(renderer.stats().orderStale);
+        maybeWritePng(std::string("gl_") + std::to_string(int(c.kind)), got, W, H);
+        maybeWritePng(std::string("ref_") + std::to_string(int(c.kind)), want, W, H);
+    }
+    renderer.destroy();
+    fs::remove_all(dir);
+}
