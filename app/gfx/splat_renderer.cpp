@@ -16,9 +16,9 @@ namespace {
 // Everything a splat needs for its pixels is computed here (the same values for its four corners):
 // the projection to a 2D conic (docs/splats.md, equations 1-4), its extent and its SH colour.
 const char* kSplatVertex = R"(#version 330 core
-layout(location = 0) in uint aIndex;
 uniform samplerBuffer uData;   // 3 texels a splat: (x, y, z, opacity), (S00, S01, S02, S11), (S12, S22, -, -)
 uniform samplerBuffer uSh;     // uShTexels texels a splat: 3 * (degree + 1)^2 floats, coefficient-major
+uniform usamplerBuffer uOrder; // splat indices, back to front
 uniform mat4 uView;
 uniform mat4 uProj;
 uniform vec2 uFocal;           // fx, fy in pixels
@@ -32,40 +32,34 @@ flat out vec3 vConic;          // (A, B, C) of the quadratic form A dx^2 + 2 B d
 flat out vec4 vColour;         // rgb, opacity
 flat out vec2 vCentre;         // window coordinates of the mean (pixel centres at i + 0.5)
 
-const float C0 = 0.28209479177387814;
-const float C1 = 0.4886025119029199;
-
-vec3 shColour(int index, vec3 dir) {
-    float f[48];
-    int n = 3 * (uShDegree + 1) * (uShDegree + 1);
-    int base = index * uShTexels;
-    for (int t = 0; t < uShTexels; ++t) {
-        vec4 v = texelFetch(uSh, base + t);
-        int k = 4 * t;
-        f[k] = v.x;
-        if (k + 1 < 48) f[k + 1] = v.y;
-        if (k + 2 < 48) f[k + 2] = v.z;
-        if (k + 3 < 48) f[k + 3] = v.w;
-    }
-    vec3 c = C0 * vec3(f[0], f[1], f[2]);
+// Colour from the SH at the unit direction `d` (file axes), coefficients packed 3 floats each into
+// texels: coefficient k channel c is float 3k + c. Named texels, no arrays: software GL keeps
+// them in registers.
+vec3 shColour(int base, vec3 d) {
+    vec4 s0 = texelFetch(uSh, base);
+    vec3 c = 0.28209479177387814 * s0.xyz;
     if (uShDegree > 0) {
-        float x = dir.x, y = dir.y, z = dir.z;
-        c += -C1 * y * vec3(f[3], f[4], f[5]) + C1 * z * vec3(f[6], f[7], f[8]) - C1 * x * vec3(f[9], f[10], f[11]);
+        vec4 s1 = texelFetch(uSh, base + 1), s2 = texelFetch(uSh, base + 2);
+        float x = d.x, y = d.y, z = d.z;
+        c += -0.4886025119029199 * y * vec3(s0.w, s1.xy) + 0.4886025119029199 * z * vec3(s1.zw, s2.x) -
+             0.4886025119029199 * x * s2.yzw;
         if (uShDegree > 1) {
+            vec4 s3 = texelFetch(uSh, base + 3), s4 = texelFetch(uSh, base + 4), s5 = texelFetch(uSh, base + 5),
+                 s6 = texelFetch(uSh, base + 6);
             float xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, xz = x * z;
-            c += 1.0925484305920792 * xy * vec3(f[12], f[13], f[14]) +
-                 -1.0925484305920792 * yz * vec3(f[15], f[16], f[17]) +
-                 0.31539156525252005 * (2.0 * zz - xx - yy) * vec3(f[18], f[19], f[20]) +
-                 -1.0925484305920792 * xz * vec3(f[21], f[22], f[23]) +
-                 0.5462742152960396 * (xx - yy) * vec3(f[24], f[25], f[26]);
+            c += 1.0925484305920792 * xy * s3.xyz + -1.0925484305920792 * yz * vec3(s3.w, s4.xy) +
+                 0.31539156525252005 * (2.0 * zz - xx - yy) * vec3(s4.zw, s5.x) +
+                 -1.0925484305920792 * xz * s5.yzw + 0.5462742152960396 * (xx - yy) * s6.xyz;
             if (uShDegree > 2) {
-                c += -0.5900435899266435 * y * (3.0 * xx - yy) * vec3(f[27], f[28], f[29]) +
-                     2.890611442640554 * xy * z * vec3(f[30], f[31], f[32]) +
-                     -0.4570457994644658 * y * (4.0 * zz - xx - yy) * vec3(f[33], f[34], f[35]) +
-                     0.3731763325901154 * z * (2.0 * zz - 3.0 * xx - 3.0 * yy) * vec3(f[36], f[37], f[38]) +
-                     -0.4570457994644658 * x * (4.0 * zz - xx - yy) * vec3(f[39], f[40], f[41]) +
-                     1.445305721320277 * z * (xx - yy) * vec3(f[42], f[43], f[44]) +
-                     -0.5900435899266435 * x * (xx - 3.0 * yy) * vec3(f[45], f[46], f[47]);
+                vec4 s7 = texelFetch(uSh, base + 7), s8 = texelFetch(uSh, base + 8), s9 = texelFetch(uSh, base + 9),
+                     s10 = texelFetch(uSh, base + 10), s11 = texelFetch(uSh, base + 11);
+                c += -0.5900435899266435 * y * (3.0 * xx - yy) * vec3(s6.w, s7.xy) +
+                     2.890611442640554 * xy * z * vec3(s7.zw, s8.x) +
+                     -0.4570457994644658 * y * (4.0 * zz - xx - yy) * s8.yzw +
+                     0.3731763325901154 * z * (2.0 * zz - 3.0 * xx - 3.0 * yy) * s9.xyz +
+                     -0.4570457994644658 * x * (4.0 * zz - xx - yy) * vec3(s9.w, s10.xy) +
+                     1.445305721320277 * z * (xx - yy) * vec3(s10.zw, s11.x) +
+                     -0.5900435899266435 * x * (xx - 3.0 * yy) * s11.yzw;
             }
         }
     }
@@ -80,7 +74,8 @@ void cull() {
 }
 
 void main() {
-    int index = int(aIndex);
+    // Four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3.
+    int index = int(texelFetch(uOrder, gl_VertexID >> 2).r);
     vec4 t0 = texelFetch(uData, 3 * index);
     vec4 t1 = texelFetch(uData, 3 * index + 1);
     vec4 t2 = texelFetch(uData, 3 * index + 2);
@@ -113,7 +108,7 @@ void main() {
     gl_Position = vec4(pixel / uViewport * 2.0 - 1.0, ndc.z, 1.0);
     vConic = vec3(c, -b, a) / det;
     vec3 dir = uShFrame * normalize(t0.xyz - uEye);
-    vColour = vec4(shColour(index, dir), t0.w);
+    vColour = vec4(shColour(index * uShTexels, dir), t0.w);
     vCentre = centre;
 }
 )";
@@ -184,6 +179,7 @@ bool SplatRenderer::init(std::string& error) {
     glUseProgram(splatProgram_);
     glUniform1i(loc("uData"), 0);
     glUniform1i(loc("uSh"), 1);
+    glUniform1i(loc("uOrder"), 2);
     glUseProgram(pointProgram_);
     glUniform1i(glGetUniformLocation(pointProgram_, "uData"), 0);
     glUniform1i(glGetUniformLocation(pointProgram_, "uSh"), 1);
@@ -193,13 +189,8 @@ bool SplatRenderer::init(std::string& error) {
 
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &orderBuffer_);
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, orderBuffer_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, sizeof(std::uint32_t), nullptr);
-    glVertexAttribDivisor(0, 1);
-    glBindVertexArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glGenBuffers(1, &quadIndices_);
+    glGenTextures(1, &orderTexture_);
     glGenBuffers(1, &dataBuffer_);
     glGenBuffers(1, &shBuffer_);
     glGenTextures(1, &dataTexture_);
@@ -212,11 +203,12 @@ void SplatRenderer::destroy() {
     if (splatProgram_) glDeleteProgram(splatProgram_);
     if (pointProgram_) glDeleteProgram(pointProgram_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    const GLuint buffers[3] = {orderBuffer_, dataBuffer_, shBuffer_};
-    glDeleteBuffers(3, buffers);
-    const GLuint textures[2] = {dataTexture_, shTexture_};
-    glDeleteTextures(2, textures);
+    const GLuint buffers[4] = {orderBuffer_, dataBuffer_, shBuffer_, quadIndices_};
+    glDeleteBuffers(4, buffers);
+    const GLuint textures[3] = {dataTexture_, shTexture_, orderTexture_};
+    glDeleteTextures(3, textures);
     splatProgram_ = pointProgram_ = vao_ = orderBuffer_ = dataBuffer_ = shBuffer_ = dataTexture_ = shTexture_ = 0;
+    quadIndices_ = orderTexture_ = 0;
     count_ = 0;
 }
 
@@ -297,9 +289,27 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
         error = "could not allocate the GPU buffers for " + std::to_string(n) + " splats";
         return false;
     }
-    glBindBuffer(GL_ARRAY_BUFFER, orderBuffer_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    // The order (a texture buffer the vertex shader reads) and the quads' indices: corners
+    // 0 1 2, 2 1 3 of each splat's four vertices.
+    glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, orderTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, orderBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    {
+        std::vector<std::uint32_t> quads(n * 6);
+        for (std::size_t q = 0; q < n; ++q) {
+            const auto v = static_cast<std::uint32_t>(4 * q);
+            const std::uint32_t corners[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
+            std::copy_n(corners, 6, &quads[q * 6]);
+        }
+        glBindVertexArray(vao_);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(quads.size() * sizeof(std::uint32_t)), quads.data(),
+                     GL_STATIC_DRAW);
+        glBindVertexArray(0);
+    }
     orderCapacity_ = n;
     count_ = n;
     stats_.splats = n;
@@ -308,7 +318,7 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
 }
 
 double SplatRenderer::gpuBytesPerSplat() const {
-    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + sizeof(std::uint32_t);
+    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t);
 }
 
 SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
@@ -321,9 +331,9 @@ SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
 
 void SplatRenderer::uploadOrder() {
     if (!orderDirty_) return;
-    glBindBuffer(GL_ARRAY_BUFFER, orderBuffer_);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(order_.size() * sizeof(std::uint32_t)), order_.data());
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(order_.size() * sizeof(std::uint32_t)), order_.data());
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
     orderDirty_ = false;
 }
 
@@ -360,6 +370,8 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
     glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_BUFFER, shTexture_);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_BUFFER, orderTexture_);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(vao_);
     if (mode == SplatMode::Points) {
@@ -408,7 +420,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glDepthMask(GL_FALSE);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(order_.size()));
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(order_.size() * 6), GL_UNSIGNED_INT, nullptr);
         glDepthMask(depthMask);
         if (!blend) glDisable(GL_BLEND);
         stats_.drawn = order_.size();

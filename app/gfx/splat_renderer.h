@@ -36,8 +36,8 @@ struct SplatStats {
     bool orderStale = false;        // the last frame drew with an order made for an older view
 };
 
-// Draws 3D Gaussian splats (GL 3.3 core features: a texture buffer of per-splat data, instanced
-// quads), the forward model of Kerbl et al. 2023: per splat the 3D covariance R S S^T R^T (built
+// Draws 3D Gaussian splats (GL 3.3 core features: texture buffers of per-splat data and of the order,
+// indexed quads), the forward model of Kerbl et al. 2023: per splat the 3D covariance R S S^T R^T (built
 // once at upload), projected each frame with the view's Jacobian to a 2D conic (+ kSplatLowPass),
 // a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
 // colour from the SH at the view direction, premultiplied "over" blending back to front.
@@ -83,7 +83,9 @@ private:
     static SortView sortViewOf(const glm::mat4& view);
 
     GLuint splatProgram_ = 0, pointProgram_ = 0;
-    GLuint vao_ = 0, orderBuffer_ = 0;
+    GLuint vao_ = 0;                           // holds the quads' element buffer
+    GLuint orderBuffer_ = 0, orderTexture_ = 0;  // the back-to-front order (R32UI texture buffer)
+    GLuint quadIndices_ = 0;                   // 6 indices a splat: two triangles of its 4 vertices
     GLuint dataBuffer_ = 0, dataTexture_ = 0;  // 3 RGBA32F texels a splat: position+opacity, covariance
     GLuint shBuffer_ = 0, shTexture_ = 0;      // SH coefficients, shTexels_ RGBA32F texels a splat
     std::size_t count_ = 0;
