@@ -12,10 +12,10 @@
 namespace app {
 namespace {
 
-// One instance per splat (aIndex, in back-to-front order), four corners each (a triangle strip).
-// Everything a splat needs for its pixels is computed here (the same values for its four corners):
-// the projection to a 2D conic (docs/splats.md, equations 1-4), its extent and its SH colour.
-const char* kSplatVertex = R"(#version 330 core
+// Pass 1, one vertex per splat in back-to-front order (GL_POINTS, rasterizer off, transform
+// feedback into projected_): everything a splat needs for its pixels, computed once: the
+// projection to a 2D conic (docs/splats.md), its extent and its SH colour.
+const char* kProjectVertex = R"(#version 330 core
 uniform samplerBuffer uData;   // 3 texels a splat: (x, y, z, opacity), (S00, S01, S02, S11), (S12, S22, -, -)
 uniform samplerBuffer uSh;     // uShTexels texels a splat: 3 * (degree + 1)^2 floats, coefficient-major
 uniform usamplerBuffer uOrder; // splat indices, back to front
@@ -28,9 +28,9 @@ uniform vec3 uEye;
 uniform mat3 uShFrame;
 uniform int uShDegree;
 uniform int uShTexels;
-flat out vec3 vConic;          // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2
-flat out vec4 vColour;         // rgb, opacity
-flat out vec2 vCentre;         // window coordinates of the mean (pixel centres at i + 0.5)
+out vec4 oCentre;              // window coordinates of the mean (pixel centres at i + 0.5), NDC depth, radius (px; 0: culled)
+out vec4 oConic;               // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2, opacity
+out vec4 oColour;              // rgb, unused
 
 // Colour from the SH at the unit direction `d` (file axes), coefficients packed 3 floats each into
 // texels: coefficient k channel c is float 3k + c. Named texels, no arrays: software GL keeps
@@ -66,22 +66,18 @@ vec3 shColour(int base, vec3 d) {
     return clamp(c + 0.5, 0.0, 1.0);
 }
 
-void cull() {
-    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // outside the clip volume: no fragments
-    vConic = vec3(0.0);
-    vColour = vec4(0.0);
-    vCentre = vec2(0.0);
-}
-
 void main() {
-    // Four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3.
-    int index = int(texelFetch(uOrder, gl_VertexID >> 2).r);
+    oCentre = vec4(0.0);
+    oConic = vec4(0.0);
+    oColour = vec4(0.0);
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    int index = int(texelFetch(uOrder, gl_VertexID).r);
     vec4 t0 = texelFetch(uData, 3 * index);
     vec4 t1 = texelFetch(uData, 3 * index + 1);
     vec4 t2 = texelFetch(uData, 3 * index + 2);
     vec4 cam = uView * vec4(t0.xyz, 1.0);
     float d = -cam.z;  // view depth
-    if (d <= 0.2) { cull(); return; }
+    if (d <= 0.2) return;  // the reference's near cull
     vec4 clip = uProj * cam;
     vec3 ndc = clip.xyz / clip.w;
     // Jacobian of the perspective projection at the mean (window pixels per camera unit), with the
@@ -96,20 +92,36 @@ void main() {
                   t1.z, t2.x, t2.y);
     mat3 M = J * mat3(uView);
     mat3 cov = M * S * transpose(M);
-    float a = cov[0][0] + 0.3, b = cov[0][1], c = cov[1][1] + 0.3;
+    float a = cov[0][0] + 0.3, b = cov[0][1], c = cov[1][1] + 0.3;  // + the 0.3 px^2 low-pass
     float det = a * c - b * b;
-    if (det <= 0.0) { cull(); return; }
+    if (det <= 0.0) return;
     float mid = 0.5 * (a + c);
     float lambda = mid + sqrt(max(0.1, mid * mid - det));
-    float radius = ceil(3.0 * sqrt(lambda));
-    vec2 centre = (ndc.xy * 0.5 + 0.5) * uViewport;
+    oCentre = vec4((ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, ceil(3.0 * sqrt(lambda)));
+    oConic = vec4(vec3(c, -b, a) / det, t0.w);
+    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), 0.0);
+}
+)";
+
+// Pass 2, four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3,
+// a square of +-radius pixels around the centre.
+const char* kSplatVertex = R"(#version 330 core
+uniform samplerBuffer uProjected;  // pass 1's output, 3 texels a splat in drawing order
+uniform vec2 uViewport;
+flat out vec3 vConic;
+flat out vec4 vColour;
+flat out vec2 vCentre;
+void main() {
+    int k = gl_VertexID >> 2;
+    vec4 centre = texelFetch(uProjected, 3 * k);
+    vec4 conic = texelFetch(uProjected, 3 * k + 1);
+    vec4 colour = texelFetch(uProjected, 3 * k + 2);
     vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
-    vec2 pixel = centre + corner * radius;
-    gl_Position = vec4(pixel / uViewport * 2.0 - 1.0, ndc.z, 1.0);
-    vConic = vec3(c, -b, a) / det;
-    vec3 dir = uShFrame * normalize(t0.xyz - uEye);
-    vColour = vec4(shColour(index * uShTexels, dir), t0.w);
-    vCentre = centre;
+    vec2 pixel = centre.xy + corner * centre.w;  // radius 0 (culled): an empty quad
+    gl_Position = vec4(pixel / uViewport * 2.0 - 1.0, centre.z, 1.0);
+    vConic = conic.xyz;
+    vColour = vec4(colour.rgb, conic.w);
+    vCentre = centre.xy;
 }
 )";
 
@@ -152,6 +164,38 @@ out vec4 fragColour;
 void main() { fragColour = vec4(vColour, 1.0); }
 )";
 
+// Compiles `vertexSource` and links it alone, capturing oCentre, oConic, oColour interleaved by
+// transform feedback. 0 and `error` on failure.
+GLuint buildFeedbackProgram(const char* vertexSource, std::string& error) {
+    const GLuint vs = glCreateShader(GL_VERTEX_SHADER);
+    glShaderSource(vs, 1, &vertexSource, nullptr);
+    glCompileShader(vs);
+    GLint ok = 0;
+    glGetShaderiv(vs, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetShaderInfoLog(vs, sizeof log, nullptr, log);
+        error = std::string("splat projection shader: ") + log;
+        glDeleteShader(vs);
+        return 0;
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    const char* varyings[3] = {"oCentre", "oConic", "oColour"};
+    glTransformFeedbackVaryings(program, 3, varyings, GL_INTERLEAVED_ATTRIBS);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        error = std::string("splat projection link: ") + log;
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
 // The view turned by more than this (cosine of 0.25 degrees) or moved by more than this fraction of
 // the scene's radius since the order in use: ask for a new order.
 constexpr float kResortCos = 0.99999048f;
@@ -162,11 +206,13 @@ constexpr float kResortMove = 0.002f;
 SplatRenderer::~SplatRenderer() { sorter_.reset(); }
 
 bool SplatRenderer::init(std::string& error) {
+    projectProgram_ = buildFeedbackProgram(kProjectVertex, error);
+    if (!projectProgram_) return false;
     splatProgram_ = buildProgram(kSplatVertex, kSplatFragment, error);
     if (!splatProgram_) return false;
     pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
     if (!pointProgram_) return false;
-    const auto loc = [&](const char* name) { return glGetUniformLocation(splatProgram_, name); };
+    const auto loc = [&](const char* name) { return glGetUniformLocation(projectProgram_, name); };
     uView_ = loc("uView");
     uProj_ = loc("uProj");
     uFocal_ = loc("uFocal");
@@ -176,10 +222,13 @@ bool SplatRenderer::init(std::string& error) {
     uShFrame_ = loc("uShFrame");
     uShDegree_ = loc("uShDegree");
     uShTexels_ = loc("uShTexels");
-    glUseProgram(splatProgram_);
+    glUseProgram(projectProgram_);
     glUniform1i(loc("uData"), 0);
     glUniform1i(loc("uSh"), 1);
     glUniform1i(loc("uOrder"), 2);
+    glUseProgram(splatProgram_);
+    glUniform1i(glGetUniformLocation(splatProgram_, "uProjected"), 3);
+    sViewport_ = glGetUniformLocation(splatProgram_, "uViewport");
     glUseProgram(pointProgram_);
     glUniform1i(glGetUniformLocation(pointProgram_, "uData"), 0);
     glUniform1i(glGetUniformLocation(pointProgram_, "uSh"), 1);
@@ -191,6 +240,8 @@ bool SplatRenderer::init(std::string& error) {
     glGenBuffers(1, &orderBuffer_);
     glGenBuffers(1, &quadIndices_);
     glGenTextures(1, &orderTexture_);
+    glGenBuffers(1, &projectedBuffer_);
+    glGenTextures(1, &projectedTexture_);
     glGenBuffers(1, &dataBuffer_);
     glGenBuffers(1, &shBuffer_);
     glGenTextures(1, &dataTexture_);
@@ -200,13 +251,15 @@ bool SplatRenderer::init(std::string& error) {
 
 void SplatRenderer::destroy() {
     sorter_.reset();
+    if (projectProgram_) glDeleteProgram(projectProgram_);
     if (splatProgram_) glDeleteProgram(splatProgram_);
     if (pointProgram_) glDeleteProgram(pointProgram_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    const GLuint buffers[4] = {orderBuffer_, dataBuffer_, shBuffer_, quadIndices_};
-    glDeleteBuffers(4, buffers);
-    const GLuint textures[3] = {dataTexture_, shTexture_, orderTexture_};
-    glDeleteTextures(3, textures);
+    const GLuint buffers[5] = {orderBuffer_, dataBuffer_, shBuffer_, quadIndices_, projectedBuffer_};
+    glDeleteBuffers(5, buffers);
+    const GLuint textures[4] = {dataTexture_, shTexture_, orderTexture_, projectedTexture_};
+    glDeleteTextures(4, textures);
+    projectProgram_ = projectedBuffer_ = projectedTexture_ = 0;
     splatProgram_ = pointProgram_ = vao_ = orderBuffer_ = dataBuffer_ = shBuffer_ = dataTexture_ = shTexture_ = 0;
     quadIndices_ = orderTexture_ = 0;
     count_ = 0;
@@ -296,6 +349,11 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     glBindTexture(GL_TEXTURE_BUFFER, orderTexture_);
     glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, orderBuffer_);
+    glBindBuffer(GL_TEXTURE_BUFFER, projectedBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * 12 * sizeof(float)), nullptr, GL_DYNAMIC_COPY);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, projectedBuffer_);
     glBindTexture(GL_TEXTURE_BUFFER, 0);
     {
         std::vector<std::uint32_t> quads(n * 6);
@@ -318,7 +376,8 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
 }
 
 double SplatRenderer::gpuBytesPerSplat() const {
-    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t);
+    // data, SH, order, quad indices, pass 1's output.
+    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
 }
 
 SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
@@ -403,7 +462,8 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             glBindVertexArray(0);
             return;
         }
-        glUseProgram(splatProgram_);
+        const GLsizei drawn = static_cast<GLsizei>(order_.size());
+        glUseProgram(projectProgram_);
         glUniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(view));
         glUniformMatrix4fv(uProj_, 1, GL_FALSE, glm::value_ptr(projection));
         const float tanX = 1.0f / projection[0][0], tanY = 1.0f / projection[1][1];
@@ -414,13 +474,26 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glUniformMatrix3fv(uShFrame_, 1, GL_FALSE, glm::value_ptr(shFrame_));
         glUniform1i(uShDegree_, shDegree_);
         glUniform1i(uShTexels_, shTexels_);
+        glEnable(GL_RASTERIZER_DISCARD);
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, projectedBuffer_);
+        glBeginTransformFeedback(GL_POINTS);
+        glDrawArrays(GL_POINTS, 0, drawn);
+        glEndTransformFeedback();
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+        glDisable(GL_RASTERIZER_DISCARD);
+
+        glUseProgram(splatProgram_);
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
+        glActiveTexture(GL_TEXTURE0);
+        glUniform2f(sViewport_, static_cast<float>(width), static_cast<float>(height));
         GLboolean depthMask = GL_TRUE;
         glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
         const GLboolean blend = glIsEnabled(GL_BLEND);
         glDepthMask(GL_FALSE);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(order_.size() * 6), GL_UNSIGNED_INT, nullptr);
+        glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
         glDepthMask(depthMask);
         if (!blend) glDisable(GL_BLEND);
         stats_.drawn = order_.size();

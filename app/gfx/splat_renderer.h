@@ -37,9 +37,9 @@ struct SplatStats {
 };
 
 // Draws 3D Gaussian splats (GL 3.3 core features: texture buffers of per-splat data and of the order,
-// indexed quads), the forward model of Kerbl et al. 2023: per splat the 3D covariance R S S^T R^T (built
-// once at upload), projected each frame with the view's Jacobian to a 2D conic (+ kSplatLowPass),
-// a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
+// transform feedback, indexed quads), the forward model of Kerbl et al. 2023: per splat the 3D
+// covariance R S S^T R^T (built once at upload), projected each frame with the view's Jacobian to a
+// 2D conic (+ kSplatLowPass) in a per-splat pass, then a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
 // colour from the SH at the view direction, premultiplied "over" blending back to front.
 // Depth-tests against what is in the depth buffer (meshes drawn before), never writes depth.
 class SplatRenderer {
@@ -82,7 +82,9 @@ private:
     void uploadOrder();
     static SortView sortViewOf(const glm::mat4& view);
 
-    GLuint splatProgram_ = 0, pointProgram_ = 0;
+    GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
+    GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads; points mode
+    GLuint projectedBuffer_ = 0, projectedTexture_ = 0;  // pass 1's output, 3 RGBA32F texels a splat
     GLuint vao_ = 0;                           // holds the quads' element buffer
     GLuint orderBuffer_ = 0, orderTexture_ = 0;  // the back-to-front order (R32UI texture buffer)
     GLuint quadIndices_ = 0;                   // 6 indices a splat: two triangles of its 4 vertices
@@ -101,7 +103,7 @@ private:
     SplatStats stats_;
     GLint uView_ = -1, uProj_ = -1, uFocal_ = -1, uTanFov_ = -1, uViewport_ = -1, uEye_ = -1, uShFrame_ = -1,
           uShDegree_ = -1, uShTexels_ = -1;
-    GLint pView_ = -1, pProj_ = -1;
+    GLint sViewport_ = -1, pView_ = -1, pProj_ = -1;
 };
 
 }  // namespace app

@@ -1,6 +1,6 @@
 // splat_bench: measures the splat renderer (app/gfx/splat_renderer) offscreen.
 //   splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR]
-//               [--write PLY]
+//               [--write PLY] [--points]
 // Without --file it draws N synthetic splats (default 200,000, SH degree D = 3) spread over a
 // 20 x 3 x 20 unit block, seen by a camera that orbits it by 0.5 degree a frame (flying: the order
 // goes stale and the worker re-sorts while frames go on). Prints per-frame times (median, p95, max;
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <random>
 #include <string>
@@ -30,6 +31,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double cpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
@@ -86,6 +93,7 @@ int main(int argc, char** argv) {
     std::size_t n = 200000;
     int width = 1280, height = 720, frames = 120, degree = 3;
     std::string file, shots, write;
+    bool pointsMode = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -96,8 +104,9 @@ int main(int argc, char** argv) {
         else if (a == "--file") file = next();
         else if (a == "--shots") shots = next();
         else if (a == "--write") write = next();
+        else if (a == "--points") pointsMode = true;
         else {
-            std::fprintf(stderr, "usage: splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR] [--write PLY]\n");
+            std::fprintf(stderr, "usage: splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR] [--write PLY] [--points]\n");
             return 2;
         }
     }
@@ -167,24 +176,29 @@ int main(int argc, char** argv) {
     renderer.sortNow(viewAt(0));
     std::printf("first sort (blocking): %.1f ms\n", msSince(t));
 
-    std::vector<double> frameMs, sortMs;
+    std::vector<double> frameMs, sortMs, cpuFrameMs;
+    const app::SplatMode mode = pointsMode ? app::SplatMode::Points : app::SplatMode::Splats;
     std::size_t stale = 0, lastSorts = renderer.stats().sorts;
     for (int f = 0; f < frames; ++f) {
         t = Clock::now();
+        const double cpu0 = cpuMs();
         gl.clear(0.62f, 0.71f, 0.80f);
-        renderer.draw(viewAt(f), proj, width, height, app::SplatMode::Splats);
+        renderer.draw(viewAt(f), proj, width, height, mode);
         glFinish();
         frameMs.push_back(msSince(t));
+        cpuFrameMs.push_back(cpuMs() - cpu0);
         if (renderer.stats().orderStale) ++stale;
         if (renderer.stats().sorts != lastSorts) {
             sortMs.push_back(renderer.stats().lastSortMs);
             lastSorts = renderer.stats().sorts;
         }
     }
-    std::printf("%zu splats at %dx%d, %d frames flying: frame median %.1f ms, p95 %.1f ms, max %.1f ms; "
+    std::printf("%zu splats at %dx%d, %d frames flying (%s): frame median %.1f ms, p95 %.1f ms, max %.1f ms "
+                "(CPU time of all threads, sorter included: median %.1f ms); "
                 "%zu re-sorts on the worker, sort median %.1f ms, max %.1f ms; %zu frames drew an older order\n",
-                n, width, height, frames, percentile(frameMs, 0.5), percentile(frameMs, 0.95), percentile(frameMs, 1.0),
-                sortMs.size(), percentile(sortMs, 0.5), percentile(sortMs, 1.0), stale);
+                n, width, height, frames, pointsMode ? "points" : "splats", percentile(frameMs, 0.5), percentile(frameMs, 0.95),
+                percentile(frameMs, 1.0), percentile(cpuFrameMs, 0.5), sortMs.size(), percentile(sortMs, 0.5),
+                percentile(sortMs, 1.0), stale);
     renderer.destroy();
     return 0;
 }
