@@ -195,10 +195,10 @@ int main(int argc, char** argv) {
     }
     std::printf("%zu splats at %dx%d, %d frames flying (%s): frame median %.1f ms, p95 %.1f ms, max %.1f ms "
                 "(CPU time of all threads, sorter included: median %.1f ms); "
-                "%zu re-sorts on the worker, sort median %.1f ms, max %.1f ms; %zu frames drew an older order\n",
+                "%zu re-sorts on the worker, sort median %.1f ms, max %.1f ms; %zu frames drew an older order; last frame drew %zu\n",
                 n, width, height, frames, pointsMode ? "points" : "splats", percentile(frameMs, 0.5), percentile(frameMs, 0.95),
                 percentile(frameMs, 1.0), percentile(cpuFrameMs, 0.5), sortMs.size(), percentile(sortMs, 0.5),
-                percentile(sortMs, 1.0), stale);
+                percentile(sortMs, 1.0), stale, renderer.stats().drawn);
     renderer.destroy();
     return 0;
 }
