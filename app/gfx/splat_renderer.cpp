@@ -30,7 +30,7 @@ uniform int uShDegree;
 uniform int uShTexels;
 out vec4 oCentre;              // window coordinates of the mean (pixel centres at i + 0.5), NDC depth, radius (px; 0: culled)
 out vec4 oConic;               // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2, opacity
-out vec4 oColour;              // rgb, unused
+out vec4 oColour;              // rgb, the quad's half height in pixels (the half width is oCentre.w)
 
 // Colour from the SH at the unit direction `d` (file axes), coefficients packed 3 floats each into
 // texels: coefficient k channel c is float 3k + c. Named texels, no arrays: software GL keeps
@@ -97,14 +97,21 @@ void main() {
     if (det <= 0.0) return;
     float mid = 0.5 * (a + c);
     float lambda = mid + sqrt(max(0.1, mid * mid - det));
-    oCentre = vec4((ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, ceil(3.0 * sqrt(lambda)));
+    float radius = ceil(3.0 * sqrt(lambda));
+    // Pixels where opacity * exp(power) < 1/255 are skipped anyway: they lie outside the ellipse
+    // d^T conic d = k^2 with k^2 = 2 ln(255 opacity), whose bounding box is k sqrt(a) by k sqrt(c).
+    // The quad is that box within the +-radius square: the same pixels pass, fewer are shaded.
+    float k2 = 2.0 * log(255.0 * t0.w);
+    if (k2 <= 0.0) return;  // never reaches 1/255
+    vec2 halfSize = min(vec2(radius), sqrt(k2 * vec2(a, c)) + 1.0);
+    oCentre = vec4((ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, halfSize.x);
     oConic = vec4(vec3(c, -b, a) / det, t0.w);
-    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), 0.0);
+    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), halfSize.y);
 }
 )";
 
 // Pass 2, four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3,
-// a square of +-radius pixels around the centre.
+// the box pass 1 found around the centre.
 const char* kSplatVertex = R"(#version 330 core
 uniform samplerBuffer uProjected;  // pass 1's output, 3 texels a splat in drawing order
 uniform vec2 uViewport;
@@ -117,7 +124,7 @@ void main() {
     vec4 conic = texelFetch(uProjected, 3 * k + 1);
     vec4 colour = texelFetch(uProjected, 3 * k + 2);
     vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
-    vec2 pixel = centre.xy + corner * centre.w;  // radius 0 (culled): an empty quad
+    vec2 pixel = centre.xy + corner * vec2(centre.w, colour.w);  // 0 (culled): an empty quad
     gl_Position = vec4(pixel / uViewport * 2.0 - 1.0, centre.z, 1.0);
     vConic = conic.xyz;
     vColour = vec4(colour.rgb, conic.w);
