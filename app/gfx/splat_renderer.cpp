@@ -24,6 +24,7 @@ uniform mat4 uProj;
 uniform vec2 uFocal;           // fx, fy in pixels
 uniform vec2 uTanFov;          // tan(fovx / 2), tan(fovy / 2)
 uniform vec2 uViewport;        // width, height in pixels
+uniform vec2 uOrigin;          // the viewport's lower left corner in window pixels
 uniform vec3 uEye;
 uniform mat3 uShFrame;
 uniform int uShDegree;
@@ -104,7 +105,7 @@ void main() {
     float k2 = 2.0 * log(255.0 * t0.w);
     if (k2 <= 0.0) return;  // never reaches 1/255
     vec2 halfSize = min(vec2(radius), sqrt(k2 * vec2(a, c)) + 1.0);
-    oCentre = vec4((ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, halfSize.x);
+    oCentre = vec4(uOrigin + (ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, halfSize.x);
     oConic = vec4(vec3(c, -b, a) / det, t0.w);
     oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), halfSize.y);
 }
@@ -115,6 +116,7 @@ void main() {
 const char* kSplatVertex = R"(#version 330 core
 uniform samplerBuffer uProjected;  // pass 1's output, 3 texels a splat in drawing order
 uniform vec2 uViewport;
+uniform vec2 uOrigin;
 flat out vec3 vConic;
 flat out vec4 vColour;
 flat out vec2 vCentre;
@@ -125,7 +127,7 @@ void main() {
     vec4 colour = texelFetch(uProjected, 3 * k + 2);
     vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
     vec2 pixel = centre.xy + corner * vec2(centre.w, colour.w);  // 0 (culled): an empty quad
-    gl_Position = vec4(pixel / uViewport * 2.0 - 1.0, centre.z, 1.0);
+    gl_Position = vec4((pixel - uOrigin) / uViewport * 2.0 - 1.0, centre.z, 1.0);
     vConic = conic.xyz;
     vColour = vec4(colour.rgb, conic.w);
     vCentre = centre.xy;
@@ -225,6 +227,7 @@ bool SplatRenderer::init(std::string& error) {
     uFocal_ = loc("uFocal");
     uTanFov_ = loc("uTanFov");
     uViewport_ = loc("uViewport");
+    uOrigin_ = loc("uOrigin");
     uEye_ = loc("uEye");
     uShFrame_ = loc("uShFrame");
     uShDegree_ = loc("uShDegree");
@@ -236,6 +239,7 @@ bool SplatRenderer::init(std::string& error) {
     glUseProgram(splatProgram_);
     glUniform1i(glGetUniformLocation(splatProgram_, "uProjected"), 3);
     sViewport_ = glGetUniformLocation(splatProgram_, "uViewport");
+    sOrigin_ = glGetUniformLocation(splatProgram_, "uOrigin");
     glUseProgram(pointProgram_);
     glUniform1i(glGetUniformLocation(pointProgram_, "uData"), 0);
     glUniform1i(glGetUniformLocation(pointProgram_, "uSh"), 1);
@@ -477,6 +481,9 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glUniform2f(uFocal_, 0.5f * width / tanX, 0.5f * height / tanY);
         glUniform2f(uTanFov_, tanX, tanY);
         glUniform2f(uViewport_, static_cast<float>(width), static_cast<float>(height));
+        GLint box[4] = {0, 0, width, height};
+        glGetIntegerv(GL_VIEWPORT, box);
+        glUniform2f(uOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
         glUniform3fv(uEye_, 1, glm::value_ptr(now.eye));
         glUniformMatrix3fv(uShFrame_, 1, GL_FALSE, glm::value_ptr(shFrame_));
         glUniform1i(uShDegree_, shDegree_);
@@ -494,6 +501,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
         glActiveTexture(GL_TEXTURE0);
         glUniform2f(sViewport_, static_cast<float>(width), static_cast<float>(height));
+        glUniform2f(sOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
         GLboolean depthMask = GL_TRUE;
         glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
         const GLboolean blend = glIsEnabled(GL_BLEND);

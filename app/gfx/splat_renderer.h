@@ -62,7 +62,8 @@ public:
     void clear();
     bool empty() const { return count_ == 0; }
 
-    // Draw into the bound framebuffer and viewport (`width` x `height` pixels) seen through `view`
+    // Draw into the bound framebuffer and viewport (`width` x `height` pixels, the size of the
+    // current glViewport, which may start anywhere in the window) seen through `view`
     // (world -> camera, rigid) and `projection` (a symmetric perspective). Splats mode: asks the
     // worker for a new order when the view turned or moved enough since the order in use, and draws
     // with the newest finished order (never waits). Call with blending state free: it sets and
@@ -103,7 +104,7 @@ private:
     SplatStats stats_;
     GLint uView_ = -1, uProj_ = -1, uFocal_ = -1, uTanFov_ = -1, uViewport_ = -1, uEye_ = -1, uShFrame_ = -1,
           uShDegree_ = -1, uShTexels_ = -1;
-    GLint sViewport_ = -1, pView_ = -1, pProj_ = -1;
+    GLint uOrigin_ = -1, sOrigin_ = -1, sViewport_ = -1, pView_ = -1, pProj_ = -1;
 };
 
 }  // namespace app

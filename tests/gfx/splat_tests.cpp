@@ -18,6 +18,7 @@
 #include <stb/stb_image_write.h>
 
 #include "gl_offscreen.h"
+#include "gfx/splat_layer.h"
 #include "gfx/splat_renderer.h"
 #include "gfx/splat_sort.h"
 #include "scene/scene_load.h"
@@ -264,5 +265,56 @@ TEST_CASE("GL splats match the CPU reference rasterizer: PSNR >= 40 dB at 320x24
         maybeWritePng(std::string("ref_") + std::to_string(int(c.kind)), want, W, H);
     }
     renderer.destroy();
+    fs::remove_all(dir);
+}
+
+TEST_CASE("SplatLayer (the editor's hook) in a viewport that does not start at the window's corner") {
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    const fs::path dir = workDir();
+    const glm::dvec3 bg(0.62, 0.71, 0.80);
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    {
+        // The mixed scene at 160 x 120 in the upper right quarter; the rest stays background.
+        constexpr int w = W / 2, h = H / 2;
+        app::SplatLayer layer;
+        REQUIRE_MESSAGE(layer.init(error), error);
+        const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 99);
+        const fs::path file = dir / "layer.ply";
+        splattest::writeSplatPly(file.string(), raw, 3);
+        const app::SceneModel m = loadSplats(file);
+        splatref::Camera small = cam;
+        small.width = w;
+        small.height = h;
+        const glm::mat4 p = glm::perspective(float(cam.fovy), float(w) / h, 0.05f, 2000.0f);
+        // No model: nothing drawn.
+        REQUIRE(layer.sync(nullptr, error));
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        glViewport(W - w, H - h, w, h);
+        layer.draw(view, p, w, h, app::SplatMode::Splats, true);
+        const std::vector<unsigned char> plainFull = toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg));
+        CHECK(gl.read() == plainFull);
+        REQUIRE(layer.sync(&m, error));
+        REQUIRE(layer.sync(&m, error));  // the same model: no second upload
+        CHECK(layer.stats().splats == raw.size());
+        layer.draw(view, p, w, h, app::SplatMode::Splats, true);
+        const std::vector<unsigned char> got = gl.read();
+        std::vector<unsigned char> quarter, outside;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    const unsigned char v = got[(std::size_t(y) * W + x) * 3 + c];
+                    (x >= W - w && y >= H - h ? quarter : outside).push_back(v);
+                }
+        const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, small, bg));
+        const double db = psnr(quarter, want);
+        MESSAGE("viewport at (160, 120): " << db << " dB");
+        CHECK(db >= 40.0);
+        CHECK(psnr(outside, std::vector<unsigned char>(plainFull.begin(), plainFull.begin() + outside.size())) == 99.0);
+        layer.destroy();
+    }
     fs::remove_all(dir);
 }

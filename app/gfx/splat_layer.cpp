@@ -1,0 +1,32 @@
+#include "gfx/splat_layer.h"
+
+namespace app {
+
+bool SplatLayer::sync(const SceneModel* model, std::string& error) {
+    const bool has = model && model->splats && model->pointCount() > 0;
+    if (!has) {
+        if (!renderer_.empty()) renderer_.clear();
+        model_ = nullptr;
+        file_.clear();
+        count_ = 0;
+        return true;
+    }
+    if (model == model_ && model->file == file_ && model->pointCount() == count_) return true;
+    model_ = model;
+    file_ = model->file;
+    count_ = model->pointCount();
+    if (!renderer_.upload(model->points, model->gaussians, error)) {
+        renderer_.clear();
+        return false;
+    }
+    return true;
+}
+
+void SplatLayer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
+                      bool exactOrder) {
+    if (renderer_.empty()) return;
+    if (exactOrder && mode == SplatMode::Splats) renderer_.sortNow(view);
+    renderer_.draw(view, projection, width, height, mode);
+}
+
+}  // namespace app

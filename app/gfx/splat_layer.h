@@ -1,0 +1,41 @@
+#pragma once
+#include <cstddef>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+
+#include "gfx/splat_renderer.h"
+#include "scene/scene_model.h"
+
+namespace app {
+
+// The hook the editor's viewport, `render` and `--screenshot` call to draw the user's splats: keeps
+// one SplatRenderer in step with the loaded SceneModel. Call order in a frame: opaque meshes, the
+// sky pass (it fills pixels whose depth is still the far plane, and splats write no depth), then
+// draw() here, then the path overlay (depth-tested against the meshes only).
+class SplatLayer {
+public:
+    bool init(std::string& error) { return renderer_.init(error); }
+    void destroy() { renderer_.destroy(); }
+
+    // Upload `model`'s splats when it is not the model uploaded last (compared by address, file and
+    // splat count); nullptr or a model without splats: nothing is drawn. False with `error` when
+    // the upload failed (then nothing is drawn either).
+    bool sync(const SceneModel* model, std::string& error);
+
+    // Draw the splats as `mode` into the current glViewport (`width` x `height` pixels).
+    // exactOrder: sort for this very view first and wait (offscreen frames, screenshots); else the
+    // worker's newest order is used and a new one asked for when the view moved (interactive).
+    void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode, bool exactOrder);
+
+    bool empty() const { return renderer_.empty(); }
+    const SplatStats& stats() const { return renderer_.stats(); }
+
+private:
+    SplatRenderer renderer_;
+    const SceneModel* model_ = nullptr;
+    std::string file_;
+    std::size_t count_ = 0;
+};
+
+}  // namespace app
