@@ -30,7 +30,9 @@ int runSceneInfoCommand(const std::vector<std::string>& args) {
         std::cerr << "camera-editor: scene-info takes exactly one MODEL\n" << kSceneInfoHelp;
         return 2;
     }
-    const SceneLoadResult r = loadScene(args[1]);
+    SceneLoadOptions options;
+    options.keepSplatGaussians = false;  // counts and bounds only: no need for the Gaussians' memory
+    const SceneLoadResult r = loadScene(args[1], options);
     for (const campath::Diagnostic& d : r.diagnostics)
         std::cerr << (d.severity == campath::Diagnostic::Severity::Warning ? "warning: " : "error: ") << d.text() << "\n";
     if (!r.ok()) {

@@ -86,6 +86,7 @@ SceneLoadResult loadScene(const std::string& path, const SceneLoadOptions& optio
         PlyPointOptions po;
         po.splatMinOpacity = options.splatMinOpacity;
         po.maxPoints = options.maxPoints;
+        po.keepGaussians = options.keepSplatGaussians;
         auto points = readPlyPoints(path, *ply, bytes, po, progress, cancel, &cancelled, &why);
         if (points) {
             model.emplace();

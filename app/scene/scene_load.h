@@ -25,6 +25,9 @@ struct SceneLoadOptions {
     glm::dvec3 translate{0.0};          // scene units, finite
     // Splats whose opacity sigmoid(opacity) is below this are left out; in [0, 1].
     double splatMinOpacity = 0.05;
+    // Keep each splat's Gaussian (scale, rotation, opacity, SH: SceneModel::gaussians, up to 240
+    // bytes a splat) for the splat renderer; false keeps only positions and colours (scene-info).
+    bool keepSplatGaussians = true;
     // Pixels per point for the renderer; none: its default. When set, finite and > 0.
     std::optional<float> pointSize;
     // Budgets, checked before anything that size is allocated.

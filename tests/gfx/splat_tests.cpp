@@ -186,6 +186,20 @@ TEST_CASE("3DGS PLY: scale (exp), rotation (normalized, w first), opacity (sigmo
         CHECK(m.gaussians.rotations[0].w == 1.0f);
         CHECK(m.gaussians.opacities[0] == doctest::Approx(0.5));
     }
+    SUBCASE("keepSplatGaussians false (scene-info): positions and colours only") {
+        const auto raw = splattest::makeScene(Kind::Rotated, 7, 3, 4);
+        const fs::path file = dir / "nogauss.ply";
+        splattest::writeSplatPly(file.string(), raw, 3);
+        app::SceneLoadOptions o;
+        o.splatMinOpacity = 0.0;
+        o.keepSplatGaussians = false;
+        const app::SceneLoadResult r = app::loadScene(file.string(), o);
+        REQUIRE(r.model);
+        CHECK(r.model->splats);
+        CHECK(r.model->pointCount() == raw.size());
+        CHECK(r.model->gaussians.count() == 0);
+        CHECK(r.model->gaussians.bytes() == 0);
+    }
     SUBCASE("placement: Z up and scale 2 double the scales, turn the rotations, keep SH in file axes") {
         const auto raw = splattest::makeScene(Kind::Rotated, 5, 1, 9);
         const fs::path file = dir / "placed.ply";
