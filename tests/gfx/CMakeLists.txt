@@ -22,3 +22,10 @@ endif()
 add_executable(splat_bench splat_bench.cpp)
 target_link_libraries(splat_bench PRIVATE editor_gfx editor_scene splat_test_support glfw stb::stb)
 target_compile_options(splat_bench PRIVATE -Wall -Wextra)
+if(XVFB_FOR_SPLATS)
+  # A smoke run (it must start, draw and print its figures); the real figures come from the README's command.
+  add_test(NAME "gfx: splat_bench smoke run (5,000 splats, 3 frames)"
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:splat_bench> --splats 5000 --size 320x180 --frames 3)
+  set_tests_properties("gfx: splat_bench smoke run (5,000 splats, 3 frames)" PROPERTIES TIMEOUT 300 LABELS "gfx;bench"
+    PASS_REGULAR_EXPRESSION "5000 splats at 320x180, 3 frames flying")
+endif()
