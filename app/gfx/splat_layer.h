@@ -12,7 +12,8 @@ namespace app {
 // The hook the editor's viewport, `render` and `--screenshot` call to draw the user's splats: keeps
 // one SplatRenderer in step with the loaded SceneModel. Call order in a frame: opaque meshes, the
 // sky pass (it fills pixels whose depth is still the far plane, and splats write no depth), then
-// draw() here, then the path overlay (depth-tested against the meshes only).
+// draw() here, then the path overlay (depth-tested against the meshes, and against solid splat
+// surfaces when setWriteDepth(true)).
 class SplatLayer {
 public:
     bool init(std::string& error) { return renderer_.init(error); }
@@ -27,6 +28,9 @@ public:
     // exactOrder: sort for this very view first and wait (offscreen frames, screenshots); else the
     // worker's newest order is used and a new one asked for when the view moved (interactive).
     void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode, bool exactOrder);
+
+    // See SplatRenderer::setWriteDepth (the editor wants it on, so the path hides behind splats).
+    void setWriteDepth(bool on) { renderer_.setWriteDepth(on); }
 
     bool empty() const { return renderer_.empty(); }
     const SplatStats& stats() const { return renderer_.stats(); }

@@ -150,6 +150,21 @@ void main() {
 }
 )";
 
+// Depth pass (setWriteDepth): the same quads, writing the splat centre's depth where alpha reaches
+// kSplatDepthAlpha, so that overlays drawn later are hidden behind solid splat surfaces.
+const char* kDepthFragment = R"(#version 330 core
+flat in vec3 vConic;
+flat in vec4 vColour;
+flat in vec2 vCentre;
+out vec4 fragColour;
+void main() {
+    vec2 d = gl_FragCoord.xy - vCentre;
+    float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
+    if (power > 0.0 || vColour.a * exp(power) < 0.5) discard;
+    fragColour = vec4(0.0);
+}
+)";
+
 // Points mode: one dot per splat at its mean, colour 0.5 + C0 * f_dc (degree 0), no sort.
 const char* kPointVertex = R"(#version 330 core
 uniform samplerBuffer uData;
@@ -221,6 +236,8 @@ bool SplatRenderer::init(std::string& error) {
     if (!splatProgram_) return false;
     pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
     if (!pointProgram_) return false;
+    depthProgram_ = buildProgram(kSplatVertex, kDepthFragment, error);
+    if (!depthProgram_) return false;
     const auto loc = [&](const char* name) { return glGetUniformLocation(projectProgram_, name); };
     uView_ = loc("uView");
     uProj_ = loc("uProj");
@@ -240,6 +257,10 @@ bool SplatRenderer::init(std::string& error) {
     glUniform1i(glGetUniformLocation(splatProgram_, "uProjected"), 3);
     sViewport_ = glGetUniformLocation(splatProgram_, "uViewport");
     sOrigin_ = glGetUniformLocation(splatProgram_, "uOrigin");
+    glUseProgram(depthProgram_);
+    glUniform1i(glGetUniformLocation(depthProgram_, "uProjected"), 3);
+    dViewport_ = glGetUniformLocation(depthProgram_, "uViewport");
+    dOrigin_ = glGetUniformLocation(depthProgram_, "uOrigin");
     glUseProgram(pointProgram_);
     glUniform1i(glGetUniformLocation(pointProgram_, "uData"), 0);
     glUniform1i(glGetUniformLocation(pointProgram_, "uSh"), 1);
@@ -263,6 +284,8 @@ bool SplatRenderer::init(std::string& error) {
 void SplatRenderer::destroy() {
     sorter_.reset();
     if (projectProgram_) glDeleteProgram(projectProgram_);
+    if (depthProgram_) glDeleteProgram(depthProgram_);
+    depthProgram_ = 0;
     if (splatProgram_) glDeleteProgram(splatProgram_);
     if (pointProgram_) glDeleteProgram(pointProgram_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
@@ -509,6 +532,21 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+        if (writeDepth_) {
+            GLboolean colourMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+            glGetBooleanv(GL_COLOR_WRITEMASK, colourMask);
+            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glDepthMask(GL_TRUE);
+            const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST);
+            glEnable(GL_DEPTH_TEST);  // depth is written only with the test on
+            glDisable(GL_BLEND);
+            glUseProgram(depthProgram_);
+            glUniform2f(dViewport_, static_cast<float>(width), static_cast<float>(height));
+            glUniform2f(dOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
+            glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+            glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
+            if (!depthTest) glDisable(GL_DEPTH_TEST);
+        }
         glDepthMask(depthMask);
         if (!blend) glDisable(GL_BLEND);
         stats_.drawn = order_.size();

@@ -20,6 +20,7 @@ inline constexpr float kSplatNearCull = 0.2f;         // splats at view depth <=
 inline constexpr float kSplatMaxAlpha = 0.99f;        // a splat covers at most this much of a pixel
 inline constexpr float kSplatMinAlpha = 1.0f / 255.0f;  // fragments below this are skipped
 inline constexpr float kSplatExtentSigmas = 3.0f;     // quad half size: this many std-devs of the major axis
+inline constexpr float kSplatDepthAlpha = 0.5f;       // setWriteDepth: pixels where one splat's alpha reaches this
 
 // How SplatRenderer::draw draws.
 enum class SplatMode {
@@ -41,7 +42,8 @@ struct SplatStats {
 // covariance R S S^T R^T (built once at upload), projected each frame with the view's Jacobian to a
 // 2D conic (+ kSplatLowPass) in a per-splat pass, then a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
 // colour from the SH at the view direction, premultiplied "over" blending back to front.
-// Depth-tests against what is in the depth buffer (meshes drawn before), never writes depth.
+// Depth-tests against what is in the depth buffer (meshes drawn before); writes depth only with
+// setWriteDepth(true).
 class SplatRenderer {
 public:
     SplatRenderer() = default;
@@ -74,6 +76,11 @@ public:
     // Wait until the worker has no request left and take its order (bench, tests).
     void waitForSort();
 
+    // true: after the colour pass, draw() writes each splat centre's depth where its alpha reaches
+    // kSplatDepthAlpha (one more pass over the quads), so that overlays drawn after it (the path)
+    // are hidden behind solid splat surfaces; depth-tested as usual. Default false.
+    void setWriteDepth(bool on) { writeDepth_ = on; }
+
     const SplatStats& stats() const { return stats_; }
     // Bytes of GPU buffers held per uploaded splat (texture buffers and the order).
     double gpuBytesPerSplat() const;
@@ -85,6 +92,8 @@ private:
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
     GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads; points mode
+    GLuint depthProgram_ = 0;                  // setWriteDepth's pass
+    bool writeDepth_ = false;
     GLuint projectedBuffer_ = 0, projectedTexture_ = 0;  // pass 1's output, 3 RGBA32F texels a splat
     GLuint vao_ = 0;                           // holds the quads' element buffer
     GLuint orderBuffer_ = 0, orderTexture_ = 0;  // the back-to-front order (R32UI texture buffer)
@@ -104,7 +113,7 @@ private:
     SplatStats stats_;
     GLint uView_ = -1, uProj_ = -1, uFocal_ = -1, uTanFov_ = -1, uViewport_ = -1, uEye_ = -1, uShFrame_ = -1,
           uShDegree_ = -1, uShTexels_ = -1;
-    GLint uOrigin_ = -1, sOrigin_ = -1, sViewport_ = -1, pView_ = -1, pProj_ = -1;
+    GLint dViewport_ = -1, dOrigin_ = -1, uOrigin_ = -1, sOrigin_ = -1, sViewport_ = -1, pView_ = -1, pProj_ = -1;
 };
 
 }  // namespace app

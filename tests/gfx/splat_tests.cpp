@@ -332,3 +332,47 @@ TEST_CASE("SplatLayer (the editor's hook) in a viewport that does not start at t
     }
     fs::remove_all(dir);
 }
+
+TEST_CASE("setWriteDepth: a solid splat writes its centre's depth where alpha >= 0.5, nothing elsewhere") {
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    app::SplatRenderer renderer;
+    REQUIRE_MESSAGE(renderer.init(error), error);
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    app::ScenePoints points;
+    app::SceneSplats g;
+    points.positions = {glm::vec3(0.0f)};
+    points.colours = {glm::u8vec4(255)};
+    g.scales = {glm::vec3(0.3f)};
+    g.rotations = {glm::quat(1, 0, 0, 0)};
+    g.opacities = {0.95f};
+    g.sh = {1.0f, 1.0f, 1.0f};
+    REQUIRE(renderer.upload(points, g, error));
+    const glm::vec4 clip = proj * view * glm::vec4(0, 0, 0, 1);
+    const float want = 0.5f * clip.z / clip.w + 0.5f;
+    const glm::vec2 centre = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(W, H);
+    const auto depthAt = [&](int x, int y) {
+        float d = -1.0f;
+        glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);
+        return d;
+    };
+    for (const bool on : {false, true}) {
+        CAPTURE(on);
+        renderer.setWriteDepth(on);
+        renderer.sortNow(view);
+        gl.clear(0, 0, 0);
+        renderer.draw(view, proj, W, H, app::SplatMode::Splats);
+        const int cx = int(centre.x), cy = int(centre.y);
+        if (on)
+            CHECK(depthAt(cx, cy) == doctest::Approx(want).epsilon(1e-4));
+        else
+            CHECK(depthAt(cx, cy) == 1.0f);
+        CHECK(depthAt(2, 2) == 1.0f);  // far from the splat: untouched
+        CHECK_FALSE(glIsEnabled(GL_DEPTH_TEST));  // the caller's state is given back
+    }
+    renderer.destroy();
+}
