@@ -86,13 +86,16 @@ SceneLoadResult loadScene(const std::string& path, const SceneLoadOptions& optio
         PlyPointOptions po;
         po.splatMinOpacity = options.splatMinOpacity;
         po.maxPoints = options.maxPoints;
+        po.keepGaussians = options.keepSplatGaussians;
         auto points = readPlyPoints(path, *ply, bytes, po, progress, cancel, &cancelled, &why);
         if (points) {
             model.emplace();
             model->points = std::move(points->points);
             model->splats = points->splats;
             model->droppedSplats = points->dropped;
+            model->gaussians = std::move(points->gaussians);
             model->bounds = placePoints(model->points, placement);
+            placeSplats(model->gaussians, placement);
         }
     } else if (ext == ".gltf" || ext == ".glb") {
         // Our own glTF reader: Assimp 5.2 takes ~3 s for 1M triangles and drops out-of-range faces.

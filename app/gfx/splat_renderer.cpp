@@ -1,0 +1,558 @@
+#include "gfx/splat_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "gfx/gl_program.h"
+
+namespace app {
+namespace {
+
+// Pass 1, one vertex per splat in back-to-front order (GL_POINTS, rasterizer off, transform
+// feedback into projected_): everything a splat needs for its pixels, computed once: the
+// projection to a 2D conic (docs/splats.md), its extent and its SH colour.
+const char* kProjectVertex = R"(#version 330 core
+uniform samplerBuffer uData;   // 3 texels a splat: (x, y, z, opacity), (S00, S01, S02, S11), (S12, S22, -, -)
+uniform samplerBuffer uSh;     // uShTexels texels a splat: 3 * (degree + 1)^2 floats, coefficient-major
+uniform usamplerBuffer uOrder; // splat indices, back to front
+uniform mat4 uView;
+uniform mat4 uProj;
+uniform vec2 uFocal;           // fx, fy in pixels
+uniform vec2 uTanFov;          // tan(fovx / 2), tan(fovy / 2)
+uniform vec2 uViewport;        // width, height in pixels
+uniform vec2 uOrigin;          // the viewport's lower left corner in window pixels
+uniform vec3 uEye;
+uniform mat3 uShFrame;
+uniform int uShDegree;
+uniform int uShTexels;
+out vec4 oCentre;              // window coordinates of the mean (pixel centres at i + 0.5), NDC depth, radius (px; 0: culled)
+out vec4 oConic;               // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2, opacity
+out vec4 oColour;              // rgb, the quad's half height in pixels (the half width is oCentre.w)
+
+// Colour from the SH at the unit direction `d` (file axes), coefficients packed 3 floats each into
+// texels: coefficient k channel c is float 3k + c. Named texels, no arrays: software GL keeps
+// them in registers.
+vec3 shColour(int base, vec3 d) {
+    vec4 s0 = texelFetch(uSh, base);
+    vec3 c = 0.28209479177387814 * s0.xyz;
+    if (uShDegree > 0) {
+        vec4 s1 = texelFetch(uSh, base + 1), s2 = texelFetch(uSh, base + 2);
+        float x = d.x, y = d.y, z = d.z;
+        c += -0.4886025119029199 * y * vec3(s0.w, s1.xy) + 0.4886025119029199 * z * vec3(s1.zw, s2.x) -
+             0.4886025119029199 * x * s2.yzw;
+        if (uShDegree > 1) {
+            vec4 s3 = texelFetch(uSh, base + 3), s4 = texelFetch(uSh, base + 4), s5 = texelFetch(uSh, base + 5),
+                 s6 = texelFetch(uSh, base + 6);
+            float xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, xz = x * z;
+            c += 1.0925484305920792 * xy * s3.xyz + -1.0925484305920792 * yz * vec3(s3.w, s4.xy) +
+                 0.31539156525252005 * (2.0 * zz - xx - yy) * vec3(s4.zw, s5.x) +
+                 -1.0925484305920792 * xz * s5.yzw + 0.5462742152960396 * (xx - yy) * s6.xyz;
+            if (uShDegree > 2) {
+                vec4 s7 = texelFetch(uSh, base + 7), s8 = texelFetch(uSh, base + 8), s9 = texelFetch(uSh, base + 9),
+                     s10 = texelFetch(uSh, base + 10), s11 = texelFetch(uSh, base + 11);
+                c += -0.5900435899266435 * y * (3.0 * xx - yy) * vec3(s6.w, s7.xy) +
+                     2.890611442640554 * xy * z * vec3(s7.zw, s8.x) +
+                     -0.4570457994644658 * y * (4.0 * zz - xx - yy) * s8.yzw +
+                     0.3731763325901154 * z * (2.0 * zz - 3.0 * xx - 3.0 * yy) * s9.xyz +
+                     -0.4570457994644658 * x * (4.0 * zz - xx - yy) * vec3(s9.w, s10.xy) +
+                     1.445305721320277 * z * (xx - yy) * vec3(s10.zw, s11.x) +
+                     -0.5900435899266435 * x * (xx - 3.0 * yy) * s11.yzw;
+            }
+        }
+    }
+    return clamp(c + 0.5, 0.0, 1.0);
+}
+
+void main() {
+    oCentre = vec4(0.0);
+    oConic = vec4(0.0);
+    oColour = vec4(0.0);
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    int index = int(texelFetch(uOrder, gl_VertexID).r);
+    vec4 t0 = texelFetch(uData, 3 * index);
+    vec4 t1 = texelFetch(uData, 3 * index + 1);
+    vec4 t2 = texelFetch(uData, 3 * index + 2);
+    vec4 cam = uView * vec4(t0.xyz, 1.0);
+    float d = -cam.z;  // view depth
+    if (d <= 0.2) return;  // the reference's near cull
+    vec4 clip = uProj * cam;
+    vec3 ndc = clip.xyz / clip.w;
+    // Jacobian of the perspective projection at the mean (window pixels per camera unit), with the
+    // mean's direction clamped to 1.3 x the half field of view as in the reference implementation.
+    vec2 lim = 1.3 * uTanFov;
+    vec2 t = clamp(cam.xy / d, -lim, lim);
+    mat3 J = mat3(uFocal.x / d, 0.0, 0.0,
+                  0.0, uFocal.y / d, 0.0,
+                  uFocal.x * t.x / d, uFocal.y * t.y / d, 0.0);
+    mat3 S = mat3(t1.x, t1.y, t1.z,
+                  t1.y, t1.w, t2.x,
+                  t1.z, t2.x, t2.y);
+    mat3 M = J * mat3(uView);
+    mat3 cov = M * S * transpose(M);
+    float a = cov[0][0] + 0.3, b = cov[0][1], c = cov[1][1] + 0.3;  // + the 0.3 px^2 low-pass
+    float det = a * c - b * b;
+    if (det <= 0.0) return;
+    float mid = 0.5 * (a + c);
+    float lambda = mid + sqrt(max(0.1, mid * mid - det));
+    float radius = ceil(3.0 * sqrt(lambda));
+    // Pixels where opacity * exp(power) < 1/255 are skipped anyway: they lie outside the ellipse
+    // d^T conic d = k^2 with k^2 = 2 ln(255 opacity), whose bounding box is k sqrt(a) by k sqrt(c).
+    // The quad is that box within the +-radius square: the same pixels pass, fewer are shaded.
+    float k2 = 2.0 * log(255.0 * t0.w);
+    if (k2 <= 0.0) return;  // never reaches 1/255
+    vec2 halfSize = min(vec2(radius), sqrt(k2 * vec2(a, c)) + 1.0);
+    oCentre = vec4(uOrigin + (ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, halfSize.x);
+    oConic = vec4(vec3(c, -b, a) / det, t0.w);
+    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), halfSize.y);
+}
+)";
+
+// Pass 2, four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3,
+// the box pass 1 found around the centre.
+const char* kSplatVertex = R"(#version 330 core
+uniform samplerBuffer uProjected;  // pass 1's output, 3 texels a splat in drawing order
+uniform vec2 uViewport;
+uniform vec2 uOrigin;
+flat out vec3 vConic;
+flat out vec4 vColour;
+flat out vec2 vCentre;
+void main() {
+    int k = gl_VertexID >> 2;
+    vec4 centre = texelFetch(uProjected, 3 * k);
+    vec4 conic = texelFetch(uProjected, 3 * k + 1);
+    vec4 colour = texelFetch(uProjected, 3 * k + 2);
+    vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
+    vec2 pixel = centre.xy + corner * vec2(centre.w, colour.w);  // 0 (culled): an empty quad
+    gl_Position = vec4((pixel - uOrigin) / uViewport * 2.0 - 1.0, centre.z, 1.0);
+    vConic = conic.xyz;
+    vColour = vec4(colour.rgb, conic.w);
+    vCentre = centre.xy;
+}
+)";
+
+// Premultiplied output for glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA): back-to-front "over".
+const char* kSplatFragment = R"(#version 330 core
+flat in vec3 vConic;
+flat in vec4 vColour;
+flat in vec2 vCentre;
+out vec4 fragColour;
+void main() {
+    vec2 d = gl_FragCoord.xy - vCentre;
+    float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
+    if (power > 0.0) discard;
+    float alpha = min(0.99, vColour.a * exp(power));
+    if (alpha < 1.0 / 255.0) discard;
+    fragColour = vec4(vColour.rgb * alpha, alpha);
+}
+)";
+
+// Depth pass (setWriteDepth): the same quads, writing the splat centre's depth where alpha reaches
+// kSplatDepthAlpha, so that overlays drawn later are hidden behind solid splat surfaces.
+const char* kDepthFragment = R"(#version 330 core
+flat in vec3 vConic;
+flat in vec4 vColour;
+flat in vec2 vCentre;
+out vec4 fragColour;
+void main() {
+    vec2 d = gl_FragCoord.xy - vCentre;
+    float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
+    if (power > 0.0 || vColour.a * exp(power) < 0.5) discard;
+    fragColour = vec4(0.0);
+}
+)";
+
+// Points mode: one dot per splat at its mean, colour 0.5 + C0 * f_dc (degree 0), no sort.
+const char* kPointVertex = R"(#version 330 core
+uniform samplerBuffer uData;
+uniform samplerBuffer uSh;
+uniform int uShTexels;
+uniform mat4 uView;
+uniform mat4 uProj;
+out vec3 vColour;
+void main() {
+    vec4 t0 = texelFetch(uData, 3 * gl_VertexID);
+    vec3 dc = texelFetch(uSh, gl_VertexID * uShTexels).xyz;
+    vColour = clamp(0.5 + 0.28209479177387814 * dc, 0.0, 1.0);
+    gl_Position = uProj * uView * vec4(t0.xyz, 1.0);
+    gl_PointSize = 2.0;
+}
+)";
+
+const char* kPointFragment = R"(#version 330 core
+in vec3 vColour;
+out vec4 fragColour;
+void main() { fragColour = vec4(vColour, 1.0); }
+)";
+
+// Compiles `vertexSource` and links it alone, capturing oCentre, oConic, oColour interleaved by
+// transform feedback. 0 and `error` on failure.
+GLuint buildFeedbackProgram(const char* vertexSource, std::string& error) {
+    const GLuint vs = glCreateShader(GL_VERTEX_SHADER);
+    glShaderSource(vs, 1, &vertexSource, nullptr);
+    glCompileShader(vs);
+    GLint ok = 0;
+    glGetShaderiv(vs, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetShaderInfoLog(vs, sizeof log, nullptr, log);
+        error = std::string("splat projection shader: ") + log;
+        glDeleteShader(vs);
+        return 0;
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    const char* varyings[3] = {"oCentre", "oConic", "oColour"};
+    glTransformFeedbackVaryings(program, 3, varyings, GL_INTERLEAVED_ATTRIBS);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        error = std::string("splat projection link: ") + log;
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+// The view turned by more than this (cosine of 0.25 degrees) or moved by more than this fraction of
+// the scene's radius since the order in use: ask for a new order.
+constexpr float kResortCos = 0.99999048f;
+constexpr float kResortMove = 0.002f;
+
+}  // namespace
+
+SplatRenderer::~SplatRenderer() { sorter_.reset(); }
+
+bool SplatRenderer::init(std::string& error) {
+    projectProgram_ = buildFeedbackProgram(kProjectVertex, error);
+    if (!projectProgram_) return false;
+    splatProgram_ = buildProgram(kSplatVertex, kSplatFragment, error);
+    if (!splatProgram_) return false;
+    pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
+    if (!pointProgram_) return false;
+    depthProgram_ = buildProgram(kSplatVertex, kDepthFragment, error);
+    if (!depthProgram_) return false;
+    const auto loc = [&](const char* name) { return glGetUniformLocation(projectProgram_, name); };
+    uView_ = loc("uView");
+    uProj_ = loc("uProj");
+    uFocal_ = loc("uFocal");
+    uTanFov_ = loc("uTanFov");
+    uViewport_ = loc("uViewport");
+    uOrigin_ = loc("uOrigin");
+    uEye_ = loc("uEye");
+    uShFrame_ = loc("uShFrame");
+    uShDegree_ = loc("uShDegree");
+    uShTexels_ = loc("uShTexels");
+    glUseProgram(projectProgram_);
+    glUniform1i(loc("uData"), 0);
+    glUniform1i(loc("uSh"), 1);
+    glUniform1i(loc("uOrder"), 2);
+    glUseProgram(splatProgram_);
+    glUniform1i(glGetUniformLocation(splatProgram_, "uProjected"), 3);
+    sViewport_ = glGetUniformLocation(splatProgram_, "uViewport");
+    sOrigin_ = glGetUniformLocation(splatProgram_, "uOrigin");
+    glUseProgram(depthProgram_);
+    glUniform1i(glGetUniformLocation(depthProgram_, "uProjected"), 3);
+    dViewport_ = glGetUniformLocation(depthProgram_, "uViewport");
+    dOrigin_ = glGetUniformLocation(depthProgram_, "uOrigin");
+    glUseProgram(pointProgram_);
+    glUniform1i(glGetUniformLocation(pointProgram_, "uData"), 0);
+    glUniform1i(glGetUniformLocation(pointProgram_, "uSh"), 1);
+    pView_ = glGetUniformLocation(pointProgram_, "uView");
+    pProj_ = glGetUniformLocation(pointProgram_, "uProj");
+    glUseProgram(0);
+
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &orderBuffer_);
+    glGenBuffers(1, &quadIndices_);
+    glGenTextures(1, &orderTexture_);
+    glGenBuffers(1, &projectedBuffer_);
+    glGenTextures(1, &projectedTexture_);
+    glGenBuffers(1, &dataBuffer_);
+    glGenBuffers(1, &shBuffer_);
+    glGenTextures(1, &dataTexture_);
+    glGenTextures(1, &shTexture_);
+    return true;
+}
+
+void SplatRenderer::destroy() {
+    sorter_.reset();
+    if (projectProgram_) glDeleteProgram(projectProgram_);
+    if (depthProgram_) glDeleteProgram(depthProgram_);
+    depthProgram_ = 0;
+    if (splatProgram_) glDeleteProgram(splatProgram_);
+    if (pointProgram_) glDeleteProgram(pointProgram_);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+    const GLuint buffers[5] = {orderBuffer_, dataBuffer_, shBuffer_, quadIndices_, projectedBuffer_};
+    glDeleteBuffers(5, buffers);
+    const GLuint textures[4] = {dataTexture_, shTexture_, orderTexture_, projectedTexture_};
+    glDeleteTextures(4, textures);
+    projectProgram_ = projectedBuffer_ = projectedTexture_ = 0;
+    splatProgram_ = pointProgram_ = vao_ = orderBuffer_ = dataBuffer_ = shBuffer_ = dataTexture_ = shTexture_ = 0;
+    quadIndices_ = orderTexture_ = 0;
+    count_ = 0;
+}
+
+void SplatRenderer::clear() {
+    sorter_.reset();
+    count_ = 0;
+    order_.clear();
+    haveOrder_ = haveRequest_ = false;
+    stats_ = {};
+}
+
+bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussians, std::string& error) {
+    clear();
+    const std::size_t n = points.positions.size();
+    if (n == 0) return true;
+    if (gaussians.count() != 0 && (gaussians.count() != n || !gaussians.consistent())) {
+        error = "splat data is inconsistent (" + std::to_string(gaussians.count()) + " Gaussians for " +
+                std::to_string(n) + " positions)";
+        return false;
+    }
+    if (gaussians.shDegree < 0 || gaussians.shDegree > 3) {
+        error = "spherical-harmonic degree " + std::to_string(gaussians.shDegree) + " is not in 0..3";
+        return false;
+    }
+    const bool full = gaussians.count() == n;
+    shDegree_ = full ? gaussians.shDegree : 0;
+    const int shFloats = 3 * (shDegree_ + 1) * (shDegree_ + 1);
+    shTexels_ = (shFloats + 3) / 4;
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    if (static_cast<double>(n) * std::max(3, shTexels_) > static_cast<double>(maxTexels)) {
+        error = std::to_string(n) + " splats need more than the GL texture buffer limit of " + std::to_string(maxTexels) +
+                " texels";
+        return false;
+    }
+    // Per splat: position and opacity, then the 3D covariance Sigma = R S S^T R^T (equation 6).
+    std::vector<float> data(n * 12);
+    std::vector<float> sh(n * static_cast<std::size_t>(shTexels_) * 4, 0.0f);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 p = points.positions[i];
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+        float* d = &data[i * 12];
+        d[0] = p.x, d[1] = p.y, d[2] = p.z;
+        glm::mat3 cov;
+        if (full) {
+            d[3] = gaussians.opacities[i];
+            const glm::mat3 r = glm::mat3_cast(glm::normalize(gaussians.rotations[i]));
+            const glm::vec3 s = gaussians.scales[i];
+            const glm::mat3 m = r * glm::mat3(s.x, 0, 0, 0, s.y, 0, 0, 0, s.z);
+            cov = m * glm::transpose(m);
+            const std::size_t k = gaussians.coefficients();
+            std::copy_n(&gaussians.sh[i * k * 3], k * 3, &sh[i * static_cast<std::size_t>(shTexels_) * 4]);
+        } else {
+            // Plain points: opaque isotropic splats of 0.01 units, colour from the point's sRGB.
+            const glm::u8vec4 c = i < points.colours.size() ? points.colours[i] : glm::u8vec4(255);
+            d[3] = c.a / 255.0f;
+            cov = glm::mat3(1e-4f);
+            for (int ch = 0; ch < 3; ++ch) sh[i * shTexels_ * 4 + ch] = (c[ch] / 255.0f - 0.5f) / 0.28209479177387814f;
+        }
+        d[4] = cov[0][0], d[5] = cov[0][1], d[6] = cov[0][2], d[7] = cov[1][1];
+        d[8] = cov[1][2], d[9] = cov[2][2], d[10] = 0.0f, d[11] = 0.0f;
+    }
+    shFrame_ = full ? gaussians.shFrame : glm::mat3(1.0f);
+    sceneRadius_ = std::max(1e-6f, 0.5f * glm::length(hi - lo));
+    glBindBuffer(GL_TEXTURE_BUFFER, dataBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, shBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(sh.size() * sizeof(float)), sh.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, dataBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, shTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, shBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    if (glGetError() != GL_NO_ERROR) {
+        error = "could not allocate the GPU buffers for " + std::to_string(n) + " splats";
+        return false;
+    }
+    // The order (a texture buffer the vertex shader reads) and the quads' indices: corners
+    // 0 1 2, 2 1 3 of each splat's four vertices.
+    glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, orderTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, orderBuffer_);
+    glBindBuffer(GL_TEXTURE_BUFFER, projectedBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * 12 * sizeof(float)), nullptr, GL_DYNAMIC_COPY);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, projectedBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    {
+        std::vector<std::uint32_t> quads(n * 6);
+        for (std::size_t q = 0; q < n; ++q) {
+            const auto v = static_cast<std::uint32_t>(4 * q);
+            const std::uint32_t corners[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
+            std::copy_n(corners, 6, &quads[q * 6]);
+        }
+        glBindVertexArray(vao_);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(quads.size() * sizeof(std::uint32_t)), quads.data(),
+                     GL_STATIC_DRAW);
+        glBindVertexArray(0);
+    }
+    orderCapacity_ = n;
+    count_ = n;
+    stats_.splats = n;
+    sorter_ = std::make_unique<SplatSorter>(points.positions, kSplatNearCull);
+    return true;
+}
+
+double SplatRenderer::gpuBytesPerSplat() const {
+    // data, SH, order, quad indices, pass 1's output.
+    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
+}
+
+SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
+    const glm::mat3 r(view);
+    SortView v;
+    v.eye = -glm::transpose(r) * glm::vec3(view[3]);
+    v.forward = -glm::vec3(r[0][2], r[1][2], r[2][2]);  // the camera's -Z in world axes
+    return v;
+}
+
+void SplatRenderer::uploadOrder() {
+    if (!orderDirty_) return;
+    glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(order_.size() * sizeof(std::uint32_t)), order_.data());
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    orderDirty_ = false;
+}
+
+void SplatRenderer::takeOrder() {
+    SortView v;
+    double ms = 0.0;
+    if (sorter_ && sorter_->take(order_, v, ms)) {
+        orderView_ = v;
+        haveOrder_ = true;
+        orderDirty_ = true;
+        stats_.lastSortMs = ms;
+        ++stats_.sorts;
+    }
+}
+
+void SplatRenderer::sortNow(const glm::mat4& view) {
+    if (count_ == 0) return;
+    waitForSort();  // a late worker order must not replace this one
+    requestedView_ = sortViewOf(view);
+    sorter_->request(requestedView_);
+    haveRequest_ = true;
+    waitForSort();
+}
+
+void SplatRenderer::waitForSort() {
+    if (!sorter_) return;
+    while (sorter_->busy()) std::this_thread::yield();
+    takeOrder();
+}
+
+void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode) {
+    if (count_ == 0 || width <= 0 || height <= 0) return;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, shTexture_);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_BUFFER, orderTexture_);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(vao_);
+    if (mode == SplatMode::Points) {
+        glUseProgram(pointProgram_);
+        glUniformMatrix4fv(pView_, 1, GL_FALSE, glm::value_ptr(view));
+        glUniformMatrix4fv(pProj_, 1, GL_FALSE, glm::value_ptr(projection));
+        glUniform1i(glGetUniformLocation(pointProgram_, "uShTexels"), shTexels_);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        stats_.drawn = count_;
+    } else {
+        // Order: take a finished one, ask for a new one when the view has gone far enough from
+        // the one in use (and from the one already asked for).
+        takeOrder();
+        const SortView now = sortViewOf(view);
+        const auto far = [&](const SortView& a) {
+            return glm::dot(a.forward, now.forward) < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
+        };
+        if (!haveRequest_ || far(requestedView_)) {
+            sorter_->request(now);  // replaces a request the worker has not started
+            requestedView_ = now;
+            haveRequest_ = true;
+        }
+        stats_.orderStale = !haveOrder_ || far(orderView_);
+        uploadOrder();
+        if (!haveOrder_ || order_.empty()) {
+            stats_.drawn = 0;
+            glBindVertexArray(0);
+            return;
+        }
+        const GLsizei drawn = static_cast<GLsizei>(order_.size());
+        glUseProgram(projectProgram_);
+        glUniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(view));
+        glUniformMatrix4fv(uProj_, 1, GL_FALSE, glm::value_ptr(projection));
+        const float tanX = 1.0f / projection[0][0], tanY = 1.0f / projection[1][1];
+        glUniform2f(uFocal_, 0.5f * width / tanX, 0.5f * height / tanY);
+        glUniform2f(uTanFov_, tanX, tanY);
+        glUniform2f(uViewport_, static_cast<float>(width), static_cast<float>(height));
+        GLint box[4] = {0, 0, width, height};
+        glGetIntegerv(GL_VIEWPORT, box);
+        glUniform2f(uOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
+        glUniform3fv(uEye_, 1, glm::value_ptr(now.eye));
+        glUniformMatrix3fv(uShFrame_, 1, GL_FALSE, glm::value_ptr(shFrame_));
+        glUniform1i(uShDegree_, shDegree_);
+        glUniform1i(uShTexels_, shTexels_);
+        glEnable(GL_RASTERIZER_DISCARD);
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, projectedBuffer_);
+        glBeginTransformFeedback(GL_POINTS);
+        glDrawArrays(GL_POINTS, 0, drawn);
+        glEndTransformFeedback();
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+        glDisable(GL_RASTERIZER_DISCARD);
+
+        glUseProgram(splatProgram_);
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
+        glActiveTexture(GL_TEXTURE0);
+        glUniform2f(sViewport_, static_cast<float>(width), static_cast<float>(height));
+        glUniform2f(sOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
+        GLboolean depthMask = GL_TRUE;
+        glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+        const GLboolean blend = glIsEnabled(GL_BLEND);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+        if (writeDepth_) {
+            GLboolean colourMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+            glGetBooleanv(GL_COLOR_WRITEMASK, colourMask);
+            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glDepthMask(GL_TRUE);
+            const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST);
+            glEnable(GL_DEPTH_TEST);  // depth is written only with the test on
+            glDisable(GL_BLEND);
+            glUseProgram(depthProgram_);
+            glUniform2f(dViewport_, static_cast<float>(width), static_cast<float>(height));
+            glUniform2f(dOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
+            glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+            glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
+            if (!depthTest) glDisable(GL_DEPTH_TEST);
+        }
+        glDepthMask(depthMask);
+        if (!blend) glDisable(GL_BLEND);
+        stats_.drawn = order_.size();
+    }
+    glUseProgram(0);
+    glBindVertexArray(0);
+}
+
+}  // namespace app
