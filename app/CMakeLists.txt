@@ -96,6 +96,7 @@ add_library(editor_cli STATIC
   cli/cli.cpp
   cli/command_line.cpp
   cli/export_command.cpp
+  cli/import_command.cpp
   cli/render_command.cpp
   cli/scene_info_command.cpp
 )

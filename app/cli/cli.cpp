@@ -16,6 +16,7 @@
 #include "campath/frame_sampling.h"
 #include "campath/scene_file.h"
 #include "cli/export_command.h"
+#include "cli/import_command.h"
 #include "cli/render_command.h"
 #include "cli/scene_info_command.h"
 
@@ -121,15 +122,17 @@ int runSample(const std::vector<std::string>& args) {
 
 bool isCommand(const std::vector<std::string>& args) {
     return !args.empty() && (args[0] == "info" || args[0] == "sample" || args[0] == "export" ||
-                              args[0] == "render" || args[0] == "scene-info");
+                              args[0] == "import" || args[0] == "render" || args[0] == "scene-info");
 }
 
 std::string usage() {
     return "usage: camera-editor [FILE]                 open the editor (on FILE)\n"
            "       camera-editor info FILE              segment lengths and durations as JSON\n"
            "       camera-editor sample FILE --fps N    camera position and look-at as CSV\n"
-           "       camera-editor export FILE --format gltf|nerfstudio|csv --fps N [--size WxH] -o OUT\n"
-           "                                            bake the path to glTF, nerfstudio JSON or CSV\n"
+           "       camera-editor export FILE --format gltf|nerfstudio|csv|chan --fps N [--size WxH] -o OUT\n"
+           "                                            bake the path to glTF, nerfstudio JSON, CSV or Nuke .chan\n"
+           "       camera-editor import FILE -o OUT.json [--format nerfstudio|gltf|csv] [--camera NAME] [--tolerance T]\n"
+           "                                            a nerfstudio, glTF or CSV camera path as an editor document\n"
            "       camera-editor render FILE --fps N --size WxH -o DIR|OUT.mp4\n"
            "                                            render the flythrough to PNG frames or a video\n"
            "       camera-editor scene-info MODEL       a model's meshes, triangles, points and bounds as JSON\n"
@@ -150,6 +153,7 @@ int dispatch(const std::vector<std::string>& args) {
     if (args[0] == "info") return runInfo(args);
     if (args[0] == "sample") return runSample(args);
     if (args[0] == "export") return runExportCommand(args);
+    if (args[0] == "import") return runImportCommand(args);
     if (args[0] == "render") return runRenderCommand(args);  // the only command that opens a GL context
     if (args[0] == "scene-info") return runSceneInfoCommand(args);
     return usageError("unknown command '" + args[0] + "'", usage().c_str());

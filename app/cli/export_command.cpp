@@ -23,15 +23,20 @@ namespace fs = std::filesystem;
 constexpr int kMaxImageSide = campath::kMaxExportImageSide;
 
 constexpr const char* kExportHelp =
-    "usage: camera-editor export FILE --format gltf|nerfstudio|csv --fps N [--size WxH] -o OUT\n"
-    "Bakes the camera path of scene FILE at N frames per second (t = k/N while t <= duration, then\n"
-    "t = duration: the frames of `sample`) and writes OUT:\n"
+    "usage: camera-editor export FILE --format gltf|nerfstudio|csv|chan --fps N [--size WxH] -o OUT\n"
+    "Bakes the camera path of scene FILE at N frames per second and writes OUT:\n"
     "  gltf        glTF 2.0: OUT.glb binary, else .gltf JSON with an embedded buffer. One camera\n"
     "              node, one animation (translation, rotation; yfov via KHR_animation_pointer\n"
-    "              when the fov changes), aspect ratio from --size.\n"
-    "  nerfstudio  camera_path.json for ns-render camera-path and the nerfstudio viewer.\n"
+    "              when the fov changes), aspect ratio from --size; the frames of `sample`\n"
+    "              (t = k/N while t <= duration, then t = duration).\n"
+    "  nerfstudio  camera_path.json for ns-render camera-path and the nerfstudio viewer, timed as\n"
+    "              the viewer writes it: floor(duration x N) frames at i x duration / frames,\n"
+    "              \"seconds\" = duration; keyframes[] keep their fov in the viewer.\n"
     "  csv         time,px,py,pz,lx,ly,lz,fx,fy,fz,ux,uy,uz,fov (position, look-at, forward, up,\n"
-    "              vertical fov in degrees), 17 significant digits.\n"
+    "              vertical fov in degrees), 17 significant digits; the frames of `sample`.\n"
+    "  chan        Nuke .chan (Blender's Import-Export: Nuke (.chan), Nuke, Houdini): per whole\n"
+    "              frame k/N \"FRAME TX TY TZ RX RY RZ FOV\", frames from 1, rotation in degrees\n"
+    "              in Blender's XYZ Euler order (the add-on's default), Y up, vertical fov.\n"
     "Options: --fps N (> 0, may be fractional), --size WxH (default 1920x1080), -o OUT (- for\n"
     "stdout). Exit 0 on success, 1 on bad input, 2 on bad usage.\n";
 
@@ -57,7 +62,7 @@ int runExportCommand(const std::vector<std::string>& args) {
         if (takesValue && i + 1 >= args.size()) return usageError(a + " needs a value");
         if (a == "--format") {
             format = campath::parseExportFormat(args[++i]);
-            if (!format) return usageError("--format must be gltf, nerfstudio or csv, got '" + args[i] + "'");
+            if (!format) return usageError("--format must be gltf, nerfstudio, csv or chan, got '" + args[i] + "'");
         } else if (a == "--fps") {
             fps = parsePositiveNumber(args[++i]);
             if (!fps) return usageError("--fps must be a positive number, got '" + args[i] + "'");
@@ -77,7 +82,7 @@ int runExportCommand(const std::vector<std::string>& args) {
         }
     }
     if (file.empty()) return usageError("export needs a FILE");
-    if (!format) return usageError("export needs --format gltf|nerfstudio|csv");
+    if (!format) return usageError("export needs --format gltf|nerfstudio|csv|chan");
     if (!fps) return usageError("export needs --fps N");
     if (out.empty()) return usageError("export needs -o OUT");
     options.format = *format;

@@ -1,5 +1,6 @@
 #include "campath/export/export_path.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "campath/atomic_file.h"
+#include "campath/export/chan_export.h"
 #include "campath/export/csv_export.h"
 #include "campath/export/gltf_export.h"
 #include "campath/export/nerfstudio_export.h"
@@ -32,6 +34,7 @@ std::optional<ExportFormat> parseExportFormat(const std::string& name) {
     if (name == "gltf") return ExportFormat::Gltf;
     if (name == "nerfstudio") return ExportFormat::Nerfstudio;
     if (name == "csv") return ExportFormat::Csv;
+    if (name == "chan") return ExportFormat::Chan;
     return std::nullopt;
 }
 
@@ -52,7 +55,10 @@ ExportResult exportPath(const CameraPath& path, const ExportOptions& options, co
                          " fps exceeds " + std::to_string(kMaxExportFrames) + " frames";
         return result;
     }
-    const std::optional<std::vector<FrameSample>> frames = sampleFrames(path, options.fps, progress);
+    // glTF and CSV take the frames of `sample`; nerfstudio and .chan sample their own times.
+    const bool sampled = options.format == ExportFormat::Gltf || options.format == ExportFormat::Csv;
+    std::optional<std::vector<FrameSample>> frames = std::vector<FrameSample>{};
+    if (sampled) frames = sampleFrames(path, options.fps, progress);
     if (!frames) {
         result.cancelled = true;
         result.message = "export cancelled";
@@ -60,6 +66,7 @@ ExportResult exportPath(const CameraPath& path, const ExportOptions& options, co
     }
 
     std::string bytes;
+    std::size_t chanFrames = 0;
     try {
         switch (options.format) {
             case ExportFormat::Gltf: {
@@ -70,20 +77,31 @@ ExportResult exportPath(const CameraPath& path, const ExportOptions& options, co
             }
             case ExportFormat::Nerfstudio: {
                 const RenderSettings settings{options.fps, options.width, options.height};
+                *frames = nerfstudioFrames(path, options.fps);
                 bytes = nerfstudioCameraPath(path, *frames, settings).dump(2) + "\n";
                 break;
             }
             case ExportFormat::Csv:
                 bytes = csvFrames(*frames);
                 break;
+            case ExportFormat::Chan:
+                bytes = chanText(path, options.fps);
+                chanFrames = static_cast<std::size_t>(std::count(bytes.begin(), bytes.end(), '\n'));
+                break;
         }
     } catch (const std::exception& e) {
         result.message = out + ": " + e.what();
         return result;
     }
+    const std::size_t written = options.format == ExportFormat::Chan ? chanFrames : frames->size();
+    if (!sampled && progress && !progress(written, written)) {
+        result.cancelled = true;
+        result.message = "export cancelled";
+        return result;
+    }
     result.message = writeOutput(out, bytes);
     result.ok = result.message.empty();
-    result.frames = frames->size();
+    result.frames = written;
     return result;
 }
 

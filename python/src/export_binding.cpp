@@ -33,7 +33,7 @@ std::size_t exportSource(const py::object& source, const std::filesystem::path& 
     const std::optional<campath::ExportFormat> parsed = campath::parseExportFormat(format);
     if (!parsed)
         throw argumentError(Diagnostic::Code::UnknownValue, "format",
-                            "unknown value \"" + format + "\" (expected one of \"gltf\", \"nerfstudio\", \"csv\")");
+                            "unknown value \"" + format + "\" (expected one of \"gltf\", \"nerfstudio\", \"csv\", \"chan\")");
     const auto [width, height] = size;
     if (width < 1 || height < 1 || width > campath::kMaxExportImageSide || height > campath::kMaxExportImageSide)
         throw argumentError(Diagnostic::Code::OutOfRange, "size", "must be between (1, 1) and (65536, 65536) pixels");

@@ -53,26 +53,30 @@ TEST_CASE("nerfstudio: the fields its renderer and viewer read - poses equal sam
         REQUIRE(r.exitCode == 0);
         const nlohmann::json j = nlohmann::json::parse(readFile(out));
         const campath::CameraPath path = loadPath(kDemo);
-        const std::vector<std::vector<double>> rows = sampleRows(kDemo, fps);
         const double n = std::stod(fps);
 
         CHECK(j["camera_type"] == "perspective");
         CHECK(j["render_width"] == 800);
         CHECK(j["render_height"] == 600);
         CHECK(j["fps"].get<double>() == n);
-        REQUIRE(j["camera_path"].size() == rows.size());
-        // ns-render plays len(camera_path) / seconds frames per second: exactly fps.
-        CHECK(j["camera_path"].size() / j["seconds"].get<double>() == doctest::Approx(n).epsilon(1e-12));
+        // The viewer's writer: floor(duration x fps) frames at i x duration / frames, "seconds" the
+        // duration; ns-render plays len(camera_path) / seconds frames per second, so frame i shows
+        // at exactly its time and the video lasts the path's duration.
+        const std::size_t frames = static_cast<std::size_t>(std::floor(path.duration() * n));
+        REQUIRE(j["camera_path"].size() == frames);
+        CHECK(j["seconds"].get<double>() == path.duration());
+        CHECK(j["camera_path"].size() / j["seconds"].get<double>() <= n);
+        CHECK(j["camera_path"].size() / j["seconds"].get<double>() > n * (1.0 - 1.0 / static_cast<double>(frames)));
         CHECK(j["is_cycle"] == false);
-        for (std::size_t k = 0; k < rows.size(); ++k) {
+        for (std::size_t k = 0; k < frames; ++k) {
             const nlohmann::json& c = j["camera_path"][k];
             const std::vector<double> m = c["camera_to_world"].get<std::vector<double>>();
             REQUIRE(m.size() == 16);
-            const campath::CameraPose p = path.evaluate(rows[k][0]);
+            const double t = static_cast<double>(k) * path.duration() / static_cast<double>(frames);
+            const campath::CameraPose p = path.evaluate(t);
             INFO("frame " << k);
             // Row-major: translation in elements 3, 7, 11; last row 0 0 0 1.
             const glm::dvec3 position(m[3], m[7], m[11]);
-            CHECK(nearVec(position, {rows[k][1], rows[k][2], rows[k][3]}));
             CHECK(nearVec(position, p.position));
             CHECK((m[12] == 0.0 && m[13] == 0.0 && m[14] == 0.0 && m[15] == 1.0));
             const glm::dvec3 right(m[0], m[4], m[8]), up(m[1], m[5], m[9]), back(m[2], m[6], m[10]);
@@ -80,8 +84,7 @@ TEST_CASE("nerfstudio: the fields its renderer and viewer read - poses equal sam
             CHECK(glm::length(up - p.frame.up) < kTol);          // +Y up
             CHECK(std::abs(glm::dot(glm::cross(right, up), back) - 1.0) < kTol);  // right-handed rotation
             CHECK(std::abs(glm::dot(right, up)) < kTol);
-            const glm::dvec3 lookAt(rows[k][4], rows[k][5], rows[k][6]);
-            CHECK(glm::length(-back - glm::normalize(lookAt - position)) < kTol);
+            CHECK(glm::length(-back - glm::normalize(p.lookAt - position)) < kTol);
             CHECK(near(c["fov"].get<double>(), p.fov));
             CHECK(c["aspect"].get<double>() == doctest::Approx(800.0 / 600.0).epsilon(1e-15));
         }
@@ -102,7 +105,10 @@ TEST_CASE("nerfstudio: the fields its renderer and viewer read - poses equal sam
                 CHECK(t == doctest::Approx(path.keyframeTime(i)).epsilon(1e-9));
             }
         }
-        CHECK(j.contains("default_fov"));
+        // The viewer's Load Path enables a key's fov override only when its fov differs from
+        // default_fov by more than 1e-3: every key must differ, so each keeps its fov.
+        for (const nlohmann::json& key : j["keyframes"])
+            CHECK(std::abs(key["fov"].get<double>() - j["default_fov"].get<double>()) > 1e-3);
         CHECK(j.contains("default_transition_sec"));
     }
 }
@@ -196,7 +202,7 @@ TEST_CASE("bad usage exits 2 with the help - bad input exits 1 with one line on 
 
     const Run help = run({"export", "--help"});
     CHECK(help.exitCode == 0);
-    CHECK(help.out.find("usage: camera-editor export FILE --format gltf|nerfstudio|csv --fps N") != std::string::npos);
+    CHECK(help.out.find("usage: camera-editor export FILE --format gltf|nerfstudio|csv|chan --fps N") != std::string::npos);
     const Run top = run({"--help"});
     CHECK(top.out.find("camera-editor export FILE") != std::string::npos);
 }

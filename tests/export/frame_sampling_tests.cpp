@@ -97,7 +97,7 @@ TEST_CASE("camera-to-world has columns right up -forward position - the quaterni
 
 TEST_CASE("nerfstudio JSON in process: row-major matrices - keyframe transitions add up to key times") {
     const campath::CameraPath path = pathFrom(kUpAndOver);
-    const std::vector<campath::FrameSample> frames = campath::sampleFrames(path, 24.0);
+    const std::vector<campath::FrameSample> frames = campath::nerfstudioFrames(path, 24.0);
     const nlohmann::json j = campath::nerfstudioCameraPath(path, frames, {24.0, 640, 480});
     REQUIRE(j["camera_path"].size() == frames.size());
     const std::vector<double> m = j["camera_path"][3]["camera_to_world"].get<std::vector<double>>();
@@ -121,7 +121,8 @@ TEST_CASE("nerfstudio JSON in process: row-major matrices - keyframe transitions
     }
     CHECK(j["keyframes"][0]["fov"] == 40.0);
     CHECK(j["keyframes"][2]["fov"] == 80.0);
-    CHECK(j["seconds"].get<double>() == static_cast<double>(frames.size()) / 24.0);
+    CHECK(j["seconds"].get<double>() == path.duration());
+    CHECK(frames.size() == static_cast<std::size_t>(std::floor(path.duration() * 24.0)));
 }
 
 TEST_CASE("CSV in process: header and one row per frame") {

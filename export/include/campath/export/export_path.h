@@ -9,9 +9,9 @@
 namespace campath {
 
 // The file formats exportPath writes.
-enum class ExportFormat { Gltf, Nerfstudio, Csv };
+enum class ExportFormat { Gltf, Nerfstudio, Csv, Chan };
 
-// "gltf", "nerfstudio", "csv" -> the format; nullopt for anything else.
+// "gltf", "nerfstudio", "csv", "chan" -> the format; nullopt for anything else.
 std::optional<ExportFormat> parseExportFormat(const std::string& name);
 
 // Largest image side an export accepts (pixels).
@@ -38,9 +38,10 @@ struct ExportResult {
 // Called while baking with (frames done, frames in all); return false to cancel.
 using ExportProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
-// Bakes `path` at options.fps (campath::sampleFrames: the frame times of `camera-editor sample`)
-// and writes it to `out` in options.format: glTF (.glb when `out` ends with .glb, else .gltf text
-// with an embedded buffer), nerfstudio camera_path.json, or CSV. The file is written by
+// Bakes `path` at options.fps and writes it to `out` in options.format: glTF (.glb when `out`
+// ends with .glb, else .gltf text with an embedded buffer) and CSV at the frame times of
+// `camera-editor sample` (campath::sampleFrames), nerfstudio camera_path.json at the viewer's
+// (nerfstudioFrames), Nuke .chan at whole frames (chanText). The file is written by
 // writeFileAtomically, so a failed or cancelled export leaves no partial file. `out` "-" writes
 // to stdout (every write and the final flush checked).
 ExportResult exportPath(const CameraPath& path, const ExportOptions& options, const std::string& out,
