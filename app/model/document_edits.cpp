@@ -60,6 +60,19 @@ void restoreDocument(EditorState& s, campath::Document document, const std::stri
     s.savedRevision = 0;
 }
 
+void importDocument(EditorState& s, campath::Document document) {
+    if (s.editBefore) endWidgetEdit(s);
+    s.history.record(s.document);
+    s.document = std::move(document);
+    // A new document: never saved over the file that was open.
+    s.filePath.clear();
+    watchFile(s.disk, s.filePath);
+    s.handleDrag = {};
+    s.playback.time = 0.0;
+    s.playback.playing = false;
+    rebuildPath(s);
+}
+
 void rebuildPath(EditorState& s) {
     s.path.rebuild(s.document);
     s.pathRevision.markAll(s.document.keyframes.size());

@@ -20,6 +20,9 @@ void replaceDocument(EditorState& state, campath::Document document, const std::
 // Replace the document by a recovered copy of unsaved changes of `filePath` (empty: untitled): as
 // replaceDocument, but it counts as unsaved until saved.
 void restoreDocument(EditorState& state, campath::Document document, const std::string& filePath);
+// File > Import: `document` (an imported path) becomes the open document as a new untitled,
+// unsaved one, in one undo step: Undo brings the previous content back (untitled; Save As keeps it).
+void importDocument(EditorState& state, campath::Document document);
 // Re-bake the whole path from the document (after a structural edit or undo).
 void rebuildPath(EditorState& state);
 

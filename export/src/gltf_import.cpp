@@ -25,6 +25,8 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Densest spacing of the samples between key times (seconds).
 constexpr double kSampleStep = 1.0 / 60.0;
 constexpr int kMaxJsonDepth = 64;
+// Most samples added between key times (an hour at 60 per second is 216,000).
+constexpr std::size_t kMaxDenseSamples = 250'000;
 
 // The first error of a read, thrown inside the reader and returned as its diagnostic.
 struct Refusal {
@@ -410,8 +412,8 @@ void Reader::read(const std::string& cameraName, std::vector<PoseSample>& out) {
         for (const json& ch : anim["channels"]) {
             if (!ch.is_object() || !ch.contains("target") || !ch["target"].is_object()) continue;
             const json& t = ch["target"];
-            if (t.contains("node") && t["node"].is_number_integer() &&
-                std::find(c.begin(), c.end(), static_cast<std::size_t>(std::max<long long>(0, t["node"].get<long long>()))) != c.end())
+            if (t.contains("node") && t["node"].is_number_integer() && t["node"].get<long long>() >= 0 &&
+                std::find(c.begin(), c.end(), static_cast<std::size_t>(t["node"].get<long long>())) != c.end())
                 return true;
             const auto ext = t.find("extensions");
             if (cam && ext != t.end() && ext->is_object() && ext->contains("KHR_animation_pointer")) {
@@ -474,7 +476,7 @@ void Reader::read(const std::string& cameraName, std::vector<PoseSample>& out) {
             const json& p = (*ext)["KHR_animation_pointer"];
             if (!p.is_object() || p.value("pointer", "") != "/cameras/" + std::to_string(camIndex) + "/perspective/yfov") continue;
         } else {
-            if (!target.contains("node")) continue;
+            if (!target.contains("node") || (target["node"].is_number_integer() && target["node"].get<long long>() < 0)) continue;
             node = index(target, "node", nodes.size(), field + ".target.node");
             if (std::find(path.begin(), path.end(), *node) == path.end()) continue;
             if (what != "translation" && what != "rotation" && what != "scale") continue;  // weights
@@ -494,10 +496,12 @@ void Reader::read(const std::string& cameraName, std::vector<PoseSample>& out) {
     if (keyTimes.empty()) refuse(Code::Missing, afield, "no channel moves the camera " + cfield);
     std::sort(keyTimes.begin(), keyTimes.end());
     keyTimes.erase(std::unique(keyTimes.begin(), keyTimes.end()), keyTimes.end());
-    // Dense times: every key time, and between two at least every kSampleStep while the total allows.
+    // Dense times: every key time, and between two at least every kSampleStep while the total
+    // allows (at most kMaxDenseSamples added: a long animation is sampled more sparsely).
     std::vector<double> times;
     const double span = keyTimes.back() - keyTimes.front();
-    const std::size_t budget = kMaxImportSamples - keyTimes.size();
+    if (!(span <= kMaxDuration)) refuse(Code::OutOfRange, afield, "the animation lasts more than 1e12 s");
+    const std::size_t budget = std::min(kMaxImportSamples - keyTimes.size(), kMaxDenseSamples);
     const double extra = span > 0.0 ? span / kSampleStep : 0.0;
     const double step = extra <= static_cast<double>(budget) ? kSampleStep : span / static_cast<double>(std::max<std::size_t>(budget, 1));
     for (std::size_t k = 0; k < keyTimes.size(); ++k) {

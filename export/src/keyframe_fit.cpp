@@ -39,6 +39,7 @@ Document buildDocument(const std::vector<PoseSample>& s, const std::vector<std::
     Document doc;
     doc.settings.tangentMode = TangentMode::CatmullRom;
     doc.settings.easeFraction = 0.0;
+    doc.settings.viewInterpolation = ViewInterpolation::Smooth;
     std::vector<Keyframe> out(keys.size());
     double previousRoll = 0.0;
     for (std::size_t k = 0; k < keys.size(); ++k) {
@@ -119,6 +120,63 @@ Diagnostics checkPoseSamples(const std::vector<PoseSample>& samples, const std::
     return out;
 }
 
+bool alignRolls(Document& doc, const std::vector<glm::dvec3>& ups) {
+    const CameraPath path(doc);
+    std::vector<Keyframe> keys = doc.keyframes.keys();
+    bool changed = false;
+    for (std::size_t i = 0; i < keys.size() && i < ups.size(); ++i) {
+        const CameraPose pose = path.evaluate(path.keyframeTime(i));
+        const glm::dvec3& f = pose.frame.forward;
+        // Signed angle from the baked up to the wanted one about forward (up turns towards right).
+        const double delta =
+            std::atan2(glm::dot(glm::cross(pose.frame.up, ups[i]), f), glm::dot(pose.frame.up, ups[i])) * kRadToDeg;
+        if (std::abs(delta) > 1e-9) {
+            keys[i].roll = std::clamp(keys[i].roll + delta, -kMaxRollDegrees, kMaxRollDegrees);
+            changed = true;
+        }
+    }
+    if (changed) {
+        const std::size_t current = doc.keyframes.current();
+        doc.keyframes = KeyframeList(std::move(keys));
+        doc.keyframes.setCurrent(current);
+    }
+    return changed;
+}
+
+Diagnostics releaseInfeasiblePins(Document& doc, const std::string& field) {
+    Diagnostics out;
+    std::vector<Keyframe> keys = doc.keyframes.keys();
+    std::string names;
+    // One pin at a time (the last of the first conflict: a closed loop with every segment pinned
+    // then becomes one open run, which the solve can meet), at most 64 rounds; then every
+    // conflicting pin at once.
+    for (int round = 0;; ++round) {
+        const CameraPath path(doc);
+        bool released = false;
+        for (const Diagnostic& d : path.diagnostics()) {
+            if (d.code != Code::InfeasibleDuration || d.severity != Diagnostic::Severity::Error) continue;
+            std::vector<std::size_t> related = d.relatedKeyframes;
+            if (related.empty() && d.keyframe) related.push_back(*d.keyframe);
+            if (round < 64 && related.size() > 1) related.erase(related.begin(), related.end() - 1);
+            for (const std::size_t k : related)
+                if (k < keys.size() && keys[k].duration) {
+                    keys[k].duration.reset();
+                    names += (names.empty() ? "" : ", ") + std::to_string(k);
+                    released = true;
+                }
+            if (round < 64) break;
+        }
+        if (!released) break;
+        doc.keyframes = KeyframeList(keys);
+    }
+    if (names.empty()) return out;
+    out.push_back(Diagnostic::atField(Diagnostic::Severity::Warning, Code::InfeasibleDuration, field,
+                                      "the pinned durations of keys " + names +
+                                          " cannot all hold with this editor's speed ramps (velocities >= 0); "
+                                          "those segments' durations follow the velocities instead"));
+    return out;
+}
+
 Document fitKeyframes(const std::vector<PoseSample>& input, const FitTolerance& tolerance, FitReport& report) {
     report = FitReport{};
     report.samples = input.size();
@@ -142,28 +200,35 @@ Document fitKeyframes(const std::vector<PoseSample>& input, const FitTolerance& 
     for (;;) {
         ++report.rounds;
         doc = buildDocument(s, keys);
+        std::vector<glm::dvec3> ups(keys.size());
+        for (std::size_t k = 0; k < keys.size(); ++k) ups[k] = s[keys[k]].up;
+        alignRolls(doc, ups);
         const CameraPath path(doc);
         report.maxPositionError = report.maxDirectionDegrees = report.maxFovDegrees = report.maxTimeError = 0.0;
-        // Per segment: worst normalised error of an inner sample and where; whether it fails.
-        std::vector<std::size_t> split;
-        std::size_t k = 0;
-        double worst = 0.0;
-        std::size_t worstAt = 0;
-        bool fails = false;
-        const auto keyTimeError = [&](std::size_t key) { return std::abs(path.keyframeTime(key) - s[keys[key]].time); };
-        for (std::size_t j = 0; j < s.size(); ++j) {
-            while (k + 1 < keys.size() && j > keys[k + 1]) {
-                // Segment k is complete: split it if it fails and has inner samples.
-                if (fails && keys[k + 1] - keys[k] > 1) {
-                    const std::size_t a = keys[k], b = keys[k + 1], quarter = (b - a) / 4;
-                    std::size_t at = worst > 1.0 ? worstAt : a + (b - a) / 2;
-                    at = std::clamp(at, a + std::max<std::size_t>(quarter, 1), b - std::max<std::size_t>(quarter, 1));
-                    split.push_back(at);
-                }
-                ++k;
-                worst = 0.0;
-                fails = false;
+        // Per segment k (samples keys[k] .. keys[k + 1]): whether it fails, its worst inner sample.
+        const std::size_t segments = keys.size() > 1 ? keys.size() - 1 : 0;
+        std::vector<char> fails(segments, 0);
+        std::vector<double> worst(segments, 0.0);
+        std::vector<std::size_t> worstAt(segments, 0);
+        const auto failKey = [&](std::size_t key) {
+            if (key > 0 && key - 1 < segments) fails[key - 1] = 1;
+            if (key < segments) fails[key] = 1;
+        };
+        // Pins the speed ramps cannot meet: the keys' times follow the velocities there; split.
+        for (const Diagnostic& d : path.diagnostics())
+            if (d.severity == Diagnostic::Severity::Error) {
+                for (const std::size_t key : d.relatedKeyframes) failKey(key);
+                if (d.keyframe) failKey(*d.keyframe);
+                if (d.segment && *d.segment < segments) fails[*d.segment] = 1;
             }
+        for (std::size_t key = 0; key < keys.size(); ++key) {
+            const double et = std::abs(path.keyframeTime(key) - s[keys[key]].time);
+            report.maxTimeError = std::max(report.maxTimeError, et);
+            if (!(et <= timeTol)) failKey(key);
+        }
+        std::size_t k = 0;
+        for (std::size_t j = 0; j < s.size(); ++j) {
+            while (k + 1 < segments && j > keys[k + 1]) ++k;
             const CameraPose pose = path.evaluate(s[j].time);
             const double ep = glm::length(pose.position - s[j].position);
             const double ed = angleDegrees(pose.frame.forward, s[j].forward);
@@ -172,27 +237,26 @@ Document fitKeyframes(const std::vector<PoseSample>& input, const FitTolerance& 
             report.maxPositionError = std::max(report.maxPositionError, ep);
             report.maxDirectionDegrees = std::max({report.maxDirectionDegrees, ed, eu});
             report.maxFovDegrees = std::max(report.maxFovDegrees, ef);
-            const double e = std::max({ep / posTol, ed / dirTol, eu / dirTol, ef / fovTol});
-            if (!(e <= 1.0)) fails = true;
-            const bool isKey = j == keys[k] || (k + 1 < keys.size() && j == keys[k + 1]);
-            if (isKey) {
-                const std::size_t key = j == keys[k] ? k : k + 1;
-                const double et = keyTimeError(key);
-                report.maxTimeError = std::max(report.maxTimeError, et);
-                if (!(et <= timeTol)) fails = true;
-            } else if (e > worst || !std::isfinite(e)) {
-                worst = std::isfinite(e) ? e : 1e300;
-                worstAt = j;
+            if (segments == 0) continue;
+            double e = std::max({ep / posTol, ed / dirTol, eu / dirTol, ef / fovTol});
+            if (!std::isfinite(e)) e = 1e300;
+            if (e > 1.0) fails[k] = 1;
+            if (j != keys[k] && j != keys[k + 1] && e > worst[k]) {
+                worst[k] = e;
+                worstAt[k] = j;
             }
-        }
-        if (fails && k + 1 < keys.size() && keys[k + 1] - keys[k] > 1) {
-            const std::size_t a = keys[k], b = keys[k + 1], quarter = (b - a) / 4;
-            std::size_t at = worst > 1.0 ? worstAt : a + (b - a) / 2;
-            at = std::clamp(at, a + std::max<std::size_t>(quarter, 1), b - std::max<std::size_t>(quarter, 1));
-            split.push_back(at);
         }
         report.met = report.maxPositionError <= posTol && report.maxDirectionDegrees <= dirTol &&
                      report.maxFovDegrees <= fovTol && report.maxTimeError <= timeTol;
+        std::vector<std::size_t> split;
+        for (std::size_t seg = 0; seg < segments; ++seg) {
+            const std::size_t a = keys[seg], b = keys[seg + 1];
+            if (!fails[seg] || b - a < 2) continue;
+            // At the worst sample, kept within the middle half so that rounds stay O(log n).
+            const std::size_t quarter = std::max<std::size_t>((b - a) / 4, 1);
+            const std::size_t at = worst[seg] > 1.0 ? worstAt[seg] : a + (b - a) / 2;
+            split.push_back(std::clamp(at, a + quarter, b - quarter));
+        }
         if (split.empty()) break;
         std::vector<std::size_t> merged;
         merged.reserve(keys.size() + split.size());

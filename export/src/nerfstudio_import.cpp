@@ -179,6 +179,13 @@ Diagnostics readNerfstudioKeyframes(const json& root, Document& out) {
     out.settings.tension = tension;
     out.settings.closed = cycle;
     out.keyframes = KeyframeList(std::move(out_keys));
+    // Each key keeps the matrix's up even where the path went up and over, and the viewer's
+    // times where our speed ramps can meet them.
+    std::vector<glm::dvec3> ups(n);
+    for (std::size_t i = 0; i < n; ++i) ups[i] = poses[i].up;
+    alignRolls(out, ups);
+    Diagnostics released = releaseInfeasiblePins(out, "keyframes");
+    d.insert(d.end(), released.begin(), released.end());
     return d;
 }
 

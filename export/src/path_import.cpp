@@ -44,6 +44,8 @@ void fitInto(const std::vector<PoseSample>& samples, const std::string& field, c
             "the fit misses the tolerance with every pose a key (position " + std::to_string(report.maxPositionError) +
                 ", direction " + std::to_string(report.maxDirectionDegrees) + " deg, fov " +
                 std::to_string(report.maxFovDegrees) + " deg, time " + std::to_string(report.maxTimeError) + " s)"));
+    Diagnostics released = releaseInfeasiblePins(doc, field);
+    result.diagnostics.insert(result.diagnostics.end(), released.begin(), released.end());
     result.document = std::move(doc);
 }
 

@@ -21,6 +21,8 @@ endfunction()
 
 export_test_executable(export_tests export_tests.cpp frame_sampling_tests.cpp)
 doctest_discover_tests(export_tests TEST_PREFIX "export: ")
+export_test_executable(import_tests import_tests.cpp)
+doctest_discover_tests(import_tests TEST_PREFIX "import: ")
 
 # The validator: the npm package gltf-validator, installed into tests/validator/node_modules
 # (git-ignored) once per ctest run by a fixture that only the validator test requires.

@@ -31,6 +31,7 @@ constexpr FormatChoice kFormats[] = {
     {"glTF 2.0 binary (.glb)", campath::ExportFormat::Gltf, ".glb"},
     {"nerfstudio camera_path.json", campath::ExportFormat::Nerfstudio, ".camera_path.json"},
     {"CSV (time, position, look-at, forward, up, fov)", campath::ExportFormat::Csv, ".csv"},
+    {"Nuke .chan (Blender's Nuke add-on, Nuke, Houdini)", campath::ExportFormat::Chan, ".chan"},
 };
 constexpr int kFormatCount = int(sizeof kFormats / sizeof kFormats[0]);
 

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include "campath/export/path_import.h"
 #include "campath/scene_file.h"
 #include "campath/stale_temporaries.h"
 #include "ui/dialogs/file_change_prompt.h"
@@ -117,6 +118,26 @@ bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
     return true;
 }
 
+void requestImport(EditorState& s, FileUi& f, const std::string& path) {
+    if (path.empty()) openFileBrowser(f.browser, FileBrowser::Purpose::Import, s.filePath);
+    else importFileNow(s, f, path);
+}
+
+bool importFileNow(EditorState& s, FileUi& f, const std::string& path) {
+    const campath::ImportResult r = campath::importPathFile(path, campath::ImportOptions{});
+    if (const campath::Diagnostic* e = campath::firstError(r.diagnostics); e || !r.document) {
+        showFileError(f, "Could not import " + path,
+                      (e ? e->text() : std::string("unknown error")) + "\n\nThe open document was not changed.");
+        return false;
+    }
+    const std::size_t keys = r.document->keyframes.size();
+    importDocument(s, *r.document);
+    s.statusMessage = "Imported " + std::to_string(keys) + " keyframes from " + path;
+    if (r.fit) s.statusMessage += " (fitted to " + std::to_string(r.fit->samples) + " poses)";
+    s.statusMessage += "; Ctrl+Z undoes";
+    return true;
+}
+
 void showFileError(FileUi& f, const std::string& title, const std::string& message) {
     f.errorTitle = title;
     f.errorMessage = message;
@@ -155,6 +176,8 @@ void drawFileDialogs(EditorState& s, FileUi& f) {
     if (const auto& chosen = browsed.chosen) {
         if (f.browser.purpose == FileBrowser::Purpose::Open) {
             openFileNow(s, f, *chosen);
+        } else if (f.browser.purpose == FileBrowser::Purpose::Import) {
+            importFileNow(s, f, *chosen);
         } else if (saveTo(s, f, *chosen)) {
             runPending(s, f);  // "Save" in the prompt of an untitled document, then go on (if any)
         } else {

@@ -39,6 +39,13 @@ bool saveDocumentTo(EditorState& state, FileUi& files, const std::string& path, 
 // File > Save As: opens the file browser.
 void requestSaveAs(const EditorState& state, FileUi& files);
 
+// File > Import: `path` empty opens the file browser; otherwise imports that file now.
+void requestImport(EditorState& state, FileUi& files, const std::string& path);
+// Import `path` (campath::importPathFile) into a new untitled document, one undo step
+// (importDocument); on failure the message is shown in a modal and the open document stays as it
+// was. True when imported.
+bool importFileNow(EditorState& state, FileUi& files, const std::string& path);
+
 // Open `path` now (no prompt): on failure the core's message is shown in a modal and the open
 // document stays as it was. True when opened.
 bool openFileNow(EditorState& state, FileUi& files, const std::string& path);

@@ -56,7 +56,7 @@ void openFileBrowser(FileBrowser& b, FileBrowser::Purpose purpose, const std::st
     if (folder.empty() || !fs::is_directory(folder, ec)) folder = fs::current_path(ec);
     enterFolder(b, folder);
     if (!startPath.empty() && !fs::is_directory(start, ec)) b.pathField = start.string();
-    if (purpose == FileBrowser::Purpose::Output) {
+    if (purpose == FileBrowser::Purpose::Output || purpose == FileBrowser::Purpose::Import) {
         b.showAllFiles = true;
         listFolder(b);
     }
@@ -78,7 +78,8 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
     if (!ImGui::BeginPopupModal(kPopupName, nullptr, ImGuiWindowFlags_NoSavedSettings)) return result;
 
     const FileBrowser::Purpose purpose = b.purpose;
-    ImGui::TextUnformatted(purpose == FileBrowser::Purpose::Open     ? "Open scene"
+    ImGui::TextUnformatted(purpose == FileBrowser::Purpose::Import ? "Import camera path (nerfstudio .json, glTF .gltf/.glb, CSV)"
+                           : purpose == FileBrowser::Purpose::Open     ? "Open scene"
                            : purpose == FileBrowser::Purpose::SaveAs ? "Save scene as"
                                                                      : "Output file");
     ImGui::TextDisabled("%s", b.folder.c_str());
@@ -109,7 +110,10 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
     ImGui::SetNextItemWidth(-1);
     const bool entered = ImGui::InputText("##path", &b.pathField, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
-    const char* okLabel = purpose == FileBrowser::Purpose::Open ? "Open" : purpose == FileBrowser::Purpose::SaveAs ? "Save" : "Choose";
+    const char* okLabel = purpose == FileBrowser::Purpose::Open     ? "Open"
+                          : purpose == FileBrowser::Purpose::SaveAs ? "Save"
+                          : purpose == FileBrowser::Purpose::Import ? "Import"
+                                                                    : "Choose";
     if (ImGui::Button(okLabel, ImVec2(90, 0)) || entered) {
         std::error_code ec;
         const fs::path typed = fs::absolute(b.pathField, ec);

@@ -8,8 +8,9 @@ namespace app {
 // The in-app file browser (no native dialog is packaged): a modal with a path field, the folders
 // and .json files of one folder, and OK / Cancel.
 struct FileBrowser {
-    // Open and SaveAs a scene (.json); Output: any output file (an export), every file listed.
-    enum class Purpose { Open, SaveAs, Output };
+    // Open and SaveAs a scene (.json); Output: any output file (an export), every file listed;
+    // Import: a camera path of another tool (File > Import), every file listed.
+    enum class Purpose { Open, SaveAs, Output, Import };
     struct Entry {
         std::string name;
         bool folder = false;

@@ -28,6 +28,7 @@ void fileMenu(EditorState& s, EditorUi& ui) {
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, ui.files);
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs(s, ui.files);
     ImGui::Separator();
+    if (ImGui::MenuItem("Import...")) requestImport(s, ui.files, "");
     if (ImGui::MenuItem("Export...", "Ctrl+E", false, !s.document.keyframes.empty())) requestExport(s, ui.exportDialog);
     if (ImGui::MenuItem("Render...", "Ctrl+R", false, !s.document.keyframes.empty())) requestRender(s, ui.renderDialog);
     ImGui::Separator();

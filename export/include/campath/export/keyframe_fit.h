@@ -63,6 +63,17 @@ Diagnostics checkPoseSamples(const std::vector<PoseSample>& samples, const std::
 // false: every sample is a key). Precondition: checkPoseSamples(samples) has no error.
 Document fitKeyframes(const std::vector<PoseSample>& samples, const FitTolerance& tolerance, FitReport& report);
 
+// Bakes `doc` and adds to each key's roll the signed angle from its baked up vector to ups[i]
+// (about the baked forward): a path that went up and over carries its right vector flipped, so a
+// roll measured from the level frame (rollFromUp) can be 180 degrees off there. ups.size() must
+// equal the key count. True when a roll changed by more than 1e-9 degrees.
+bool alignRolls(Document& doc, const std::vector<glm::dvec3>& ups);
+
+// Bakes `doc`; when pinned durations cannot all hold (InfeasibleDuration), drops the conflicting
+// keys' pins, so their segments' durations follow the velocities, and returns a warning naming
+// them (placed at `field`); else nothing.
+Diagnostics releaseInfeasiblePins(Document& doc, const std::string& field);
+
 // Roll (degrees, in (-180, 180]) of a camera whose unit forward and up are given, relative to the
 // level frame the path builds (right = levelRight(forward)); by the right-hand rule about
 // forward, as Keyframe::roll. For a vertical forward the level right is world +X.
