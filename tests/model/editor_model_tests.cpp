@@ -101,6 +101,25 @@ TEST_CASE("edits: insert from view goes after the current key, undo and redo it,
     CHECK(s.document.keyframes.size() == 4);
 }
 
+TEST_CASE("edits: an import replaces the document as a new untitled one in one undo step") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(3), "x.json");
+    const Document before = s.document;
+    Document imported = documentWith(5);
+    imported.settings.tangentMode = campath::TangentMode::CatmullRom;
+    app::importDocument(s, imported);
+    CHECK(s.document == imported);
+    CHECK(s.path.keyframeCount() == 5);
+    CHECK(s.filePath.empty());  // never saved over x.json
+    CHECK(app::hasUnsavedChanges(s));
+    CHECK(app::undoEdit(s));
+    CHECK(s.document == before);
+    CHECK(s.path.keyframeCount() == 3);
+    CHECK_FALSE(app::undoEdit(s));  // one step: nothing before it
+    CHECK(app::redoEdit(s));
+    CHECK(s.document == imported);
+}
+
 TEST_CASE("edits: one widget edit with many changes is one undo step") {
     app::EditorState s;
     app::replaceDocument(s, documentWith(5), "");
