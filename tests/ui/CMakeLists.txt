@@ -59,6 +59,9 @@ if(XVFB_RUN)
     add_test(NAME "gui: File > Render, progress modal, Escape cancels"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: File > Render, progress modal, Escape cancels" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    add_test(NAME "gui: File > Import into a new document, Ctrl+Z undoes it in one step"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_test.sh $<TARGET_FILE:camera-editor> ${PROJECT_SOURCE_DIR}/assets/demo.json)
+    set_tests_properties("gui: File > Import into a new document, Ctrl+Z undoes it in one step" PROPERTIES TIMEOUT 300 LABELS gui)
   else()
     add_skipped_test("gui: window tests driven by real keys and mouse"
                      "xdotool or python3 not found (apt-get install xdotool python3): the key and mouse tests did not run")
