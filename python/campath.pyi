@@ -295,12 +295,12 @@ class Path:
 def export(
     document_or_path: Document | Path,
     out: StrPath,
-    format: Literal["gltf", "nerfstudio", "csv"] = "gltf",
+    format: Literal["gltf", "nerfstudio", "csv", "chan"] = "gltf",
     fps: float = 30.0,
     size: tuple[int, int] = (1920, 1080),
 ) -> int:
-    """Bakes document_or_path at fps (the frames of Path.sample) and writes out in format: "gltf" (.glb
-    when out ends with .glb, else .gltf with an embedded buffer), "nerfstudio"
-    (camera_path.json) or "csv". size (width, height), each in [1, 65536], gives the aspect
+    """Bakes document_or_path at fps and writes out in format: "gltf" (.glb when out ends with .glb,
+    else .gltf with an embedded buffer) or "csv" at the frames of Path.sample, "nerfstudio"
+    (camera_path.json, timed as nerfstudio's viewer writes it) or "chan" (Nuke .chan, whole frames). size (width, height), each in [1, 65536], gives the aspect
     ratio. Written atomically. Returns the number of frames. Bad arguments raise campath.Error
     (field "format", "size" or "fps"); a failed write raises OSError."""

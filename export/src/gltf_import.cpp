@@ -1,6 +1,7 @@
 #include "campath/export/gltf_import.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>

@@ -1,4 +1,4 @@
-// campath.export: bake and write a path as glTF, nerfstudio or CSV (campath/export/export_path.h).
+// campath.export: bake and write a path as glTF, nerfstudio, CSV or Nuke .chan (campath/export/export_path.h).
 #include <cmath>
 #include <optional>
 #include <string>
@@ -66,8 +66,9 @@ void bindExport(py::module_& m) {
     m.def("export", &exportSource, py::arg("document_or_path"), py::arg("out"), py::arg("format") = "gltf", py::arg("fps") = 30.0,
           py::arg("size") = std::pair<int, int>{1920, 1080},
           "Bakes document_or_path (a Document, checked like Path(document), or a Path) at fps frames per second\n"
-          "(the frames of Path.sample) and writes out in format: \"gltf\" (.glb when out ends with .glb,\n"
-          "else .gltf text with an embedded buffer), \"nerfstudio\" (camera_path.json) or \"csv\".\n"
+          "and writes out in format: \"gltf\" (.glb when out ends with .glb, else .gltf text with an\n"
+          "embedded buffer) or \"csv\" at the frames of Path.sample, \"nerfstudio\" (camera_path.json,\n"
+          "timed as nerfstudio's viewer writes it) or \"chan\" (Nuke .chan, whole frames).\n"
           "size (width, height) in pixels, each in [1, 65536], gives the camera's aspect ratio.\n"
           "Written atomically (no partial file). Returns the number of frames. Bad arguments raise\n"
           "campath.Error (field \"format\", \"size\" or \"fps\"); a failed write raises OSError.");

@@ -138,12 +138,19 @@ def test_update_keyframe_equals_a_full_bake():
     assert all(np.array_equal(a[name], b[name]) for name in a)
 
 
-@pytest.mark.parametrize("format,name", [("gltf", "orbit.gltf"), ("gltf", "orbit.glb"), ("nerfstudio", "camera_path.json"), ("csv", "orbit.csv")])
+@pytest.mark.parametrize("format,name", [("gltf", "orbit.gltf"), ("gltf", "orbit.glb"), ("nerfstudio", "camera_path.json"), ("csv", "orbit.csv"), ("chan", "orbit.chan")])
 def test_export_writes_the_frames_of_sample(tmp_path, format, name):
     doc = support.orbit()
     out = tmp_path / name
     frames = campath.export(doc, out, format=format, fps=24.0, size=(640, 480))
-    assert frames == len(campath.Path(doc).sample(24)["time"])
+    duration = campath.Path(doc).duration
+    if format == "nerfstudio":
+        # The viewer's own writer: floor(duration x fps) frames at i x duration / frames.
+        assert frames == int(duration * 24.0)
+    elif format == "chan":
+        assert frames == int(duration * 24.0) + 1  # whole frames k / fps up to the duration
+    else:
+        assert frames == len(campath.Path(doc).sample(24)["time"])
     data = out.read_bytes()
     if name.endswith(".glb"):
         assert data[:4] == b"glTF"
@@ -151,6 +158,10 @@ def test_export_writes_the_frames_of_sample(tmp_path, format, name):
         assert json.loads(data)["cameras"][0]["perspective"]["aspectRatio"] == pytest.approx(640 / 480)
     elif format == "nerfstudio":
         assert len(json.loads(data)["camera_path"]) == frames
+        assert json.loads(data)["seconds"] == pytest.approx(duration, rel=1e-12)
+    elif format == "chan":
+        rows = data.decode().splitlines()
+        assert len(rows) == frames and rows[0].split()[0] == "1" and len(rows[0].split()) == 8
     else:
         rows = data.decode().splitlines()
         assert rows[0] == "time,px,py,pz,lx,ly,lz,fx,fy,fz,ux,uy,uz,fov" and len(rows) == frames + 1
