@@ -9,8 +9,9 @@ namespace app {
 // and .json files of one folder, and OK / Cancel.
 struct FileBrowser {
     // Open and SaveAs a scene (.json); Output: any output file (an export), every file listed;
-    // Model: a model or point cloud to open (File > Open scene...), every file listed.
-    enum class Purpose { Open, SaveAs, Output, Model };
+    // Model: a model or point cloud to open (File > Open scene...), every file listed;
+    // Import: a camera path of another tool (File > Import), every file listed.
+    enum class Purpose { Open, SaveAs, Output, Model, Import };
     struct Entry {
         std::string name;
         bool folder = false;
