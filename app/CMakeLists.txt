@@ -65,8 +65,10 @@ add_library(editor_render STATIC
   render/ffmpeg_pipe.cpp
   render/flythrough.cpp
   render/offscreen_renderer.cpp
+  render/png_encoder.cpp
+  render/png_writer_pool.cpp
 )
-target_link_libraries(editor_render PUBLIC editor_gfx glfw PRIVATE stb::stb)
+target_link_libraries(editor_render PUBLIC editor_gfx glfw PRIVATE libdeflate::libdeflate)
 target_compile_options(editor_render PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_ui STATIC

@@ -45,6 +45,17 @@ std::optional<int> parseImageSide(const std::string& text, int max) {
     return v;
 }
 
+std::optional<long long> parseWholeNumber(const std::string& text, long long min, long long max) {
+    if (text.empty() || text.size() > 18) return std::nullopt;
+    long long v = 0;
+    for (const char ch : text) {
+        if (ch < '0' || ch > '9') return std::nullopt;
+        v = v * 10 + (ch - '0');
+    }
+    if (v < min || v > max) return std::nullopt;
+    return v;
+}
+
 std::optional<ImageSize> parseImageSize(const std::string& text, int max) {
     const std::size_t x = text.find_first_of("xX");
     if (x == std::string::npos) return std::nullopt;

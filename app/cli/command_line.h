@@ -19,6 +19,9 @@ std::optional<double> parsePositiveNumber(const std::string& text);
 // `text` as an image side in pixels: decimal digits only, in [1, max]; nullopt otherwise.
 std::optional<int> parseImageSide(const std::string& text, int max);
 
+// `text` as a whole number in [min, max]: decimal digits only (no sign, at most 18); nullopt otherwise.
+std::optional<long long> parseWholeNumber(const std::string& text, long long min, long long max);
+
 // An image size in pixels (each side in [1, the caller's maximum]).
 struct ImageSize {
     int width = 0;

@@ -11,9 +11,11 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "campath/frame_sampling.h"
 #include "cli/command_line.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/flythrough.h"
+#include "render/png_encoder.h"
 
 namespace app {
 namespace {
@@ -21,15 +23,21 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kRenderHelp =
-    "usage: camera-editor render FILE --fps N --size WxH -o DIR|OUT.mp4\n"
+    "usage: camera-editor render FILE --fps N [--size WxH] [--frames A:B] [--png-level L]\n"
+    "                            [--preset P] [--crf Q] -o DIR|OUT.mp4\n"
     "Renders the flythrough of the test scene along the path of FILE offscreen (needs a display;\n"
     "use xvfb-run without one). Frame k shows the camera at t = k/N, plus a last frame at the\n"
     "path's end: the poses `camera-editor sample FILE --fps N` prints, one frame per row.\n"
     "  -o DIR       numbered PNGs DIR/frame_000000.png, frame_000001.png, ... (DIR is created)\n"
     "  -o OUT.mp4   a video encoded by ffmpeg (libx264, else mpeg4; .mkv and .mov work too);\n"
     "               W and H must be even\n"
-    "Options: --fps N (> 0, may be fractional), --size WxH (default 1280x720). Progress goes to\n"
-    "stderr. Exit 0 on success, 1 on bad input or a failed render, 2 on bad usage.\n";
+    "Options: --fps N (> 0, may be fractional), --size WxH (default 1280x720),\n"
+    "  --frames A:B  only frames A .. B-1 (A: to the end, :B from the start), numbered as in the\n"
+    "                whole render and byte for byte the same: chunks for a render farm\n"
+    "  --png-level L PNG compression 0 (none) .. 12 (smallest, slowest); default 1 (fastest)\n"
+    "  --preset P    x264 preset, ultrafast .. veryslow (default veryfast); --crf Q 0 .. 51 (default 23,\n"
+    "                lower is better quality and larger)\n"
+    "Progress goes to stderr. Exit 0 on success, 1 on bad input or a failed render, 2 on bad usage.\n";
 
 // Bad usage of this command: the message and the help, exit 2.
 int usageError(const std::string& message) { return app::usageError(message, kRenderHelp); }
@@ -48,7 +56,8 @@ int runRenderCommand(const std::vector<std::string>& args) {
     std::optional<double> fps;
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
-        const bool takesValue = a == "--fps" || a == "--size" || a == "-o" || a == "--output";
+        const bool takesValue = a == "--fps" || a == "--size" || a == "-o" || a == "--output" || a == "--frames" ||
+                                a == "--png-level" || a == "--preset" || a == "--crf";
         if (takesValue && i + 1 >= args.size()) return usageError(a + " needs a value");
         if (a == "--fps") {
             fps = parsePositiveNumber(args[++i]);
@@ -60,6 +69,31 @@ int runRenderCommand(const std::vector<std::string>& args) {
                 return usageError("--size must be WxH with 1 <= W, H <= " + std::to_string(kMaxRenderSize) + ", got '" + v + "'");
             options.width = size->width;
             options.height = size->height;
+        } else if (a == "--png-level") {
+            const auto level = parseWholeNumber(args[++i], kMinPngLevel, kMaxPngLevel);
+            if (!level) return usageError("--png-level must be 0 .. 12, got '" + args[i] + "'");
+            options.pngLevel = static_cast<int>(*level);
+        } else if (a == "--preset") {
+            options.preset = args[++i];
+            if (!isVideoPreset(options.preset))
+                return usageError("--preset must be an x264 preset (ultrafast, superfast, veryfast, faster, fast, medium, "
+                                  "slow, slower, veryslow), got '" + options.preset + "'");
+        } else if (a == "--crf") {
+            const auto crf = parseWholeNumber(args[++i], 0, 51);
+            if (!crf) return usageError("--crf must be 0 .. 51, got '" + args[i] + "'");
+            options.crf = static_cast<int>(*crf);
+        } else if (a == "--frames") {
+            const std::string& v = args[++i];
+            const std::size_t colon = v.find(':');
+            constexpr long long kMax = static_cast<long long>(campath::kMaxExportFrames);
+            const std::string first = colon == std::string::npos ? "" : v.substr(0, colon);
+            const std::string end = colon == std::string::npos ? "" : v.substr(colon + 1);
+            const auto a0 = first.empty() ? std::optional<long long>(0) : parseWholeNumber(first, 0, kMax);
+            const auto b0 = end.empty() ? std::optional<long long>(-1) : parseWholeNumber(end, 1, kMax);
+            if (colon == std::string::npos || !a0 || !b0 || (*b0 >= 0 && *b0 <= *a0))
+                return usageError("--frames must be A:B with 0 <= A < B (A: or :B for an open end), got '" + v + "'");
+            options.frames.first = static_cast<std::size_t>(*a0);
+            if (*b0 >= 0) options.frames.end = static_cast<std::size_t>(*b0);
         } else if (a == "-o" || a == "--output") {
             out = args[++i];
             if (out.empty()) return usageError("-o needs a folder or a video file name");

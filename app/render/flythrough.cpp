@@ -4,12 +4,10 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <future>
 #include <optional>
 #include <thread>
 
@@ -18,12 +16,13 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <stb/stb_image_write.h>
 
 #include "campath/atomic_file.h"
 #include "campath/frame_sampling.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/offscreen_renderer.h"
+#include "render/png_encoder.h"
+#include "render/png_writer_pool.h"
 #include "model/demo_scene.h"
 
 namespace app {
@@ -45,29 +44,6 @@ std::string formatNumber(double v) {
 }
 
 
-// Encodes the bottom-up RGB `bottomUp` as PNG in memory and writes it with writeFileAtomically
-// (a random temporary name created with O_EXCL: a planted symlink is never followed).
-bool writePng(const fs::path& file, int width, int height, const std::vector<unsigned char>& bottomUp,
-              std::string& error) {
-    const std::size_t row = static_cast<std::size_t>(width) * 3;
-    std::string png;
-    const auto append = [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-    };
-    // A negative stride walks the rows from the last one up: top row first, no flipped copy.
-    const unsigned char* lastRow = bottomUp.data() + static_cast<std::size_t>(height - 1) * row;
-    if (!stbi_write_png_to_func(append, &png, width, height, 3, lastRow, -static_cast<int>(row))) {
-        error = "cannot encode " + file.string();
-        return false;
-    }
-    const campath::AtomicWriteResult written = campath::writeFileAtomically(file.string(), png);
-    if (!written.ok) {
-        error = "cannot write " + written.message;
-        return false;
-    }
-    return true;
-}
-
 std::string lowercase(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
@@ -80,8 +56,12 @@ std::string refusal(const campath::CameraPath& path, const RenderOptions& option
         return "the size must be between 1x1 and " + std::to_string(kMaxRenderSize) + "x" +
                std::to_string(kMaxRenderSize);
     if (path.keyframeCount() == 0) return "the path has no keyframes: nothing to render";
-    if (!campath::estimatedFrameCount(path, options.fps))
-        return "too many frames (more than " + std::to_string(campath::kMaxExportFrames) + ")";
+    if (!campath::estimatedFrameCount(path, options.fps)) return "too many frames (more than " + std::to_string(campath::kMaxExportFrames) + ")";
+    if (options.pngLevel < kMinPngLevel || options.pngLevel > kMaxPngLevel)
+        return "the PNG level must be " + std::to_string(kMinPngLevel) + " .. " + std::to_string(kMaxPngLevel) +
+               ", got " + std::to_string(options.pngLevel);
+    if (!isVideoPreset(options.preset)) return "unknown x264 preset '" + options.preset + "' (ultrafast .. veryslow)";
+    if (options.crf < 0 || options.crf > 51) return "the crf must be 0 .. 51, got " + std::to_string(options.crf);
     if (video && (options.width % 2 != 0 || options.height % 2 != 0))
         return "a video needs an even width and height (yuv420p), got " + std::to_string(options.width) + "x" +
                std::to_string(options.height) + ": try " + std::to_string(options.width + options.width % 2) + "x" +
@@ -90,6 +70,10 @@ std::string refusal(const campath::CameraPath& path, const RenderOptions& option
 }
 
 }  // namespace
+
+bool isVideoPreset(const std::string& preset) {
+    return std::find(std::begin(kVideoPresets), std::end(kVideoPresets), preset) != std::end(kVideoPresets);
+}
 
 bool isVideoOutput(const std::string& out) {
     const std::string ext = lowercase(fs::path(out).extension().string());
@@ -104,17 +88,16 @@ struct FlythroughJob::Run {
     bool video = false;
     std::string ffmpeg;          // the executable (video only)
     fs::path temporaryVideo;     // written by ffmpeg, renamed to `target` at the end
-    std::vector<double> times;   // of each frame (campath::frameTimes)
+    std::vector<double> times;   // of each frame of the whole render (campath::frameTimes)
+    std::size_t first = 0, end = 0;  // the frames wanted, [first, end) of `times`
     std::size_t next = 0;        // the frame the next step draws
     bool opened = false;         // renderer (and ffmpeg) started by the first step
     Clock::time_point start;     // after opening
     OffscreenRenderer renderer;
     std::optional<IgnoreSigpipe> sigpipe;
     FfmpegPipe encoder;
-    // PNG encoding (~100 ms for 1280x720, 6x the drawing on llvmpipe) runs on up to one thread per
-    // core, `encoders` frames at a time; a frame is encoded while the next ones are drawn.
-    std::size_t encoders = std::max(1u, std::thread::hardware_concurrency());
-    std::deque<std::future<std::string>> writing;  // each: empty, or the error of one frame
+    // PNG encoding runs on one thread per core, a frame encoded while the next ones are drawn.
+    std::optional<PngWriterPool> pngs;
     std::vector<unsigned char> pixels;
 };
 
@@ -134,6 +117,16 @@ bool FlythroughJob::start(const campath::CameraPath& path, const RenderOptions& 
     result_.message = refusal(path, options, run->video);
     if (!result_.message.empty()) return false;
 
+    run->times = campath::frameTimes(path, options.fps);
+    const FrameRange& range = options.frames;
+    const std::size_t count = run->times.size();
+    const bool toEnd = range.end == FrameRange{}.end;
+    if (range.first >= (toEnd ? count : range.end) || (!toEnd && range.end > count)) {
+        result_.message = "frames " + std::to_string(range.first) + ":" + (toEnd ? std::string() : std::to_string(range.end)) +
+                          " are not within the path's " + std::to_string(count) + " frames (0:" + std::to_string(count) +
+                          ") at this frame rate";
+        return false;
+    }
     // Where the output goes, before any GL work.
     run->target = fs::path(out);
     std::error_code ec;
@@ -162,8 +155,10 @@ bool FlythroughJob::start(const campath::CameraPath& path, const RenderOptions& 
     run->path = path;
     run->options = options;
     run->out = out;
-    run->times = campath::frameTimes(path, options.fps);
-    total_ = run->times.size();
+    run->first = options.frames.first;
+    run->end = std::min(options.frames.end, run->times.size());
+    run->next = run->first;
+    total_ = run->end - run->first;
     run_ = std::move(run);
     return true;
 }
@@ -174,7 +169,7 @@ bool FlythroughJob::step() {
         run_.reset();
         return false;
     }
-    if (run_->next == run_->times.size()) {
+    if (run_->next == run_->end) {
         finish();
         return false;
     }
@@ -187,7 +182,7 @@ bool FlythroughJob::step() {
 
 void FlythroughJob::cancel() {
     if (!run_) return;
-    while (!run_->writing.empty()) waitForWriter();
+    if (run_->pngs) run_->pngs->drain();
     result_.cancelled = true;
     result_.message = "cancelled after " + std::to_string(result_.frames) + " of " + std::to_string(total_) + " frames";
     if (run_->video) stopVideo(result_.message);
@@ -207,11 +202,15 @@ bool FlythroughJob::open() {
         std::vector<std::string> argv = {r.ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo",
                                          "-pix_fmt", "rgba", "-s", size, "-r", formatNumber(r.options.fps), "-i", "-",
                                          "-vf", "vflip", "-pix_fmt", "yuv420p"};
-        if (x264) argv.insert(argv.end(), {"-c:v", "libx264"});
+        if (x264)
+            argv.insert(argv.end(), {"-c:v", "libx264", "-preset", r.options.preset, "-crf", std::to_string(r.options.crf)});
         else argv.insert(argv.end(), {"-c:v", "mpeg4", "-q:v", "3"});
         argv.push_back(r.temporaryVideo.string());
         r.sigpipe.emplace();
         if (!r.encoder.start(argv, result_.message)) return false;
+    } else {
+        const std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
+        r.pngs.emplace(threads, r.options.pngLevel, threads + 1);
     }
     r.start = Clock::now();
     return true;
@@ -225,7 +224,9 @@ bool FlythroughJob::renderFrame() {
     const auto t0 = Clock::now();
     r.renderer.makeCurrent();
     r.renderer.draw(r.path.evaluate(r.times[k]));
-    r.renderer.read(r.video ? GL_RGBA : GL_RGB, r.pixels);
+    if (!r.video) r.pixels = r.pngs->takeBuffer();
+    // RGBA: Mesa copies it straight from the framebuffer; the PNG encoder drops the alpha byte.
+    r.renderer.read(GL_RGBA, r.pixels);
     const auto t1 = Clock::now();
     if (r.video) {
         if (!r.encoder.write(r.pixels.data(), r.pixels.size())) {
@@ -234,29 +235,20 @@ bool FlythroughJob::renderFrame() {
                       " (exit status " + std::to_string(status) + ")");
             return false;
         }
-    } else {
-        r.writing.push_back(std::async(std::launch::async, [file = r.target / frameName(k), w = r.options.width,
-                                                            h = r.options.height, frame = std::move(r.pixels)]() {
-            std::string error;
-            writePng(file, w, h, frame, error);
-            return error;
-        }));
-        r.pixels = {};
-        bool ok = true;
-        while (r.writing.size() >= r.encoders) ok = waitForWriter() && ok;
-        if (!ok) {
-            while (!r.writing.empty()) waitForWriter();
-            return false;
-        }
+    } else if (!r.pngs->submit((r.target / frameName(k)).string(), std::move(r.pixels), r.options.width,
+                               r.options.height, 4)) {
+        r.pngs->drain();
+        result_.message = r.pngs->error();
+        return false;
     }
     const auto t2 = Clock::now();
     result_.renderSeconds += std::chrono::duration<double>(t1 - t0).count();
     result_.encodeSeconds += std::chrono::duration<double>(t2 - t1).count();
-    result_.frames = k + 1;
+    result_.frames = k + 1 - r.first;
     r.next = k + 1;
     r.renderer.restoreCaller();
     const double elapsed = std::chrono::duration<double>(Clock::now() - r.start).count();
-    secondsLeft_ = elapsed / static_cast<double>(k + 1) * static_cast<double>(r.times.size() - k - 1);
+    secondsLeft_ = elapsed / static_cast<double>(result_.frames) * static_cast<double>(r.end - k - 1);
     return true;
 }
 
@@ -267,10 +259,10 @@ void FlythroughJob::finish() {
     r.renderer.close();
     {
         const auto t0 = Clock::now();
-        bool ok = true;
-        while (!r.writing.empty()) ok = waitForWriter() && ok;
+        const bool ok = !r.pngs || r.pngs->drain();
         result_.encodeSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
         if (!ok) {
+            result_.message = r.pngs->error();
             run_.reset();
             return;
         }
@@ -291,8 +283,9 @@ void FlythroughJob::finish() {
             run_.reset();
             return;
         }
-    } else {
+    } else if (r.end == r.times.size()) {
         // Frames of an earlier, longer render right after ours would look like part of this one.
+        // (A chunk that stops before the end leaves the frames after it: other chunks' frames.)
         for (std::size_t k = r.times.size();; ++k) {
             const fs::path stale = r.target / frameName(k);
             if (!fs::is_regular_file(stale, ec) || !fs::remove(stale, ec)) break;
@@ -301,16 +294,6 @@ void FlythroughJob::finish() {
     result_.ok = true;
     result_.totalSeconds = std::chrono::duration<double>(Clock::now() - r.start).count();
     run_.reset();
-}
-
-// Wait for the oldest PNG encoder; false when it failed (its error becomes the result's message
-// unless there is one already).
-bool FlythroughJob::waitForWriter() {
-    std::deque<std::future<std::string>>& writing = run_->writing;
-    const std::string error = writing.front().get();
-    writing.pop_front();
-    if (!error.empty() && result_.message.empty()) result_.message = error;
-    return error.empty();
 }
 
 // A failed or cancelled video: stop ffmpeg, remove its partial file, report `message`.

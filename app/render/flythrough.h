@@ -9,11 +9,30 @@
 
 namespace app {
 
+// x264's presets, fastest first (`render --preset`); kDefaultVideoPreset is the default.
+inline constexpr const char* kVideoPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                                "medium",    "slow",      "slower",   "veryslow"};
+// Chosen from measurement (README, Benchmarks): the demo at 1280x720, crf 23.
+inline constexpr const char* kDefaultVideoPreset = "veryfast";
+
+// Frames of the render, [first, end) of the path's frames (frameTimes); the default is all of them.
+struct FrameRange {
+    std::size_t first = 0;
+    std::size_t end = static_cast<std::size_t>(-1);  // past the last frame wanted; -1: to the path's end
+};
+
 struct RenderOptions {
     double fps = 30.0;   // frames per second, finite and > 0
     int width = 1280;    // frame size in pixels, 1..kMaxRenderSize (even for video)
     int height = 720;
+    int pngLevel = 1;    // PNG compression, 0 (none) .. 12 (smallest; app/render/png_encoder.h)
+    std::string preset = kDefaultVideoPreset;  // x264 preset, one of kVideoPresets (video with libx264)
+    int crf = 23;        // x264 constant rate factor, 0 (lossless) .. 51 (worst); lower is better
+    FrameRange frames;   // which frames; numbered as in the whole render (frame_<k>.png)
 };
+
+// True when `preset` is one of kVideoPresets.
+bool isVideoPreset(const std::string& preset);
 
 // Largest frame side accepted (the GL implementation may allow less; renderPath then fails).
 inline constexpr int kMaxRenderSize = 16384;
@@ -21,8 +40,8 @@ inline constexpr int kMaxRenderSize = 16384;
 struct RenderResult {
     bool ok = false;
     bool cancelled = false;
-    std::size_t frames = 0;       // frames rendered and written
-    double renderSeconds = 0.0;   // GL draw + glFinish + read-back, all frames
+    std::size_t frames = 0;       // frames rendered and written (of options.frames)
+    double renderSeconds = 0.0;   // GL draw + read-back, all frames
     double encodeSeconds = 0.0;   // waiting for the PNG encoder threads, or piping to ffmpeg and its finish
     double totalSeconds = 0.0;    // wall time of the whole render (on success)
     std::string message;          // on failure: one line naming the file and what went wrong
@@ -41,12 +60,18 @@ bool isVideoOutput(const std::string& out);
 // options.fps: frame k shows the camera at the k-th time of campath::frameTimes -- t = k / fps,
 // plus a last frame at the path's end -- the poses `camera-editor sample` prints.
 //
+// options.frames picks frames [first, end) of those, numbered as in the whole render: a farm can
+// render chunks of one path on many machines and get the frames a single render writes, byte for
+// byte (the pose of frame k depends on k and fps only, drawing is deterministic).
+//
 // `out` is either a folder (created if missing) that receives frame_000000.png, frame_000001.png,
-// ... (RGB, top row first; each written to a temporary name and renamed; frame_NNNNNN.png files
-// numbered right after the last frame, left by an earlier longer render, are removed; PNGs are
-// encoded on one thread per core while the next frames are drawn), or a video
+// ... (RGB, top row first; each written to a temporary name and renamed; when the range reaches the
+// path's end, frame_NNNNNN.png files numbered right after the last frame, left by an earlier
+// longer render, are removed; PNGs are encoded by libdeflate at options.pngLevel on a pool of one
+// thread per core while the next frames are drawn, app/render/png_writer_pool.h), or a video
 // file (isVideoOutput) encoded by ffmpeg from raw RGBA frames piped to it: H.264 (libx264) when
-// ffmpeg has it, else MPEG-4 Part 2, yuv420p, so width and height must be even. The video is
+// ffmpeg has it, with options.preset and options.crf, else MPEG-4 Part 2, yuv420p, so width and
+// height must be even. The video is
 // written to a temporary file next to `out` and renamed at the end: a failed or cancelled render
 // leaves no partial video (PNG frames already written stay).
 //
@@ -93,7 +118,6 @@ private:
     bool open();
     bool renderFrame();
     void finish();
-    bool waitForWriter();
     void stopVideo(const std::string& message);
 
     std::unique_ptr<Run> run_;

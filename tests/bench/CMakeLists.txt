@@ -40,3 +40,16 @@ set_tests_properties(bench.arc_length_report.quick PROPERTIES LABELS bench TIMEO
 # The C++ side of the Python module's speed check (python_sample_bench.py, issue 20).
 add_executable(sample_timing sample_timing.cpp)
 target_link_libraries(sample_timing PRIVATE campath::campath)
+
+# The PNG encoder of `render` alone (issue 19): app::PngEncoder at each level and filter against
+# stb_image_write, on a 1280x720 frame. Full run:
+#   png_encoder_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+if(TARGET editor_render)
+  add_executable(png_encoder_bench png_encoder_bench.cpp)
+  target_link_libraries(png_encoder_bench PRIVATE editor_render stb::stb benchmark::benchmark)
+  target_compile_definitions(png_encoder_bench PRIVATE PNG_BENCH_FRAME="${PROJECT_SOURCE_DIR}/assets/editor-screenshot.png")
+  target_compile_options(png_encoder_bench PRIVATE -Wall -Wextra)
+  add_test(NAME bench.png_encoder_bench.smoke COMMAND png_encoder_bench --benchmark_min_time=0.001
+           --benchmark_filter=BM_PngEncoder/1/2|BM_StbImageWrite)
+  set_tests_properties(bench.png_encoder_bench.smoke PROPERTIES LABELS bench TIMEOUT 300)
+endif()

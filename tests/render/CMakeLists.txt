@@ -38,3 +38,13 @@ if(XVFB_RUN)
     COMMAND ${WITH_XVFB} $<TARGET_FILE:render_api_tests>)
   set_tests_properties("render: renderPath progress, Cancel and the caller's GL context" PROPERTIES TIMEOUT 300 LABELS render RUN_SERIAL TRUE)
 endif()
+
+# The PNG encoder of rendered frames (libdeflate), decoded by stb_image: lossless at every level
+# and filter, the same pixels as stb_image_write gave. No display needed.
+add_executable(png_encoder_tests png_encoder_tests.cpp)
+target_link_libraries(png_encoder_tests PRIVATE editor_render stb::stb doctest::doctest)
+target_compile_definitions(png_encoder_tests PRIVATE
+  CAMERA_EDITOR_SCREENSHOT="${PROJECT_SOURCE_DIR}/assets/editor-screenshot.png")
+target_compile_options(png_encoder_tests PRIVATE -Wall -Wextra)
+add_test(NAME "render: PNG encoder lossless at every level and filter" COMMAND png_encoder_tests)
+set_tests_properties("render: PNG encoder lossless at every level and filter" PROPERTIES LABELS render TIMEOUT 300)
