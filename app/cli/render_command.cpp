@@ -117,6 +117,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
         std::cerr << "error: " << file << ": no keyframes, nothing to render\n";
         return 1;
     }
+    if (const std::string refused = renderRefusal(*path, options, isVideoOutput(out)); !refused.empty()) {
+        std::cerr << "error: " << file << ": " << refused << "\n";
+        return 1;
+    }
     if (isVideoOutput(out) && findFfmpeg().empty()) {
         std::cerr << "error: cannot encode " << out
                   << ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg), or render PNG frames with -o DIR\n";

@@ -49,8 +49,9 @@ std::string lowercase(std::string s) {
     return s;
 }
 
-// Why `options` cannot render `path` (to a video when `video`), or "" when they can.
-std::string refusal(const campath::CameraPath& path, const RenderOptions& options, bool video) {
+}  // namespace
+
+std::string renderRefusal(const campath::CameraPath& path, const RenderOptions& options, bool video) {
     if (!(std::isfinite(options.fps) && options.fps > 0.0)) return "the frame rate must be a positive number";
     if (options.width < 1 || options.height < 1 || options.width > kMaxRenderSize || options.height > kMaxRenderSize)
         return "the size must be between 1x1 and " + std::to_string(kMaxRenderSize) + "x" +
@@ -66,10 +67,15 @@ std::string refusal(const campath::CameraPath& path, const RenderOptions& option
         return "a video needs an even width and height (yuv420p), got " + std::to_string(options.width) + "x" +
                std::to_string(options.height) + ": try " + std::to_string(options.width + options.width % 2) + "x" +
                std::to_string(options.height + options.height % 2);
+    const std::size_t count = campath::frameTimes(path, options.fps).size();
+    const FrameRange& range = options.frames;
+    const bool toEnd = range.end == FrameRange{}.end;
+    if (range.first >= (toEnd ? count : range.end) || (!toEnd && range.end > count))
+        return "frames " + std::to_string(range.first) + ":" + (toEnd ? std::string() : std::to_string(range.end)) +
+               " are not within the path's " + std::to_string(count) + " frames (0:" + std::to_string(count) +
+               ") at this frame rate";
     return "";
 }
-
-}  // namespace
 
 bool isVideoPreset(const std::string& preset) {
     return std::find(std::begin(kVideoPresets), std::end(kVideoPresets), preset) != std::end(kVideoPresets);
@@ -114,19 +120,10 @@ bool FlythroughJob::start(const campath::CameraPath& path, const RenderOptions& 
     secondsLeft_ = 0.0;
     auto run = std::make_unique<Run>();
     run->video = isVideoOutput(out);
-    result_.message = refusal(path, options, run->video);
+    result_.message = renderRefusal(path, options, run->video);
     if (!result_.message.empty()) return false;
 
     run->times = campath::frameTimes(path, options.fps);
-    const FrameRange& range = options.frames;
-    const std::size_t count = run->times.size();
-    const bool toEnd = range.end == FrameRange{}.end;
-    if (range.first >= (toEnd ? count : range.end) || (!toEnd && range.end > count)) {
-        result_.message = "frames " + std::to_string(range.first) + ":" + (toEnd ? std::string() : std::to_string(range.end)) +
-                          " are not within the path's " + std::to_string(count) + " frames (0:" + std::to_string(count) +
-                          ") at this frame rate";
-        return false;
-    }
     // Where the output goes, before any GL work.
     run->target = fs::path(out);
     std::error_code ec;

@@ -52,6 +52,11 @@ struct RenderResult {
 // renderer's own context is made current only while a frame is drawn).
 using RenderProgress = std::function<bool(std::size_t done, std::size_t total, double secondsLeft)>;
 
+// Why `options` cannot render `path` (to a video when `video`): a bad frame rate, size, PNG level,
+// preset or crf, no keyframes, too many frames, a frame range outside the path's frames, an odd
+// size for a video. Empty when they can. renderPath and FlythroughJob::start check it first.
+std::string renderRefusal(const campath::CameraPath& path, const RenderOptions& options, bool video);
+
 // True when `out` names a video file (ends with .mp4, .mkv or .mov, any case) rather than a folder.
 bool isVideoOutput(const std::string& out);
 

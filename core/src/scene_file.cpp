@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -48,6 +49,7 @@ public:
     }
     void error(const Where& where, Code code, const std::string& message) { report(kError, where, code, message); }
     void warning(const Where& where, Code code, const std::string& message) { report(kWarning, where, code, message); }
+    void clear() { out_.clear(); }
 
     static const char* typeName(const json& j) {
         switch (j.type()) {
@@ -135,68 +137,6 @@ bool looksLikeUtf16(std::string_view text) {
     }
     return false;
 }
-
-// Finds keys given twice in one JSON object while nlohmann parses (its parser callback), and
-// reports each as a DuplicateKey warning at the duplicate's place ("keyframes[2].velocity").
-class DuplicateKeyFinder {
-public:
-    explicit DuplicateKeyFinder(Reader& reader) : r_(reader) {}
-
-    bool operator()(int, json::parse_event_t event, json& parsed) {
-        switch (event) {
-            case json::parse_event_t::object_start:
-            case json::parse_event_t::array_start:
-                countElement();
-                frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}});
-                break;
-            case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                if (!frames_.empty()) frames_.pop_back();
-                break;
-            case json::parse_event_t::key:
-                if (parsed.is_string()) key(parsed.get_ref<const std::string&>());
-                break;
-            case json::parse_event_t::value:
-                countElement();
-                break;
-        }
-        return true;
-    }
-
-private:
-    struct Frame {
-        bool isArray = false;
-        std::size_t elements = 0;  // arrays: elements seen so far
-        std::string key;           // objects: the current key
-        std::set<std::string> keys;
-    };
-    void countElement() {
-        if (!frames_.empty() && frames_.back().isArray) ++frames_.back().elements;
-    }
-    void key(const std::string& name) {
-        if (frames_.empty() || frames_.back().isArray) return;
-        Frame& f = frames_.back();
-        f.key = name;
-        if (!f.keys.insert(name).second)
-            r_.warning(place() / name, Code::DuplicateKey, "key given twice in one object; the last value is used");
-    }
-    // The place of the innermost open object: a keyframe and a field relative to it when under
-    // keyframes[i], else a field from the root.
-    Where place() const {
-        Where where;
-        std::size_t first = 0;
-        if (frames_.size() >= 3 && !frames_[0].isArray && frames_[0].key == "keyframes" && frames_[1].isArray) {
-            where.keyframe = frames_[1].elements - 1;
-            first = 2;
-        }
-        for (std::size_t i = first; i + 1 < frames_.size(); ++i)
-            where = frames_[i].isArray ? where.at(frames_[i].elements - 1) : where / frames_[i].key;
-        return where;
-    }
-
-    Reader& r_;
-    std::vector<Frame> frames_;
-};
 
 // Depth of [ and { nesting outside strings, to refuse absurd nesting before parsing.
 int maxNesting(std::string_view text) {
@@ -371,6 +311,192 @@ void readSceneReference(Reader& r, const json& j, std::optional<SceneReference>&
     out = ref;
 }
 
+// Builds a JSON tree from SAX events into `target` (as nlohmann's own DOM parser does: a key given
+// twice in one object keeps the last value).
+class DomBuilder {
+public:
+    void reset(json& target) {
+        target_ = &target;
+        stack_.clear();
+    }
+    // A scalar, or a container to be filled by the events up to its end (open = true).
+    void add(json&& value, bool open) {
+        json* placed = nullptr;
+        if (stack_.empty()) {
+            *target_ = std::move(value);
+            placed = target_;
+        } else if (stack_.back()->is_array()) {
+            stack_.back()->push_back(std::move(value));
+            placed = &stack_.back()->back();
+        } else {
+            json& slot = (*stack_.back())[key_];
+            slot = std::move(value);
+            placed = &slot;
+        }
+        if (open) stack_.push_back(placed);
+    }
+    void key(const std::string& name) { key_ = name; }
+    void close() {
+        if (!stack_.empty()) stack_.pop_back();
+    }
+
+private:
+    json* target_ = nullptr;
+    std::vector<json*> stack_;
+    std::string key_;
+};
+
+// The streaming parse of a scene (nlohmann's SAX interface): the root object and its small members
+// (version, settings, scene, unknown keys) become a JSON tree; each element of the root's
+// "keyframes" array is built alone, read into a Keyframe at once (readKeyframe, its diagnostics
+// into `keyDiagnostics`) and dropped, so no tree of the whole key list is ever held. Keys given
+// twice in one object are DuplicateKey warnings at the duplicate's place ("keyframes[2].velocity").
+// Malformed JSON throws nlohmann's parse exceptions, as json::parse does.
+class SceneSax {
+public:
+    SceneSax(Reader& duplicates, Reader& keyReader) : dup_(duplicates), keyReader_(keyReader) { root_.reset(root); }
+
+    json root;                       // the document without the keyframes (an empty array in their place)
+    std::vector<Keyframe> keys;      // of the last "keyframes" array, when it has at most kMaxKeyframes
+    std::size_t keyCount = 0;        // elements of that array
+
+    bool null() { return scalar(json(nullptr)); }
+    bool boolean(bool v) { return scalar(json(v)); }
+    bool number_integer(json::number_integer_t v) { return scalar(json(v)); }
+    bool number_unsigned(json::number_unsigned_t v) { return scalar(json(v)); }
+    bool number_float(json::number_float_t v, const std::string&) { return scalar(json(v)); }
+    bool string(std::string& v) { return scalar(json(std::move(v))); }
+    bool binary(json::binary_t& v) { return scalar(json::binary(std::move(v))); }
+    bool start_object(std::size_t) { return start(false); }
+    bool start_array(std::size_t) { return start(true); }
+    bool end_object() { return end(); }
+    bool end_array() { return end(); }
+    bool key(std::string& name) {
+        keyEvent(name);
+        if (inKeyframes()) {
+            if (frames_.size() > 2) element_.key(name);
+        } else {
+            root_.key(name);
+        }
+        return true;
+    }
+    template <class Exception>
+    bool parse_error(std::size_t, const std::string&, const Exception& e) {
+        throw e;
+    }
+
+private:
+    struct Frame {
+        bool isArray = false;
+        std::size_t elements = 0;            // arrays: elements seen so far
+        std::string key;                     // objects: the current key
+        std::vector<std::string> keys;       // objects: the keys seen (a set once there are many)
+        std::set<std::string> manyKeys;
+        bool seen(const std::string& name) {
+            if (manyKeys.empty() && keys.size() < 16) {
+                if (std::find(keys.begin(), keys.end(), name) != keys.end()) return true;
+                keys.push_back(name);
+                return false;
+            }
+            if (manyKeys.empty()) manyKeys.insert(keys.begin(), keys.end());
+            return !manyKeys.insert(name).second;
+        }
+    };
+
+    // Inside the root object's "keyframes" array (frames_[1]), at any depth.
+    bool inKeyframes() const { return streaming_ && frames_.size() >= 2; }
+
+    void countElement() {
+        if (!frames_.empty() && frames_.back().isArray) ++frames_.back().elements;
+    }
+    void keyEvent(const std::string& name) {
+        if (frames_.empty() || frames_.back().isArray) return;
+        Frame& f = frames_.back();
+        f.key = name;
+        if (f.seen(name)) dup_.warning(place() / name, Code::DuplicateKey, "key given twice in one object; the last value is used");
+    }
+    // The place of the innermost open object: a keyframe and a field relative to it when under
+    // keyframes[i], else a field from the root.
+    Where place() const {
+        Where where;
+        std::size_t first = 0;
+        if (frames_.size() >= 3 && !frames_[0].isArray && frames_[0].key == "keyframes" && frames_[1].isArray) {
+            where.keyframe = frames_[1].elements - 1;
+            first = 2;
+        }
+        for (std::size_t i = first; i + 1 < frames_.size(); ++i)
+            where = frames_[i].isArray ? where.at(frames_[i].elements - 1) : where / frames_[i].key;
+        return where;
+    }
+
+    bool scalar(json&& value) {
+        countElement();
+        if (!inKeyframes()) {
+            root_.add(std::move(value), false);
+        } else if (frames_.size() == 2) {  // a keyframe that is not an object: readKeyframe says so
+            element = std::move(value);
+            readElement();
+        } else {
+            element_.add(std::move(value), false);
+        }
+        return true;
+    }
+    bool start(bool isArray) {
+        countElement();
+        const bool keyframesStart = isArray && frames_.size() == 1 && !frames_[0].isArray && frames_[0].key == "keyframes";
+        if (keyframesStart) {
+            // The root's "keyframes": streamed. Given twice, the last one counts (as a key given twice).
+            root_.add(json::array(), false);
+            streaming_ = true;
+            keys.clear();
+            keyCount = 0;
+            keyReader_.clear();
+        } else if (!inKeyframes()) {
+            root_.add(isArray ? json::array() : json::object(), true);
+        } else {
+            if (frames_.size() == 2) element_.reset(element);
+            element_.add(isArray ? json::array() : json::object(), true);
+        }
+        frames_.push_back({isArray, 0, {}, {}, {}});
+        return true;
+    }
+    bool end() {
+        if (inKeyframes()) {
+            if (frames_.size() == 2) {
+                streaming_ = false;  // the keyframes array ends
+            } else {
+                element_.close();
+                if (frames_.size() == 3) readElement();
+            }
+        } else {
+            root_.close();
+        }
+        if (!frames_.empty()) frames_.pop_back();
+        return true;
+    }
+    // The keyframe just completed, keyframes[keyCount].
+    void readElement() {
+        const std::size_t index = keyCount++;
+        if (keyCount > kMaxKeyframes) {
+            if (!keys.empty()) {  // refused as TooMany with the count; the keys are not kept
+                keys = {};
+                keyReader_.clear();
+            }
+            return;
+        }
+        keys.emplace_back();
+        readKeyframe(keyReader_, element, index, keys.back());
+        element = json();
+    }
+
+    Reader& dup_;
+    Reader& keyReader_;
+    DomBuilder root_, element_;
+    json element;
+    bool streaming_ = false;
+    std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 LoadResult parseScene(std::string_view text, std::string_view sourceName) {
@@ -379,7 +505,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
     const std::string source(sourceName);
     if (text.size() > kMaxSceneFileBytes) {
         result.diagnostics.push_back(Diagnostic::atFile(
-            Code::FileTooLarge, source, "file is larger than 64 MiB (" + std::to_string(text.size()) + " bytes); refused"));
+            Code::FileTooLarge, source, "file is larger than 512 MiB (" + std::to_string(text.size()) + " bytes); refused"));
         return result;
     }
     if (looksLikeUtf16(text)) {
@@ -392,12 +518,11 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
             Code::NestingTooDeep, source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused"));
         return result;
     }
-    json root;
-    Diagnostics duplicates;
+    Diagnostics duplicates, keyDiagnostics;
+    Reader duplicateReader(duplicates), keyReader(keyDiagnostics);
+    SceneSax sax(duplicateReader, keyReader);
     try {
-        Reader duplicateReader(duplicates);
-        DuplicateKeyFinder finder(duplicateReader);
-        root = json::parse(text.begin(), text.end(), std::ref(finder));
+        json::sax_parse(text.begin(), text.end(), &sax);
     } catch (const json::parse_error& e) {
         result.diagnostics.push_back(
             atPosition(source, lineAndColumn(text, e.byte), "malformed JSON: " + parseErrorReason(e.what())));
@@ -414,6 +539,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         return result;
     }
     result.diagnostics.insert(result.diagnostics.end(), duplicates.begin(), duplicates.end());
+    const json& root = sax.root;
     if (!root.is_object()) {
         r.error(Where{}, Code::WrongType, std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
         return result;
@@ -433,12 +559,12 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         r.error(keyframes, Code::Missing, "missing (required; may be an empty array)");
     } else if (!it->is_array()) {
         r.error(keyframes, Code::WrongType, std::string("must be an array, not ") + Reader::typeName(*it));
-    } else if (it->size() > kMaxKeyframes) {
-        r.error(keyframes, Code::TooMany, "has " + std::to_string(it->size()) + " entries; at most 1000000 are accepted");
+    } else if (sax.keyCount > kMaxKeyframes) {
+        r.error(keyframes, Code::TooMany, "has " + std::to_string(sax.keyCount) + " entries; at most 1000000 are accepted");
     } else {
-        keys.resize(it->size());
-        for (std::size_t i = 0; i < keys.size(); ++i)
-            readKeyframe(r, (*it)[i], i, keys[i]);
+        // Read while parsing (SceneSax): their diagnostics come after the root's, as they always did.
+        result.diagnostics.insert(result.diagnostics.end(), keyDiagnostics.begin(), keyDiagnostics.end());
+        keys = std::move(sax.keys);
     }
     if (hasErrors(result.diagnostics)) return result;
     doc.keyframes = KeyframeList(std::move(keys));
@@ -463,7 +589,7 @@ LoadResult loadSceneFile(const std::string& path) {
     // Checked before opening: open() of a FIFO waits for a writer, a device never ends.
     if (!S_ISREG(st.st_mode)) return refuse(Code::NotARegularFile, fileKindName(st.st_mode) + ", not a scene file; refused");
     if (static_cast<std::size_t>(st.st_size) > kMaxSceneFileBytes)
-        return refuse(Code::FileTooLarge, "file is larger than 64 MiB (" + std::to_string(st.st_size) + " bytes); refused");
+        return refuse(Code::FileTooLarge, "file is larger than 512 MiB (" + std::to_string(st.st_size) + " bytes); refused");
     // O_NONBLOCK: should the path have been replaced by a FIFO since stat(), open() still returns.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) return refuse(Code::FileUnreadable, std::string("cannot open: ") + std::strerror(errno));
@@ -493,7 +619,7 @@ LoadResult loadSceneFile(const std::string& path) {
     }
     ::close(fd);
     if (got > kMaxSceneFileBytes)
-        return refuse(Code::FileTooLarge, "file is larger than 64 MiB (grew while read); refused");
+        return refuse(Code::FileTooLarge, "file is larger than 512 MiB (grew while read); refused");
     text.resize(got);
     result = parseScene(text, path);
     // A scene model that is not there is a warning, never a refusal: the path still opens.

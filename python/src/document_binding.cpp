@@ -145,7 +145,7 @@ void bindDocument(py::module_& m) {
 
     m.def("load", [](const std::filesystem::path& path) { return documentOf(campath::loadSceneFile(path.string())); },
           py::arg("path"),
-          "Reads and parses a scene file. Errors (unreadable, over 64 MiB, malformed JSON, wrong types,\n"
+          "Reads and parses a scene file. Errors (unreadable, over 512 MiB, malformed JSON, wrong types,\n"
           "missing fields, out-of-range numbers, unknown enum values) raise campath.Error naming the\n"
           "file and the place; warnings (unknown keys, no \"version\") are UserWarnings.");
     m.def("parse",

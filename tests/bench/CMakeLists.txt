@@ -47,7 +47,7 @@ target_link_libraries(sample_timing PRIVATE campath::campath)
 if(TARGET editor_render)
   add_executable(png_encoder_bench png_encoder_bench.cpp)
   target_link_libraries(png_encoder_bench PRIVATE editor_render stb::stb benchmark::benchmark)
-  target_compile_definitions(png_encoder_bench PRIVATE PNG_BENCH_FRAME="${PROJECT_SOURCE_DIR}/assets/editor-screenshot.png")
+  target_compile_definitions(png_encoder_bench PRIVATE PNG_BENCH_FRAME="${CMAKE_CURRENT_SOURCE_DIR}/demo_frame_1280x720.png")
   target_compile_options(png_encoder_bench PRIVATE -Wall -Wextra)
   add_test(NAME bench.png_encoder_bench.smoke COMMAND png_encoder_bench --benchmark_min_time=0.001
            --benchmark_filter=BM_PngEncoder/1/2|BM_StbImageWrite)

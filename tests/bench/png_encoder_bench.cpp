@@ -1,5 +1,5 @@
-// The PNG encoder of rendered frames alone (issue 19, target 3): one 1280x720 frame -- the editor's
-// screenshot, held bottom-up as RGBA like glReadPixels gives it -- encoded by app::PngEncoder at
+// The PNG encoder of rendered frames alone (issue 19, target 3): one 1280x720 frame -- frame 20 of
+// `render assets/demo.json --fps 1` (demo_frame_1280x720.png), held bottom-up as RGBA like glReadPixels gives it -- encoded by app::PngEncoder at
 // each level and filter, and by stb_image_write (the encoder before). Reports the time per frame
 // and the file size (counter "bytes"). One thread: the render runs one encoder per core.
 //   png_encoder_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true

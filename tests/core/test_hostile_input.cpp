@@ -126,7 +126,7 @@ TEST_CASE("hostile: loadSceneFile refuses a FIFO, /dev/zero, a socket and a devi
     CHECK(campath::loadSceneFile(dir / "to-real.json").document);
 }
 
-TEST_CASE("hostile: loadSceneFile refuses a file over 64 MiB by its size (a sparse file, nothing read)") {
+TEST_CASE("hostile: loadSceneFile refuses a file over 512 MiB by its size (a sparse file, nothing read)") {
     hostile::TempDir dir;
     const std::string path = dir / "huge.json";
     { std::ofstream(path) << "{}"; }

@@ -25,11 +25,12 @@ endfunction()
 render_test(frames "PNG frames, one per sample row, not blank" TRUE)
 render_test(video "mp4 with one frame per sample row (ffprobe)" TRUE)
 render_test(screenshot "a rendered frame equals the editor's look-through screenshot" TRUE)
+render_test(chunks "--frames: chunks 0:13, 13:27, 27:40 equal the whole 0:40 byte for byte" TRUE)
 render_test(usage "bad usage, odd video size, missing ffmpeg, no keyframes" FALSE)
 
 # renderPath as the editor's File > Render calls it (progress, Cancel, the caller's context).
 add_executable(render_api_tests render_api_tests.cpp)
-target_link_libraries(render_api_tests PRIVATE editor_render doctest::doctest)
+target_link_libraries(render_api_tests PRIVATE editor_render stb::stb doctest::doctest)
 target_compile_definitions(render_api_tests PRIVATE RENDER_SCENE="${RENDER_SCENE}"
                                                    RENDER_WORK="${CMAKE_CURRENT_BINARY_DIR}/api")
 target_compile_options(render_api_tests PRIVATE -Wall -Wextra)

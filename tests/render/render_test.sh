@@ -8,6 +8,9 @@
 #   screenshot  frame k of `render --size (viewport size)` equals the editor's screenshot with
 #               --look-through --time k/fps, pixel for pixel over the viewport (its HUD text rows
 #               left out); a frame of another time does not
+#   chunks      --frames: 0:40 rendered once and as 0:13, 13:27, 27:40 gives the same files, byte
+#               for byte, numbered alike; a chunk before the end leaves later frames alone;
+#               --png-level 9 decodes to the same pixels as the default level
 #   usage       bad usage and input: odd video size, missing ffmpeg, no keyframes, bad options
 set -euo pipefail
 mode=$1 editor=$2 checker=$3 scene=$4 work=$5
@@ -91,6 +94,31 @@ screenshot)
     done
     echo "screenshot: frame $k equals the editor's view at t = $t"
     ;;
+chunks)
+    fps=1
+    n=$(rows $fps)
+    [ "$n" -ge 40 ] || fail "the demo has only $n frames at $fps fps"
+    xvfb "$editor" render "$scene" --fps $fps --size 160x90 --frames 0:40 -o "$work/whole" 2> /dev/null
+    for range in 13:27 0:13 27:40; do
+        xvfb "$editor" render "$scene" --fps $fps --size 160x90 --frames $range -o "$work/chunks" 2> /dev/null
+    done
+    count=$(find "$work/whole" -name 'frame_*.png' | wc -l)
+    [ "$count" -eq 40 ] || fail "--frames 0:40 wrote $count frames"
+    for ((k = 0; k < 40; ++k)); do
+        f=$(printf 'frame_%06d.png' $k)
+        cmp -s "$work/whole/$f" "$work/chunks/$f" || fail "$f of the chunked render differs from the whole render's"
+    done
+    [ "$(find "$work/chunks" -name 'frame_*.png' | wc -l)" -eq 40 ] || fail "the chunks wrote other frames than 0..39"
+    # A chunk that ends before the path's end leaves frames after it (another chunk's) in place.
+    xvfb "$editor" render "$scene" --fps $fps --size 160x90 --frames 5:6 -o "$work/chunks" 2> /dev/null
+    [ -e "$work/chunks/frame_000039.png" ] || fail "a chunk removed frames after its range"
+    # The same frames from the whole render without --frames; a smaller file at level 9, same pixels.
+    xvfb "$editor" render "$scene" --fps $fps --size 160x90 --png-level 9 -o "$work/level9" 2> /dev/null
+    [ "$(find "$work/level9" -name 'frame_*.png' | wc -l)" -eq "$n" ] || fail "the whole render did not write $n frames"
+    "$checker" compare "$work/level9/frame_000020.png" "$work/whole/frame_000020.png" --at 0,0 --max-diff 0
+    ! cmp -s "$work/level9/frame_000020.png" "$work/whole/frame_000020.png" || fail "--png-level 9 wrote the same bytes as level 1"
+    echo "chunks: 0:40 = 0:13 + 13:27 + 27:40 byte for byte"
+    ;;
 usage)
     expect() {  # expect CODE MESSAGE-PART COMMAND...
         local code=$1 text=$2 rc=0; shift 2
@@ -104,6 +132,12 @@ usage)
     expect 2 "render needs a FILE" "$editor" render --fps 10 -o "$work/f"
     expect 2 "--size must be WxH" "$editor" render "$scene" --fps 10 --size 0x10 -o "$work/f"
     expect 2 "--fps must be a positive number" "$editor" render "$scene" --fps -1 -o "$work/f"
+    expect 2 "--png-level must be 0 .. 12" "$editor" render "$scene" --fps 10 --png-level 13 -o "$work/f"
+    expect 2 "--preset must be an x264 preset" "$editor" render "$scene" --fps 10 --preset quick -o "$work/f.mp4"
+    expect 2 "--crf must be 0 .. 51" "$editor" render "$scene" --fps 10 --crf 52 -o "$work/f.mp4"
+    expect 2 "--frames must be A:B" "$editor" render "$scene" --fps 10 --frames 5:5 -o "$work/f"
+    expect 2 "--frames must be A:B" "$editor" render "$scene" --fps 10 --frames 7 -o "$work/f"
+    expect 1 "are not within the path's" "$editor" render "$scene" --fps 1 --frames 40:100 -o "$work/f"
     expect 1 "ffmpeg is not on PATH" env PATH=/nonexistent "$editor" render "$scene" --fps 10 --size 320x180 -o "$work/v.mp4"
     echo '{"version": 1, "keyframes": []}' > "$work/empty.json"
     expect 1 "no keyframes" "$editor" render "$work/empty.json" --fps 10 -o "$work/f"

@@ -13,8 +13,10 @@ namespace campath {
 
 // The scene file format version this build reads and writes.
 inline constexpr int kSceneFileVersion = 1;
-// Limits checked before anything large is allocated.
-inline constexpr std::size_t kMaxSceneFileBytes = 64u * 1024u * 1024u;
+// Limits checked before anything large is allocated. The file's text is held while it is parsed;
+// the keyframes are streamed (no JSON tree of them), so 1,000,000 keys as make_scene writes them
+// (292 bytes each, pretty-printed) fit with room to spare.
+inline constexpr std::size_t kMaxSceneFileBytes = 512u * 1024u * 1024u;
 inline constexpr std::size_t kMaxKeyframes = 1000000;
 inline constexpr int kMaxJsonNesting = 32;
 
