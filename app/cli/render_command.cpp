@@ -35,8 +35,8 @@ constexpr const char* kRenderHelp =
     "  --frames A:B  only frames A .. B-1 (A: to the end, :B from the start), numbered as in the\n"
     "                whole render and byte for byte the same: chunks for a render farm\n"
     "  --png-level L PNG compression 0 (none) .. 12 (smallest, slowest); default 1 (fastest)\n"
-    "  --preset P    x264 preset, ultrafast .. veryslow (default veryfast); --crf Q 0 .. 51 (default 23,\n"
-    "                lower is better quality and larger)\n"
+    "  --preset P    x264 preset, ultrafast .. veryslow (default veryfast); --crf Q 0 .. 51 (default 20,\n"
+    "                lower is better quality and larger; together the quality of x264's medium at 23)\n"
     "Progress goes to stderr. Exit 0 on success, 1 on bad input or a failed render, 2 on bad usage.\n";
 
 // Bad usage of this command: the message and the help, exit 2.

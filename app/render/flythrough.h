@@ -12,8 +12,11 @@ namespace app {
 // x264's presets, fastest first (`render --preset`); kDefaultVideoPreset is the default.
 inline constexpr const char* kVideoPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
                                                 "medium",    "slow",      "slower",   "veryslow"};
-// Chosen from measurement (README, Benchmarks): the demo at 1280x720, crf 23.
+// Chosen from measurement (README, Benchmarks; 300 demo frames at 1280x720): veryfast at crf 20
+// has the SSIM of x264's default (medium, crf 23: 0.9944 against 0.9941) for 0.60x its encoder CPU
+// time, in a file 1.33x larger.
 inline constexpr const char* kDefaultVideoPreset = "veryfast";
+inline constexpr int kDefaultVideoCrf = 20;
 
 // Frames of the render, [first, end) of the path's frames (frameTimes); the default is all of them.
 struct FrameRange {
@@ -27,7 +30,7 @@ struct RenderOptions {
     int height = 720;
     int pngLevel = 1;    // PNG compression, 0 (none) .. 12 (smallest; app/render/png_encoder.h)
     std::string preset = kDefaultVideoPreset;  // x264 preset, one of kVideoPresets (video with libx264)
-    int crf = 23;        // x264 constant rate factor, 0 (lossless) .. 51 (worst); lower is better
+    int crf = kDefaultVideoCrf;  // x264 constant rate factor, 0 (lossless) .. 51 (worst); lower is better
     FrameRange frames;   // which frames; numbered as in the whole render (frame_<k>.png)
 };
 
