@@ -59,11 +59,7 @@ void filterRow(PngFilter filter, const unsigned char* cur, const unsigned char* 
 
 }  // namespace
 
-PngFilter defaultPngFilter(int level) {
-    if (level <= 0) return PngFilter::None;
-    if (level <= 4) return PngFilter::Up;
-    return PngFilter::Paeth;
-}
+PngFilter defaultPngFilter(int) { return PngFilter::None; }
 
 PngEncoder::PngEncoder(int level) : PngEncoder(level, defaultPngFilter(std::clamp(level, kMinPngLevel, kMaxPngLevel))) {}
 

@@ -17,9 +17,11 @@ inline constexpr int kDefaultPngLevel = 1;
 // byte and vectorizes; Paeth predicts better and costs ~3x more.
 enum class PngFilter { None = 0, Sub = 1, Up = 2, Paeth = 4 };  // the PNG filter type bytes (3 is Average)
 
-// The filter used at a compression level when none is asked for: Up at the fast levels (1..4),
-// where it gives the best speed for its size, Paeth above (smaller files at a small relative cost),
-// None at level 0 (nothing is compressed, so filtering only costs). Chosen from png_encoder_bench.
+// The filter used at a compression level when none is asked for: None at every level. Measured
+// (png_encoder_bench, a 1280x720 demo frame): the rendered scene's flat colours repeat as they
+// are, which DEFLATE's matches find, so None gives both the fastest and the smallest files --
+// level 1: None 5.9 ms and 102 KB, Up 11.6 ms and 142 KB, Paeth 15.4 ms and 111 KB; level 9:
+// 87 KB, 126 KB, 95 KB. Up and Paeth stay for content where they win (photographs, gradients).
 PngFilter defaultPngFilter(int level);
 
 // A pixel image to encode: `rows` rows of `width` pixels, `channels` bytes each (3 = RGB, 4 = RGBA;

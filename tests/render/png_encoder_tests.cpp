@@ -187,5 +187,6 @@ TEST_CASE("bad images are refused with a message, not encoded") {
     CHECK(app::PngEncoder(-3).level() == 0);
     CHECK(app::PngEncoder(99).level() == 12);
     CHECK(app::defaultPngFilter(0) == app::PngFilter::None);
-    CHECK(app::defaultPngFilter(1) == app::PngFilter::Up);
+    CHECK(app::defaultPngFilter(1) == app::PngFilter::None);
+    CHECK(app::PngEncoder(6, app::PngFilter::Paeth).filter() == app::PngFilter::Paeth);
 }
