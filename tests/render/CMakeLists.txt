@@ -25,11 +25,12 @@ endfunction()
 render_test(frames "PNG frames, one per sample row, not blank" TRUE)
 render_test(video "mp4 with one frame per sample row (ffprobe)" TRUE)
 render_test(screenshot "a rendered frame equals the editor's look-through screenshot" TRUE)
+render_test(chunks "--frames: chunks 0:13, 13:27, 27:40 equal the whole 0:40 byte for byte" TRUE)
 render_test(usage "bad usage, odd video size, missing ffmpeg, no keyframes" FALSE)
 
 # renderPath as the editor's File > Render calls it (progress, Cancel, the caller's context).
 add_executable(render_api_tests render_api_tests.cpp)
-target_link_libraries(render_api_tests PRIVATE editor_render doctest::doctest)
+target_link_libraries(render_api_tests PRIVATE editor_render stb::stb doctest::doctest)
 target_compile_definitions(render_api_tests PRIVATE RENDER_SCENE="${RENDER_SCENE}"
                                                    RENDER_WORK="${CMAKE_CURRENT_BINARY_DIR}/api")
 target_compile_options(render_api_tests PRIVATE -Wall -Wextra)
@@ -38,3 +39,13 @@ if(XVFB_RUN)
     COMMAND ${WITH_XVFB} $<TARGET_FILE:render_api_tests>)
   set_tests_properties("render: renderPath progress, Cancel and the caller's GL context" PROPERTIES TIMEOUT 300 LABELS render RUN_SERIAL TRUE)
 endif()
+
+# The PNG encoder of rendered frames (libdeflate), decoded by stb_image: lossless at every level
+# and filter, the same pixels as stb_image_write gave. No display needed.
+add_executable(png_encoder_tests png_encoder_tests.cpp)
+target_link_libraries(png_encoder_tests PRIVATE editor_render stb::stb doctest::doctest)
+target_compile_definitions(png_encoder_tests PRIVATE
+  CAMERA_EDITOR_SCREENSHOT="${PROJECT_SOURCE_DIR}/assets/editor-screenshot.png")
+target_compile_options(png_encoder_tests PRIVATE -Wall -Wextra)
+add_test(NAME "render: PNG encoder lossless at every level and filter" COMMAND png_encoder_tests)
+set_tests_properties("render: PNG encoder lossless at every level and filter" PROPERTIES LABELS render TIMEOUT 300)
