@@ -27,7 +27,7 @@ browse() { xdotool key ctrl+a; sleep 0.3; xdotool type --delay 20 "$1"; sleep 0.
 saveAs() { xdotool mousemove 640 400; sleep 0.3; xdotool key ctrl+s; sleep 1.5; browse "$1"; }
 xdotool mousemove 20 10 click 1     # File
 sleep 1
-xdotool mousemove 40 148 click 1    # Import...
+xdotool mousemove 40 168 click 1    # Import... (under New, Open..., Open recent, Open scene..., Save, Save As...)
 sleep 1.5
 browse "$work/camera_path.json"
 saveAs "$work/imported.json"

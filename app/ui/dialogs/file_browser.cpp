@@ -1,7 +1,9 @@
 #include "ui/dialogs/file_browser.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <string>
 #include <system_error>
 
 #include <imgui.h>
@@ -11,7 +13,14 @@ namespace app {
 namespace fs = std::filesystem;
 namespace {
 
-const char* kPopupName = "File##browser";
+// The modal's window name: titled "File", with an ID of its own per FileBrowser. Window names are
+// global in Dear ImGui: browsers sharing one name (the document's, the scene's, the export's) would
+// all draw into whichever of them is open.
+std::string popupName(const FileBrowser& b) {
+    char name[64];
+    std::snprintf(name, sizeof name, "File###browser-%p", static_cast<const void*>(&b));
+    return name;
+}
 
 void listFolder(FileBrowser& b) {
     b.entries.clear();
@@ -67,7 +76,7 @@ void openFileBrowser(FileBrowser& b, FileBrowser::Purpose purpose, const std::st
 
 FileBrowserResult drawFileBrowser(FileBrowser& b) {
     if (b.requestOpen) {
-        ImGui::OpenPopup(kPopupName);
+        ImGui::OpenPopup(popupName(b).c_str());
         b.requestOpen = false;
     }
     const ImVec2 display = ImGui::GetIO().DisplaySize;
@@ -76,7 +85,7 @@ FileBrowserResult drawFileBrowser(FileBrowser& b) {
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     FileBrowserResult result;
     std::optional<std::string>& chosen = result.chosen;
-    if (!ImGui::BeginPopupModal(kPopupName, nullptr, ImGuiWindowFlags_NoSavedSettings)) return result;
+    if (!ImGui::BeginPopupModal(popupName(b).c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return result;
 
     const FileBrowser::Purpose purpose = b.purpose;
     ImGui::TextUnformatted(purpose == FileBrowser::Purpose::Import ? "Import camera path (nerfstudio .json, glTF .gltf/.glb, CSV)"
