@@ -33,6 +33,7 @@ void sortBackToFront(const std::vector<glm::vec3>& positions, const SortView& vi
         order.push_back(static_cast<std::uint32_t>(i));
     }
     const std::size_t n = keys.size();
+    if (n == 0) return;  // every splat behind the camera (nothing to sort; empty buffers have no data())
     keysB.resize(n);
     indexB.resize(n);
     constexpr int kBits = 11;
