@@ -29,6 +29,7 @@ add_library(editor_model STATIC
   model/frame_stats.cpp
   model/keyframe_capture.cpp
   model/keyframe_field.cpp
+  model/key_selection.cpp
   model/key_markers.cpp
   model/path_insertion.cpp
   model/path_revision.cpp

@@ -1,5 +1,6 @@
 #include "model/document_edits.h"
 
+#include <algorithm>
 #include <functional>
 #include <utility>
 
@@ -52,6 +53,12 @@ void refreshDiagnostics(EditorState& s) {
 
 std::string keyName(std::size_t i) { return "key " + std::to_string(i + 1); }
 
+// After an edit that changes the key count or order: only the current key is selected.
+void selectCurrentOnly(EditorState& s) {
+    if (s.document.keyframes.empty()) s.selection.clear();
+    else s.selection.selectOnly(s.document.keyframes.current());
+}
+
 // A discrete edit (insert, delete): records one undo step named `label`, applies `edit`,
 // rebakes. Returns whether the document changed.
 bool applyEdit(EditorState& s, const std::string& label, const std::function<void(campath::Document&)>& edit) {
@@ -84,6 +91,7 @@ void replaceDocument(EditorState& s, campath::Document document, const std::stri
     s.playback.time = 0.0;
     s.playback.playing = false;
     rebuildPath(s);
+    selectCurrentOnly(s);
 }
 
 void restoreDocument(EditorState& s, campath::Document document, const std::string& filePath) {
@@ -103,9 +111,11 @@ void importDocument(EditorState& s, campath::Document document) {
     s.playback.time = 0.0;
     s.playback.playing = false;
     rebuildPath(s);
+    selectCurrentOnly(s);
 }
 
 void rebuildPath(EditorState& s) {
+    s.selection.clampTo(s.document.keyframes.size());
     s.path.rebuild(s.document);
     s.pathRevision.markAll(s.document.keyframes.size());
     refreshDiagnostics(s);
@@ -139,6 +149,36 @@ void setKeyframe(EditorState& s, std::size_t index, const campath::Keyframe& key
     noteChange(s, before);
 }
 
+void setKeyframes(EditorState& s, std::span<const std::size_t> indices, std::span<const campath::Keyframe> keys) {
+    const std::size_t n = s.document.keyframes.size();
+    const std::size_t count = std::min(indices.size(), keys.size());
+    std::optional<campath::Document> before;
+    std::vector<std::size_t> changed;
+    changed.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t k = indices[i];
+        if (k >= n || s.document.keyframes[k] == keys[i]) continue;
+        if (!s.editBefore && !before) before = s.document;
+        s.document.keyframes.set(k, keys[i]);
+        changed.push_back(k);
+    }
+    if (changed.empty()) return;
+    const bool sameShape = s.path.keyframeCount() == n && s.path.settings() == s.document.settings;
+    // Each key update re-bakes the (at most 4) segments that read it; past a quarter of the keys
+    // one whole re-bake is cheaper.
+    if (sameShape && changed.size() * 4 <= n) {
+        for (std::size_t k : changed) {
+            s.path.updateKeyframe(s.document, k);
+            s.pathRevision.markKey(k);
+        }
+    } else {
+        s.path.rebuild(s.document);
+        s.pathRevision.markAll(n);
+    }
+    refreshDiagnostics(s);
+    noteChange(s, before);
+}
+
 void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
     if (s.document.settings == settings) return;
     std::optional<campath::Document> before;
@@ -151,6 +191,7 @@ void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
 void insertEmptyKeyframe(EditorState& s) {
     const std::size_t index = s.document.keyframes.empty() ? 0 : s.document.keyframes.current() + 1;
     applyEdit(s, "insert empty " + keyName(index), [](campath::Document& d) { d.keyframes.insertEmpty(); });
+    selectCurrentOnly(s);
     s.statusMessage = "inserted empty " + keyName(index) + " at the origin: set its pose (Ctrl+U) before using it";
 }
 
@@ -164,6 +205,7 @@ bool insertKeyframeOnPath(EditorState& s) {
         d.keyframes.set(insertion->segment, insertion->before);
         d.keyframes.insertAt(insertion->index, insertion->key);
     });
+    selectCurrentOnly(s);
     s.statusMessage = "inserted " + keyName(insertion->index) + " halfway (in time) between " +
                       keyName(insertion->segment) + " and " +
                       keyName(insertion->index < s.document.keyframes.size() - 1 ? insertion->index + 1 : 0);
@@ -177,6 +219,8 @@ void deleteCurrentKeyframe(EditorState& s) {
     }
     const std::size_t index = s.document.keyframes.current();
     applyEdit(s, "delete " + keyName(index), [](campath::Document& d) { d.keyframes.removeCurrent(); });
+    s.selection.onErased(index);
+    if (s.selection.empty()) selectCurrentOnly(s);
     s.statusMessage = "deleted " + keyName(index);
 }
 
@@ -202,6 +246,7 @@ bool insertKeyframeFromView(EditorState& s) {
     const campath::Keyframe k = captureKeyframe(s.camera.position, forward, focusDistance(s), current);
     const std::size_t index = keys.empty() ? 0 : keys.current() + 1;
     applyEdit(s, "insert " + keyName(index), [&](campath::Document& d) { d.keyframes.insert(k); });
+    selectCurrentOnly(s);
     s.statusMessage = "inserted " + keyName(index) + " from the view";
     return true;
 }
@@ -222,11 +267,14 @@ void updateKeyframeFromView(EditorState& s) {
 bool undoEdit(EditorState& s) {
     if (s.editBefore) endWidgetEdit(s);
     const std::string label = s.history.undoLabel();
+    const std::size_t countBefore = s.document.keyframes.size();
     if (!s.history.undo(s.document)) {
         s.statusMessage = "nothing to undo";
         return false;
     }
     rebuildPath(s);
+    // The same keys (a value edit): the selection still means them; else select the current key.
+    if (s.document.keyframes.size() != countBefore) selectCurrentOnly(s);
     s.statusMessage = "undid \"" + label + "\"";
     return true;
 }
@@ -234,16 +282,43 @@ bool undoEdit(EditorState& s) {
 bool redoEdit(EditorState& s) {
     if (s.editBefore) endWidgetEdit(s);
     const std::string label = s.history.redoLabel();
+    const std::size_t countBefore = s.document.keyframes.size();
     if (!s.history.redo(s.document)) {
         s.statusMessage = "nothing to redo";
         return false;
     }
     rebuildPath(s);
+    // The same keys (a value edit): the selection still means them; else select the current key.
+    if (s.document.keyframes.size() != countBefore) selectCurrentOnly(s);
     s.statusMessage = "redid \"" + label + "\"";
     return true;
 }
 
-void selectKeyframe(EditorState& s, std::size_t index) { s.document.keyframes.setCurrent(index); }
+void selectKeyframe(EditorState& s, std::size_t index) {
+    if (!s.document.keyframes.setCurrent(index)) return;
+    s.selection.selectOnly(index);
+}
+
+void clickKeyframe(EditorState& s, std::size_t index, SelectClick kind) {
+    if (index >= s.document.keyframes.size()) return;
+    s.selection.click(index, kind);
+    if (kind != SelectClick::Toggle || s.selection.contains(index)) s.document.keyframes.setCurrent(index);
+}
+
+void selectKeyframes(EditorState& s, std::vector<std::size_t> indices, bool add) {
+    const std::size_t n = s.document.keyframes.size();
+    std::erase_if(indices, [n](std::size_t i) { return i >= n; });
+    if (add) indices.insert(indices.end(), s.selection.indices().begin(), s.selection.indices().end());
+    s.selection.assign(std::move(indices));
+    if (!s.selection.empty() && !s.selection.contains(s.document.keyframes.current()))
+        s.document.keyframes.setCurrent(s.selection.indices().front());
+}
+
+std::vector<std::size_t> selectionTargets(const EditorState& s) {
+    if (!s.selection.empty()) return s.selection.indices();
+    if (s.document.keyframes.empty()) return {};
+    return {s.document.keyframes.current()};
+}
 
 void stepSelection(EditorState& s, KeyStep step) {
     campath::KeyframeList& keys = s.document.keyframes;
@@ -253,6 +328,7 @@ void stepSelection(EditorState& s, KeyStep step) {
         case KeyStep::Next: keys.next(); break;
         case KeyStep::Last: keys.last(); break;
     }
+    if (!keys.empty()) s.selection.selectOnly(keys.current());
 }
 
 void markSaved(EditorState& s, const std::string& filePath) {

@@ -1,7 +1,9 @@
 #pragma once
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "campath/document.h"
 #include "campath/keyframe.h"
@@ -35,6 +37,10 @@ void endWidgetEdit(EditorState& state);
 // Set key `index` (< size) to `key`: incremental re-bake of the segments that read it. Inside a
 // widget edit this is part of its undo step, otherwise one undo step of its own; no change, no step.
 void setKeyframe(EditorState& state, std::size_t index, const campath::Keyframe& key);
+// Set several keys at once (indices[i] < size gets keys[i]; the spans have the same length; an
+// index given twice: the last wins): one re-bake (incremental for the touched keys when they are
+// few, else whole) and undo steps as for setKeyframe. Used by multi-key edits (gizmo, set for all).
+void setKeyframes(EditorState& state, std::span<const std::size_t> indices, std::span<const campath::Keyframe> keys);
 // Set the path settings (ease, speed profile, tangents, arc length, timing): full re-bake. Undo steps as
 // for setKeyframe.
 void setPathSettings(EditorState& state, const campath::PathSettings& settings);
@@ -68,9 +74,19 @@ campath::Diagnostics editorWarnings(const campath::Document& document);
 bool undoEdit(EditorState& state);
 bool redoEdit(EditorState& state);
 
-// Make key `index` current (navigation: not an undo step, not an unsaved change); ignored when
-// index >= size.
+// Make key `index` current and the only selected key (navigation: not an undo step, not an
+// unsaved change); ignored when index >= size.
 void selectKeyframe(EditorState& state, std::size_t index);
+// A click on key `index` in any view (see SelectClick): updates the selection; Replace and Extend
+// make the key current, Toggle makes it current when it becomes selected. Ignored when index >= size.
+void clickKeyframe(EditorState& state, std::size_t index, SelectClick kind);
+// Set the selection to `indices` (box select, Ctrl+A; indices >= size are dropped); the current key
+// stays current when it is among them, else the first of them becomes current. `add`: add to the
+// selection instead (Shift+box).
+void selectKeyframes(EditorState& state, std::vector<std::size_t> indices, bool add = false);
+// What a multi-key edit acts on: the selected keys, ascending; the current key alone when nothing
+// is selected; empty without keys.
+std::vector<std::size_t> selectionTargets(const EditorState& state);
 // A step of the keyframe navigation (Home, Page Up, Page Down, End).
 enum class KeyStep { First, Previous, Next, Last };
 // Make the first / previous / next / last key current (nothing at the ends or without keys).

@@ -9,6 +9,7 @@
 #include "campath/document.h"
 #include "model/editor_config.h"
 #include "model/fly_camera.h"
+#include "model/key_selection.h"
 #include "model/path_revision.h"
 #include "model/playback.h"
 #include "model/demo_scene.h"
@@ -97,6 +98,9 @@ struct EditorState {
     bool editChanged = false;
     // Revision of the document when it was last saved or opened.
     std::uint64_t savedRevision = 0;
+    // The selected keys (multi-key edits act on them; the current key is the active one). Changed
+    // only through document_edits.h (clickKeyframe, selectKeyframes), kept valid by its edits.
+    KeySelection selection;
     // File of the document; empty for an untitled document.
     std::string filePath;
     // The file's identity when opened or last saved, to notice another program's save.
