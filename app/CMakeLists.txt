@@ -30,6 +30,8 @@ add_library(editor_model STATIC
   model/keyframe_capture.cpp
   model/keyframe_field.cpp
   model/key_markers.cpp
+  model/label_thinning.cpp
+  model/screen_cells.cpp
   model/path_insertion.cpp
   model/path_revision.cpp
   model/playback.cpp

@@ -240,9 +240,13 @@ bool allOutside(const Projected* p, int n) {
 
 }  // namespace
 
-GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float width, float height) {
+GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float width, float height,
+                                     std::size_t current) {
     pathIndices_.clear();
     const int S = kPathSamplesPerSegment;
+    const bool thin = segmentCount_ > kAllPathLinesUpTo;
+    if (thin) pathCells_.reset(width, height, kPathCellPixels, kPathCellPixels);
+    const float hx = 0.5f * width, hy = 0.5f * height;  // Projected::pixel is centred
     bool open = false;  // a strip is running
     for (std::size_t i = 0; i < segmentCount_; ++i) {
         const std::size_t base = i * S;
@@ -255,10 +259,23 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
             continue;
         }
         int lines = S;
-        if (p[0].front && p[1].front && p[2].front) {
+        const bool front = p[0].front && p[1].front && p[2].front;
+        if (front) {
             const float pixels = glm::length(p[1].pixel - p[0].pixel) + glm::length(p[2].pixel - p[1].pixel);
             lines = std::clamp(static_cast<int>(std::ceil(pixels / kPathPixelsPerLine)), 1, S);
             while (S % lines) ++lines;  // a divisor of S: the samples are evenly spaced
+        }
+        if (thin && front) {
+            const bool near = (current >= i ? current - i : i - current) <= kLookAtWindow;
+            const float ax = p[0].pixel.x + hx, ay = p[0].pixel.y + hy, mx = p[1].pixel.x + hx,
+                        my = p[1].pixel.y + hy, bx = p[2].pixel.x + hx, by = p[2].pixel.y + hy;
+            if (!near && !pathCells_.anyFreeOnLine(ax, ay, mx, my) && !pathCells_.anyFreeOnLine(mx, my, bx, by)) {
+                if (open) pathIndices_.push_back(kRestart);
+                open = false;
+                continue;
+            }
+            pathCells_.takeLine(ax, ay, mx, my);
+            pathCells_.takeLine(mx, my, bx, by);
         }
         if (!open) pathIndices_.push_back(static_cast<GLuint>(base));
         for (int j = 1; j <= lines; ++j) pathIndices_.push_back(static_cast<GLuint>(base + j * (S / lines)));
@@ -328,7 +345,7 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
 
     if (toggles.path && segmentCount_ > 0) {
         glBindVertexArray(pathVao_);
-        const GLsizei count = selectPathLines(viewProjection, viewportWidth, viewportHeight);
+        const GLsizei count = selectPathLines(viewProjection, viewportWidth, viewportHeight, current);
         if (count > 1) {
             glUniform3fv(colourLoc_, 1, kPathColour);
             glLineWidth(std::min(2.0f, maxLineWidth_));

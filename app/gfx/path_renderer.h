@@ -12,6 +12,7 @@
 #include "campath/camera_path.h"
 #include "campath/document.h"
 #include "model/path_revision.h"
+#include "model/screen_cells.h"
 #include "model/view_toggles.h"
 
 namespace app {
@@ -30,6 +31,12 @@ inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};
 // skips segments out of view: software GL pays about a microsecond per line.
 inline constexpr int kPathSamplesPerSegment = 16;
 inline constexpr float kPathPixelsPerLine = 10.0f;
+// Paths of more than kAllPathLinesUpTo segments are thinned by screen density: a segment whose
+// pixels (probed in kPathCellPixels cells) are all covered by segments drawn before it is left out,
+// except the segments within kLookAtWindow keys of the current one. A dense path (thousands of
+// turns over the same ring on screen) then costs as many lines as the screen has cells on it.
+inline constexpr std::size_t kAllPathLinesUpTo = 1000;
+inline constexpr float kPathCellPixels = 4.0f;
 // Keyframes whose glyph would be smaller than kMinGlyphPixels on screen are drawn as a dot; at most
 // one glyph is drawn per kGlyphCellPixels square of the screen and one dot per kDotCellPixels.
 // Paths of up to kAllGlyphsUpTo keys always draw every glyph in view.
@@ -67,7 +74,8 @@ public:
 private:
     void uploadSegments(const campath::CameraPath& path, std::size_t first, std::size_t last);
     // Choose this frame's polyline vertices (indices into the path buffer) and upload them.
-    GLsizei selectPathLines(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight);
+    GLsizei selectPathLines(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight,
+                            std::size_t current);
     // Choose this frame's glyphs (runs of vertices of the glyph buffer).
     void selectGlyphs(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight, std::size_t current);
     void uploadKeys(const campath::CameraPath& path, const campath::Document& document, std::size_t first,
@@ -91,6 +99,7 @@ private:
     std::vector<GLsizei> rangeCount_;
     std::vector<GLuint> dotIndices_;       // this frame's dots (keys too small for a glyph)
     std::vector<unsigned char> glyphCells_, dotCells_;  // screen occupancy of this frame
+    ScreenCells pathCells_;                             // screen cells the path lines cover this frame
     GLuint dotVao_ = 0, dotVbo_ = 0, dotIbo_ = 0;
     float maxLineWidth_ = 1.0f;
 };

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -15,6 +16,7 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
+#include "model/label_thinning.h"
 #include "model/view_navigation.h"
 #include "gfx/path_renderer.h"
 
@@ -25,9 +27,10 @@ constexpr double kLookDegreesPerPixel = 0.15;
 constexpr double kShiftSpeedFactor = 4.0;
 constexpr float kPickRadius = 14.0f;
 constexpr float kHandleRadius = 6.0f;
-// Labels closer than this (pixels) to the previous one drawn are skipped: dense paths stay
-// readable, and software GL pays for every glyph quad.
-constexpr float kLabelSpacing = 24.0f;
+// At most one key number per cell of this many pixels (the nearest key wins, as map labels):
+// dense paths stay readable, and software GL pays for every glyph quad.
+constexpr float kLabelCellWidth = 40.0f;
+constexpr float kLabelCellHeight = 20.0f;
 
 // Screen position (window pixels) of world point p, or false when behind the eye.
 bool project(const ViewportFrame& v, const glm::dvec3& p, ImVec2& out) {
@@ -236,18 +239,27 @@ void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
     const ViewportFrame& v = s.viewport;
     const ImVec2 hi(lo.x + size.x, lo.y + size.y);
     if (shown.keyframes) {
-        // Numbers: skip a label that would sit on the previous one (dense paths stay readable).
-        ImVec2 last(-1e9f, -1e9f);
-        char text[32];
-        // Long paths label every 5th or 10th key (numbers 5, 10, ...), plus the current one.
+        // Numbers, thinned by screen density (one per label cell, the nearest key wins). Long
+        // paths offer every 5th or 10th key (numbers 5, 10, ...), plus the first and current one.
+        static std::vector<LabelCandidate> candidates;  // reused: no allocation per frame
+        static std::vector<std::size_t> chosen;
+        candidates.clear();
         const std::size_t step = keys.size() <= 100 ? 1 : keys.size() <= 400 ? 5 : 10;
         for (std::size_t i = 0; i < keys.size(); ++i) {
             const bool current = i == keys.current();
             if (!current && (i + 1) % step != 0 && i != 0) continue;
+            const glm::vec4 c = v.viewProjection * glm::vec4(glm::vec3(keys[i].position), 1.0f);
+            if (c.w <= 1e-4f || std::abs(c.x) > c.w || std::abs(c.y) > c.w) continue;
             ImVec2 sp;
-            if (!project(v, keys[i].position, sp) || sp.x < lo.x || sp.y < lo.y || sp.x > hi.x || sp.y > hi.y) continue;
-            if (!current && distance2(sp, last) < kLabelSpacing * kLabelSpacing) continue;
-            last = sp;
+            if (!project(v, keys[i].position, sp)) continue;
+            candidates.push_back({sp.x - lo.x, sp.y - lo.y, c.w, i});
+        }
+        thinLabels(candidates, size.x, size.y, kLabelCellWidth, kLabelCellHeight, keys.current(), chosen);
+        char text[32];
+        for (std::size_t i : chosen) {
+            const bool current = i == keys.current();
+            ImVec2 sp;
+            if (!project(v, keys[i].position, sp)) continue;
             const KeyProblem p = i < s.keyProblems.size() ? s.keyProblems[i] : KeyProblem::None;
             const bool problem = p != KeyProblem::None, error = p == KeyProblem::Error;
             std::snprintf(text, sizeof text, problem ? "%zu !" : "%zu", i + 1);
