@@ -248,11 +248,13 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
     if (thin) pathCells_.reset(width, height, kPathCellPixels, kPathCellPixels);
     const float hx = 0.5f * width, hy = 0.5f * height;  // Projected::pixel is centred
     bool open = false;  // a strip is running
+    Projected p[3];
+    if (segmentCount_ > 0) p[2] = projectPoint(viewProjection, pathPoints_[0], width, height);
     for (std::size_t i = 0; i < segmentCount_; ++i) {
         const std::size_t base = i * S;
-        const Projected p[3] = {projectPoint(viewProjection, pathPoints_[base], width, height),
-                                projectPoint(viewProjection, pathPoints_[base + S / 2], width, height),
-                                projectPoint(viewProjection, pathPoints_[base + S], width, height)};
+        p[0] = p[2];  // segment i starts where segment i - 1 ends (the same sample)
+        p[1] = projectPoint(viewProjection, pathPoints_[base + S / 2], width, height);
+        p[2] = projectPoint(viewProjection, pathPoints_[base + S], width, height);
         if (allOutside(p, 3)) {
             if (open) pathIndices_.push_back(kRestart);
             open = false;
@@ -269,7 +271,12 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
             const bool near = (current >= i ? current - i : i - current) <= kLookAtWindow;
             const float ax = p[0].pixel.x + hx, ay = p[0].pixel.y + hy, mx = p[1].pixel.x + hx,
                         my = p[1].pixel.y + hy, bx = p[2].pixel.x + hx, by = p[2].pixel.y + hy;
-            if (!near && !pathCells_.anyFreeOnLine(ax, ay, mx, my) && !pathCells_.anyFreeOnLine(mx, my, bx, by)) {
+            // Probed at the three samples and halfway between them (a full walk along the lines
+            // costs more than the lines it saves).
+            const bool covered = pathCells_.taken(ax, ay) && pathCells_.taken(mx, my) && pathCells_.taken(bx, by) &&
+                                 pathCells_.taken(0.5f * (ax + mx), 0.5f * (ay + my)) &&
+                                 pathCells_.taken(0.5f * (mx + bx), 0.5f * (my + by));
+            if (!near && covered) {
                 if (open) pathIndices_.push_back(kRestart);
                 open = false;
                 continue;

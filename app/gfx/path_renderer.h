@@ -32,7 +32,8 @@ inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};
 inline constexpr int kPathSamplesPerSegment = 16;
 inline constexpr float kPathPixelsPerLine = 10.0f;
 // Paths of more than kAllPathLinesUpTo segments are thinned by screen density: a segment whose
-// pixels (probed in kPathCellPixels cells) are all covered by segments drawn before it is left out,
+// samples (its ends, middle and the points halfway between them) fall in kPathCellPixels cells
+// already covered by the segments drawn before it is left out,
 // except the segments within kLookAtWindow keys of the current one. A dense path (thousands of
 // turns over the same ring on screen) then costs as many lines as the screen has cells on it.
 inline constexpr std::size_t kAllPathLinesUpTo = 1000;
