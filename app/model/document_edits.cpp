@@ -31,6 +31,7 @@ namespace {
 
 void refreshDiagnostics(EditorState& s) {
     // The CLI's judgement (errors: the CLI refuses the file), then the editor's own warnings.
+    s.diagnosticsStale = false;
     s.diagnostics = campath::checkDocument(s.document, s.path);
     const campath::Diagnostics editor = editorWarnings(s.document);
     s.diagnostics.insert(s.diagnostics.end(), editor.begin(), editor.end());
@@ -116,7 +117,12 @@ void beginWidgetEdit(EditorState& s) {
     s.editChanged = false;
 }
 
+void refreshStaleDiagnostics(EditorState& s) {
+    if (s.diagnosticsStale) refreshDiagnostics(s);
+}
+
 void endWidgetEdit(EditorState& s) {
+    refreshStaleDiagnostics(s);
     if (s.editBefore && s.editChanged && !(*s.editBefore == s.document))
         s.history.record(*s.editBefore, describeChange(*s.editBefore, s.document));
     s.editBefore.reset();
@@ -135,7 +141,8 @@ void setKeyframe(EditorState& s, std::size_t index, const campath::Keyframe& key
         s.path.rebuild(s.document);
         s.pathRevision.markAll(s.document.keyframes.size());
     }
-    refreshDiagnostics(s);
+    if (s.editBefore && s.document.keyframes.size() > kLiveDiagnosticsUpTo) s.diagnosticsStale = true;
+    else refreshDiagnostics(s);
     noteChange(s, before);
 }
 

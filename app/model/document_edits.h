@@ -31,6 +31,13 @@ void rebuildPath(EditorState& state);
 // undo step (none when nothing changed). See widget_edit.h for the ImGui glue.
 void beginWidgetEdit(EditorState& state);
 void endWidgetEdit(EditorState& state);
+// Paths of more keys than this are checked (campath::checkDocument and the editor's warnings:
+// O(n)) when a widget edit (a drag) ends rather than on each of its changes, so a drag frame costs
+// O(log n) plus the changed segments; state.diagnosticsStale says so in between. Discrete edits
+// (typing a value, insert, delete, undo) are checked at once whatever the length.
+inline constexpr std::size_t kLiveDiagnosticsUpTo = 10000;
+// Refreshes diagnostics and keyProblems when a drag left them stale (Save calls it first).
+void refreshStaleDiagnostics(EditorState& state);
 
 // Set key `index` (< size) to `key`: incremental re-bake of the segments that read it. Inside a
 // widget edit this is part of its undo step, otherwise one undo step of its own; no change, no step.

@@ -88,6 +88,9 @@ struct EditorState {
     campath::Diagnostics diagnostics;
     // Per key: the worst diagnostic of the segments before and after it (same size as the list).
     std::vector<KeyProblem> keyProblems;
+    // True while a drag on a long path has changed the document since diagnostics and keyProblems
+    // were refreshed (document_edits: kLiveDiagnosticsUpTo); the drag's end refreshes them.
+    bool diagnosticsStale = false;
     // Revisions of `path` (each rebuild or key update) and the keys each changed, for the renderer's
     // buffers and caches of values taken from the path.
     PathRevision pathRevision;

@@ -55,6 +55,7 @@ namespace {
 
 // Save to `path`, unless the path has errors: then ask Save anyway / Cancel first (false).
 bool saveTo(EditorState& s, FileUi& f, const std::string& path) {
+    refreshStaleDiagnostics(s);
     if (campath::hasErrors(s.diagnostics) && !s.automated) {
         f.errorSavePath = path;
         f.askSaveWithErrors = true;

@@ -49,6 +49,10 @@ void drawStatusBarContent(EditorState& s) {
     } else if (s.statusMessage.empty()) {
         ImGui::TextUnformatted("Ready. F1 shows the shortcuts.");
     }
+    if (s.diagnosticsStale) {  // a drag on a long path: checked when it ends
+        ImGui::SameLine(0.0f, 24.0f);
+        ImGui::TextDisabled("(problems checked when the drag ends)");
+    }
     // The user's scene: loading progress, its numbers, or why it is not shown (a warning).
     if (const std::string scene = sceneStatusText(s); !scene.empty()) {
         ImGui::SameLine(0.0f, 24.0f);
