@@ -21,10 +21,10 @@ public:
     bool taken(float x, float y) const;
     // Takes the cell of (x, y); returns true when it was free (false: taken before, or outside).
     bool take(float x, float y);
-    // True when some cell the segment a-b passes through (probed every half cell and at both ends)
-    // is in the grid and free.
+    // True when some cell of the grid that the segment a-b passes through is free (ends that are
+    // not finite: false).
     bool anyFreeOnLine(float ax, float ay, float bx, float by) const;
-    // Takes every cell the segment a-b passes through (probed as anyFreeOnLine).
+    // Takes every cell of the grid that the segment a-b passes through.
     void takeLine(float ax, float ay, float bx, float by);
 
 private:
