@@ -53,7 +53,7 @@ TEST_CASE("screen cells: cell of a pixel, outside and non-finite points in none"
     CHECK_FALSE(g.anyFreeOnLine(0.0f, 0.0f, 10.0f, 10.0f));
 }
 
-TEST_CASE("screen cells: a taken line has no free cell left on it; lines off the grid have none") {
+TEST_CASE("screen cells: a taken line has no free cell left on it, lines off the grid have none") {
     app::ScreenCells g;
     g.reset(64.0f, 64.0f, 4.0f, 4.0f);
     CHECK(g.anyFreeOnLine(2.0f, 2.0f, 60.0f, 30.0f));
