@@ -240,25 +240,49 @@ bool allOutside(const Projected* p, int n) {
 
 }  // namespace
 
-GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float width, float height) {
+GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float width, float height,
+                                     std::size_t current) {
     pathIndices_.clear();
     const int S = kPathSamplesPerSegment;
+    const bool thin = segmentCount_ > kAllPathLinesUpTo;
+    if (thin) pathCells_.reset(width, height, kPathCellPixels, kPathCellPixels);
+    const float hx = 0.5f * width, hy = 0.5f * height;  // Projected::pixel is centred
     bool open = false;  // a strip is running
+    Projected p[3];
+    if (segmentCount_ > 0) p[2] = projectPoint(viewProjection, pathPoints_[0], width, height);
     for (std::size_t i = 0; i < segmentCount_; ++i) {
         const std::size_t base = i * S;
-        const Projected p[3] = {projectPoint(viewProjection, pathPoints_[base], width, height),
-                                projectPoint(viewProjection, pathPoints_[base + S / 2], width, height),
-                                projectPoint(viewProjection, pathPoints_[base + S], width, height)};
+        p[0] = p[2];  // segment i starts where segment i - 1 ends (the same sample)
+        p[1] = projectPoint(viewProjection, pathPoints_[base + S / 2], width, height);
+        p[2] = projectPoint(viewProjection, pathPoints_[base + S], width, height);
         if (allOutside(p, 3)) {
             if (open) pathIndices_.push_back(kRestart);
             open = false;
             continue;
         }
         int lines = S;
-        if (p[0].front && p[1].front && p[2].front) {
+        const bool front = p[0].front && p[1].front && p[2].front;
+        if (front) {
             const float pixels = glm::length(p[1].pixel - p[0].pixel) + glm::length(p[2].pixel - p[1].pixel);
             lines = std::clamp(static_cast<int>(std::ceil(pixels / kPathPixelsPerLine)), 1, S);
             while (S % lines) ++lines;  // a divisor of S: the samples are evenly spaced
+        }
+        if (thin && front) {
+            const bool near = (current >= i ? current - i : i - current) <= kLookAtWindow;
+            const float ax = p[0].pixel.x + hx, ay = p[0].pixel.y + hy, mx = p[1].pixel.x + hx,
+                        my = p[1].pixel.y + hy, bx = p[2].pixel.x + hx, by = p[2].pixel.y + hy;
+            // Probed at the three samples and halfway between them (a full walk along the lines
+            // costs more than the lines it saves).
+            const bool covered = pathCells_.taken(ax, ay) && pathCells_.taken(mx, my) && pathCells_.taken(bx, by) &&
+                                 pathCells_.taken(0.5f * (ax + mx), 0.5f * (ay + my)) &&
+                                 pathCells_.taken(0.5f * (mx + bx), 0.5f * (my + by));
+            if (!near && covered) {
+                if (open) pathIndices_.push_back(kRestart);
+                open = false;
+                continue;
+            }
+            pathCells_.takeLine(ax, ay, mx, my);
+            pathCells_.takeLine(mx, my, bx, by);
         }
         if (!open) pathIndices_.push_back(static_cast<GLuint>(base));
         for (int j = 1; j <= lines; ++j) pathIndices_.push_back(static_cast<GLuint>(base + j * (S / lines)));
@@ -328,7 +352,7 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
 
     if (toggles.path && segmentCount_ > 0) {
         glBindVertexArray(pathVao_);
-        const GLsizei count = selectPathLines(viewProjection, viewportWidth, viewportHeight);
+        const GLsizei count = selectPathLines(viewProjection, viewportWidth, viewportHeight, current);
         if (count > 1) {
             glUniform3fv(colourLoc_, 1, kPathColour);
             glLineWidth(std::min(2.0f, maxLineWidth_));
