@@ -182,7 +182,8 @@ void setKeyframes(EditorState& s, std::span<const std::size_t> indices, std::spa
         s.path.rebuild(s.document);
         s.pathRevision.markAll(n);
     }
-    refreshDiagnostics(s);
+    if (s.editBefore && n > kLiveDiagnosticsUpTo) s.diagnosticsStale = true;
+    else refreshDiagnostics(s);
     noteChange(s, before);
 }
 
