@@ -15,6 +15,7 @@ set(CAMERA_EDITOR_WARNINGS -Wall -Wextra)
 
 add_library(editor_model STATIC
   model/autosave.cpp
+  model/clip_planes.cpp
   model/background_job.cpp
   model/demo_scene.cpp
   model/count_text.cpp
@@ -27,7 +28,9 @@ add_library(editor_model STATIC
   model/file_identity.cpp
   model/fly_camera.cpp
   model/frame_stats.cpp
+  model/ground_plane.cpp
   model/keyframe_capture.cpp
+  model/motion_detail.cpp
   model/keyframe_field.cpp
   model/key_markers.cpp
   model/path_insertion.cpp
@@ -49,18 +52,20 @@ target_compile_options(editor_model PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 # The user's scene: meshes through Assimp, point clouds and splats through our own PLY reader.
 find_package(assimp REQUIRED)
+find_package(meshoptimizer REQUIRED)  # Debian libmeshoptimizer-dev: the simplified meshes drawn while moving
 add_library(editor_scene STATIC
   scene/assimp_import.cpp
   scene/gltf_reader.cpp
   scene/ply_reader.cpp
   scene/scene_load.cpp
+  scene/scene_lod.cpp
   scene/scene_model.cpp
   scene/scene_placement.cpp
   scene/scene_raycast.cpp
   scene/texture_image.cpp
 )
 target_include_directories(editor_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(editor_scene PUBLIC campath::campath PRIVATE assimp::assimp stb::stb)
+target_link_libraries(editor_scene PUBLIC campath::campath PRIVATE assimp::assimp meshoptimizer::meshoptimizer stb::stb)
 target_compile_options(editor_scene PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_gfx STATIC

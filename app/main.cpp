@@ -62,13 +62,14 @@ double processCpuMs() {
 }
 
 // True while something moves or the user is interacting: render continuously, else wait for input.
-bool isBusy(const app::EditorState& state, const app::EditorWindow& window) {
+bool isBusy(const app::EditorState& state, const app::EditorWindow& window, const app::ViewportRenderer& renderer) {
     const ImGuiIO& io = ImGui::GetIO();
     bool mouseDown = false;
     for (bool down : io.MouseDown) mouseDown = mouseDown || down;
     const bool flying = ImGui::IsKeyDown(ImGuiKey_W) || ImGui::IsKeyDown(ImGuiKey_A) || ImGui::IsKeyDown(ImGuiKey_S) ||
                         ImGui::IsKeyDown(ImGuiKey_D) || ImGui::IsKeyDown(ImGuiKey_Q) || ImGui::IsKeyDown(ImGuiKey_E);
-    return state.playback.playing || mouseDown || flying || glfwGetTime() - window.lastInputTime() < 0.5;
+    // redrawPending: the view drew its simplified scene while moving; full detail once it rests.
+    return state.playback.playing || renderer.redrawPending() || mouseDown || flying || glfwGetTime() - window.lastInputTime() < 0.5;
 }
 
 // --- the phases of main()
@@ -109,6 +110,7 @@ bool initWindow(Editor& e, const app::EditorOptions& options) {
         return false;
     }
     e.state.viewport.framebuffer = e.renderer.framebuffer();
+    e.renderer.setSimplifyWhileMoving(!options.fullDetail && options.screenshotPath.empty());
     // The docking layout of the last run; none (first start) or automated: the default layout.
     if (!e.state.automated) app::loadLayout();
     return true;
@@ -188,7 +190,7 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
     auto previous = std::chrono::steady_clock::now();
     while (!state.quit) {
         const bool rendering = app::renderInProgress(render);
-        e.window.pollEvents(!state.automated && !rendering && !isBusy(state, e.window));
+        e.window.pollEvents(!state.automated && !rendering && !isBusy(state, e.window, e.renderer));
         if (e.window.takeCloseRequest()) {
             if (rendering) render.cancel = quitAfterRender = true;
             else app::requestQuit(state, e.ui.files);

@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config
   libglfw3-dev libglm-dev nlohmann-json3-dev doctest-dev libstb-dev fonts-dejavu-core
-  libbenchmark-dev libtinygltf-dev libboost-dev ffmpeg libdeflate-dev
+  libbenchmark-dev libtinygltf-dev libboost-dev ffmpeg libdeflate-dev libmeshoptimizer-dev
   xvfb xauth xdotool libgl1-mesa-dri x11-utils python3
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
   clang-14 libclang-rt-14-dev

@@ -144,6 +144,7 @@ std::string usage() {
            "       camera-editor --bench-frames N FILE  render N frames, print median and p95 frame time\n"
            "       camera-editor --bench-frames N --bench-edit velocity FILE\n"
            "                                            the same, dragging a key's velocity every frame\n"
+           "       camera-editor --full-detail ...      never draw the scene's simplified version while moving\n"
            "       camera-editor --autosave-seconds S [FILE]  editor with a recovery copy every S s (default 30)\n"
            "       camera-editor COMMAND --help         help for one command\n";
 }

@@ -67,6 +67,8 @@ bool loadRenderScene(const std::string& file, const std::string& override, Rende
     const std::string model = override.empty() ? campath::resolveScenePath(file, ref->file) : override;
     scene.user = true;
     scene.placement = glm::mat4(placementMatrix(placement));
+    // Until the model loads: the grid alone, with the editor's ground and planes for it.
+    scene.world = viewWorld({}, scene.ground, loaded.document->keyframes);
     SceneLoadResult r = loadScene(model);
     for (const campath::Diagnostic& d : r.diagnostics)
         if (d.severity == campath::Diagnostic::Severity::Warning) std::cerr << "warning: " << d.text() << "\n";
@@ -75,9 +77,8 @@ bool loadRenderScene(const std::string& file, const std::string& override, Rende
         return true;
     }
     const SceneBounds b = placeBounds(r.model->bounds, glm::dmat4(scene.placement));
-    double extent = 0.0;
-    if (!b.empty()) extent = std::max({std::abs(b.min.x), std::abs(b.max.x), std::abs(b.min.z), std::abs(b.max.z)});
-    scene.groundHalfSize = static_cast<float>(std::max(30.0, 1.25 * extent));
+    scene.ground = groundUnder(b);
+    scene.world = viewWorld(b, scene.ground, loaded.document->keyframes);
     scene.model = std::make_shared<const SceneModel>(std::move(*r.model));
     return true;
 }

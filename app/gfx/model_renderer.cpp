@@ -101,6 +101,43 @@ GLuint uploadTexture(const SceneTexture& t) {
     return id;
 }
 
+// Vertex attributes of MeshVertex from the bound GL_ARRAY_BUFFER into the bound VAO.
+void meshAttributes() {
+    const GLsizei stride = sizeof(MeshVertex);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, colour)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, uv)));
+}
+
+// Point attributes (positions, then `n` RGBA8 colours) from the bound GL_ARRAY_BUFFER into the bound VAO.
+void pointAttributes(std::size_t n) {
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(glm::u8vec4),
+                          reinterpret_cast<void*>(n * sizeof(glm::vec3)));
+}
+
+// A VAO over `vbo` (attributes by `attributes`) with `indices` as its element buffer, stored in
+// `vao` and `ebo`.
+template <class Attributes>
+void indexedVao(GLuint vbo, const std::vector<std::uint32_t>& indices, GLuint& vao, GLuint& ebo, Attributes attributes) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &ebo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                 indices.data(), GL_STATIC_DRAW);
+    attributes();
+    glBindVertexArray(0);
+}
+
 }  // namespace
 
 bool ModelRenderer::init(std::string& error) {
@@ -115,14 +152,19 @@ void ModelRenderer::dropBuffers() {
         glDeleteBuffers(1, &m.vbo);
         glDeleteBuffers(1, &m.ebo);
         glDeleteVertexArrays(1, &m.vao);
+        glDeleteBuffers(1, &m.lodEbo);
+        glDeleteVertexArrays(1, &m.lodVao);
     }
     meshes_.clear();
     if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
     textures_.clear();
     glDeleteBuffers(1, &pointVbo_);
     glDeleteVertexArrays(1, &pointVao_);
-    pointVbo_ = pointVao_ = 0;
-    pointCount_ = 0;
+    glDeleteBuffers(1, &pointLodEbo_);
+    glDeleteVertexArrays(1, &pointLodVao_);
+    pointVbo_ = pointVao_ = pointLodEbo_ = pointLodVao_ = 0;
+    pointCount_ = pointLodCount_ = 0;
+    simplified_ = false;
     modelPointSize_ = 0.0f;
 }
 
@@ -142,7 +184,10 @@ void ModelRenderer::upload(const std::shared_ptr<const SceneModel>& model, std::
     if (!model) return;
     for (const SceneTexture& t : model->textures) textures_.push_back(uploadTexture(t));
     std::vector<MeshVertex> vertices;
-    for (const SceneMesh& mesh : model->meshes) {
+    const SceneLod& lod = model->lod;
+    simplified_ = lod.active();
+    for (std::size_t meshIndex = 0; meshIndex < model->meshes.size(); ++meshIndex) {
+        const SceneMesh& mesh = model->meshes[meshIndex];
         if (mesh.indices.empty() || mesh.positions.empty()) continue;
         vertices.resize(mesh.positions.size());
         for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -169,16 +214,17 @@ void ModelRenderer::upload(const std::shared_ptr<const SceneModel>& model, std::
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                      mesh.indices.data(), GL_STATIC_DRAW);
-        const GLsizei stride = sizeof(MeshVertex);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, position)));
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
-        glEnableVertexAttribArray(2);
-        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, colour)));
-        glEnableVertexAttribArray(3);
-        glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, uv)));
+        meshAttributes();
         glBindVertexArray(0);
+        if (lod.simplifiesMeshes() && meshIndex < lod.meshIndices.size()) {
+            // Empty: simplified away while moving (lodIndexCount 0 draws nothing).
+            const std::vector<std::uint32_t>& simple = lod.meshIndices[meshIndex];
+            if (!simple.empty()) indexedVao(g.vbo, simple, g.lodVao, g.lodEbo, meshAttributes);
+            g.lodIndexCount = static_cast<GLsizei>(simple.size());
+        } else {
+            g.lodVao = 0;
+            g.lodIndexCount = -1;  // not simplified: the full mesh while moving too
+        }
         meshes_.push_back(g);
     }
     const ScenePoints& p = model->points;
@@ -199,18 +245,20 @@ void ModelRenderer::upload(const std::shared_ptr<const SceneModel>& model, std::
             const std::vector<glm::u8vec4> grey(n, glm::u8vec4(200, 200, 200, 255));
             glBufferSubData(GL_ARRAY_BUFFER, positionBytes, colourBytes, grey.data());
         }
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(glm::u8vec4), reinterpret_cast<void*>(positionBytes));
+        pointAttributes(n);
         glBindVertexArray(0);
+        if (lod.simplifiesPoints()) {
+            indexedVao(pointVbo_, lod.pointIndices, pointLodVao_, pointLodEbo_, [n] { pointAttributes(n); });
+            pointLodCount_ = static_cast<GLsizei>(lod.pointIndices.size());
+        }
         pointCount_ = static_cast<GLsizei>(n);
         modelPointSize_ = p.pointSize.value_or(0.0f);
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void ModelRenderer::draw(const glm::mat4& viewProjection, const glm::mat4& placement, float pointSize) const {
+void ModelRenderer::draw(const glm::mat4& viewProjection, const glm::mat4& placement, float pointSize,
+                         bool simplified) const {
     if (!hasModel()) return;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -229,8 +277,10 @@ void ModelRenderer::draw(const glm::mat4& viewProjection, const glm::mat4& place
             glUniform4fv(base, 1, glm::value_ptr(m.baseColour));
             glUniform1i(textured, m.texture != 0);
             glBindTexture(GL_TEXTURE_2D, m.texture);
-            glBindVertexArray(m.vao);
-            glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+            const bool simple = simplified && m.lodIndexCount >= 0;
+            if (simple && m.lodIndexCount == 0) continue;
+            glBindVertexArray(simple ? m.lodVao : m.vao);
+            glDrawElements(GL_TRIANGLES, simple ? m.lodIndexCount : m.indexCount, GL_UNSIGNED_INT, nullptr);
         }
         glBindTexture(GL_TEXTURE_2D, 0);
     }
@@ -240,8 +290,13 @@ void ModelRenderer::draw(const glm::mat4& viewProjection, const glm::mat4& place
         glUniformMatrix4fv(glGetUniformLocation(pointProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
         glUniformMatrix4fv(glGetUniformLocation(pointProgram_, "uModel"), 1, GL_FALSE, glm::value_ptr(placement));
         glUniform1f(glGetUniformLocation(pointProgram_, "uPointSize"), modelPointSize_ > 0.0f ? modelPointSize_ : pointSize);
-        glBindVertexArray(pointVao_);
-        glDrawArrays(GL_POINTS, 0, pointCount_);
+        if (simplified && pointLodCount_ > 0) {
+            glBindVertexArray(pointLodVao_);
+            glDrawElements(GL_POINTS, pointLodCount_, GL_UNSIGNED_INT, nullptr);
+        } else {
+            glBindVertexArray(pointVao_);
+            glDrawArrays(GL_POINTS, 0, pointCount_);
+        }
         glDisable(GL_PROGRAM_POINT_SIZE);
     }
     glBindVertexArray(0);

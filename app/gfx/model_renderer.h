@@ -23,14 +23,20 @@ public:
     // Upload `model` (null: drop what is uploaded) when `revision` differs from the last upload.
     void upload(const std::shared_ptr<const SceneModel>& model, std::uint64_t revision);
     bool hasModel() const { return !meshes_.empty() || pointCount_ > 0; }
+    // True when the uploaded model has a simplified version (SceneModel::lod) to draw while moving.
+    bool hasSimplified() const { return simplified_; }
     // Draw with depth testing into the bound framebuffer: `placement` maps the model's file
-    // coordinates to the world; `pointSize` in pixels (> 0; the model's own size wins when it has one).
-    void draw(const glm::mat4& viewProjection, const glm::mat4& placement, float pointSize) const;
+    // coordinates to the world; `pointSize` in pixels (> 0; the model's own size wins when it has one);
+    // `simplified`: the model's simplified version where it has one (full detail otherwise).
+    void draw(const glm::mat4& viewProjection, const glm::mat4& placement, float pointSize,
+              bool simplified = false) const;
 
 private:
     struct GpuMesh {
         GLuint vao = 0, vbo = 0, ebo = 0;
         GLsizei indexCount = 0;
+        GLuint lodVao = 0, lodEbo = 0;  // the simplified triangles over the same vertex buffer (0: none)
+        GLsizei lodIndexCount = -1;     // their index count; -1: not simplified (drawn in full while moving)
         glm::vec4 baseColour{1.0f};
         GLuint texture = 0;  // 0: untextured (a shared handle from textures_)
     };
@@ -41,6 +47,9 @@ private:
     std::vector<GLuint> textures_;
     GLuint pointVao_ = 0, pointVbo_ = 0;
     GLsizei pointCount_ = 0;
+    GLuint pointLodVao_ = 0, pointLodEbo_ = 0;  // the point subset drawn while moving (0: none)
+    GLsizei pointLodCount_ = 0;
+    bool simplified_ = false;
     float modelPointSize_ = 0.0f;  // 0: none in the file
     std::uint64_t revision_ = 0;
     bool uploaded_ = false;

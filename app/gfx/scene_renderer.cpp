@@ -36,7 +36,7 @@ uniform vec3 uSky;
 out vec4 fragColour;
 void main() {
     float contact = mix(0.55, 1.0, smoothstep(0.0, 1.6, vWorld.y));
-    float fog = clamp((length(vWorld - uEye) - 25.0) * (1.0 / 140.0), 0.0, 0.85);
+    float fog = clamp((length(vWorld - uEye) - uFog.x) * uFog.y, 0.0, 0.85);
     fragColour = vec4(mix(vLit * contact, uSky, fog), 1.0);
 }
 )";
@@ -45,9 +45,10 @@ const char* kGroundVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 uniform mat4 uViewProjection;
 uniform float uHalfSize;
+uniform float uGroundY;
 out vec3 vWorld;
 void main() {
-    vWorld = aPosition * uHalfSize;
+    vWorld = aPosition * uHalfSize + vec3(0.0, uGroundY, 0.0);
     gl_Position = uViewProjection * vec4(vWorld, 1.0);
 }
 )";
@@ -56,6 +57,8 @@ const char* kGroundFragment = R"(#version 330 core
 in vec3 vWorld;
 uniform vec3 uEye;
 uniform vec3 uSky;
+uniform float uSpacing;   // minor grid lines; major every 5
+uniform vec2 uFog;        // start, 1 / range
 out vec4 fragColour;
 // Coverage of grid lines `spacing` apart and `width` pixels wide; `perPixel`: 1 / fwidth(p)
 // (one reciprocal per fragment instead of a division per use).
@@ -67,8 +70,8 @@ void main() {
     vec2 p = vWorld.xz;
     vec2 perPixel = 1.0 / fwidth(p);
     vec3 base = vec3(0.46, 0.50, 0.44);
-    float minor = gridLine(p, 1.0, 1.0, perPixel);
-    float major = gridLine(p, 5.0, 1.6, perPixel);
+    float minor = gridLine(p, uSpacing, 1.0, perPixel);
+    float major = gridLine(p, 5.0 * uSpacing, 1.6, perPixel);
     vec3 c = mix(base, vec3(0.36, 0.39, 0.35), minor * 0.6);
     c = mix(c, vec3(0.22, 0.24, 0.22), major * 0.8);
     // Axes through the origin: x red, z blue.
@@ -175,14 +178,20 @@ void SceneRenderer::destroy() {
     boxProgram_ = groundProgram_ = skyProgram_ = boxVao_ = boxVbo_ = groundVao_ = groundVbo_ = skyVao_ = 0;
 }
 
-void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye, bool boxes, float groundHalfSize) const {
+void SceneRenderer::draw(const glm::mat4& viewProjection, const glm::vec3& eye, bool boxes,
+                         const std::optional<GroundPlane>& ground) const {
+    const GroundPlane g = ground ? *ground : GroundPlane{0.0, groundHalfSize_, 1.0};
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     if (boxes) drawBoxes(viewProjection, eye);
     glUseProgram(groundProgram_);
     glUniformMatrix4fv(glGetUniformLocation(groundProgram_, "uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform1f(glGetUniformLocation(groundProgram_, "uHalfSize"), groundHalfSize > 0.0f ? groundHalfSize : groundHalfSize_);
+    glUniform1f(glGetUniformLocation(groundProgram_, "uHalfSize"), static_cast<float>(g.halfSize));
+    glUniform1f(glGetUniformLocation(groundProgram_, "uGroundY"), static_cast<float>(g.y));
+    glUniform1f(glGetUniformLocation(groundProgram_, "uSpacing"), static_cast<float>(g.spacing));
+    glUniform2f(glGetUniformLocation(groundProgram_, "uFog"), static_cast<float>(g.fogStart()),
+                static_cast<float>(1.0 / g.fogRange()));
     glUniform3fv(glGetUniformLocation(groundProgram_, "uEye"), 1, glm::value_ptr(eye));
     glUniform3fv(glGetUniformLocation(groundProgram_, "uSky"), 1, kSky);
     glBindVertexArray(groundVao_);

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include <glad/gl.h>
@@ -6,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "model/demo_scene.h"
+#include "model/ground_plane.h"
 
 namespace app {
 
@@ -18,9 +20,10 @@ public:
     bool init(const DemoScene& scene, std::string& error);
     void destroy();
     // Draw into the bound framebuffer and viewport with depth testing; `eye` for the fog. `boxes`
-    // false: only the ground and its grid (under a user's scene); `groundHalfSize` > 0 replaces the
-    // test scene's half side of the ground square (scene units).
-    void draw(const glm::mat4& viewProjection, const glm::vec3& eye, bool boxes = true, float groundHalfSize = 0.0f) const;
+    // false: only the ground and its grid (under a user's scene); `ground` replaces the test scene's
+    // ground square (height, half side, grid spacing and fog distances; scene units).
+    void draw(const glm::mat4& viewProjection, const glm::vec3& eye, bool boxes = true,
+              const std::optional<GroundPlane>& ground = std::nullopt) const;
     // Fill the pixels of the bound viewport whose depth is still the cleared 1 (the far plane) with
     // kSky. Call after everything else that writes depth, instead of clearing to the sky colour.
     void drawSky() const;

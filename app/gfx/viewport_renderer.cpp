@@ -1,6 +1,7 @@
 #include "gfx/viewport_renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -54,6 +55,7 @@ bool ViewportRenderer::resize(int width, int height) {
 }
 
 bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
+    drewSimplified_ = false;
     path_.update(s.path, s.document, s.pathRevision);
     model_.upload(s.userScene.model, s.userScene.revision);  // on the main thread, once per load
     const ViewportFrame& v = s.viewport;
@@ -71,8 +73,11 @@ bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_BLEND);
     if (userSceneActive(s)) {
-        scene_.draw(v.viewProjection, glm::vec3(v.eye), false, static_cast<float>(groundHalfSize(s)));
-        model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize);
+        scene_.draw(v.viewProjection, glm::vec3(v.eye), false, sceneGround(s));
+        const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        const bool moving = motion_.simplified(v.viewProjection, now);
+        drewSimplified_ = simplifyWhileMoving_ && model_.hasSimplified() && moving;
+        model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize, drewSimplified_);
     } else {
         scene_.draw(v.viewProjection, glm::vec3(v.eye));
     }

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "model/editor_state.h"
+#include "model/motion_detail.h"
 #include "gfx/model_renderer.h"
 #include "gfx/path_renderer.h"
 #include "gfx/scene_renderer.h"
@@ -26,6 +27,11 @@ public:
     // pixel, >= 1 on HiDPI screens). Leaves the default framebuffer bound. Nothing is drawn while
     // the viewport has no area. False when the texture's framebuffer is incomplete.
     bool render(const EditorState& state, float framebufferScaleX, float framebufferScaleY);
+    // Draw the scene's simplified version (SceneModel::lod) while the view moves (the editor; the
+    // default) or always full detail (false: screenshots, --full-detail).
+    void setSimplifyWhileMoving(bool on) { simplifyWhileMoving_ = on; }
+    // The last frame drew the simplified version: draw again (full detail once the view has rested).
+    bool redrawPending() const { return drewSimplified_; }
     // Size of the texture in pixels (0 x 0 before the first render).
     int width() const { return width_; }
     int height() const { return height_; }
@@ -40,6 +46,9 @@ private:
     GLuint framebuffer_ = 0, colour_ = 0, depthStencil_ = 0;
     int width_ = 0, height_ = 0;
     bool complete_ = false;
+    MotionDetail motion_;
+    bool simplifyWhileMoving_ = true;
+    bool drewSimplified_ = false;  // the last frame drew the simplified version
 };
 
 }  // namespace app

@@ -36,6 +36,8 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
         } else if (a == "--scene") {
             if (!hasValue || args[i + 1].empty()) return error = "--scene needs a model file", std::nullopt;
             o.scenePath = args[++i];
+        } else if (a == "--full-detail") {
+            o.fullDetail = true;
         } else if (a == "--overview") {
             o.overview = true;
         } else if (a == "--look-through") {

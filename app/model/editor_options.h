@@ -8,7 +8,7 @@
 namespace app {
 
 // How the editor was started: camera-editor [--scene MODEL] [--screenshot OUT.png] [--frames N]
-// [--bench-frames N [--bench-edit velocity]] [--overview] [--look-through [--time T]] [FILE].
+// [--bench-frames N [--bench-edit velocity]] [--full-detail] [--overview] [--look-through [--time T]] [FILE].
 struct EditorOptions {
     // Scene to open; empty starts with a new, untitled document.
     std::string file;
@@ -23,6 +23,9 @@ struct EditorOptions {
     int benchFrames = 0;
     // What a benchmark run edits in every frame (model/bench_edit.h); needs benchFrames > 0.
     BenchEdit benchEdit = BenchEdit::None;
+    // --full-detail: draw the scene at full detail while the camera moves too (no simplified version;
+    // for comparing benchmarks). Screenshots always draw full detail.
+    bool fullDetail = false;
     // Start with the free camera framing the whole path instead of at the current keyframe.
     bool overview = false;
     // Start looking through the path camera with the path overlay hidden (View > Keyframes,

@@ -58,9 +58,9 @@ glm::mat4 viewMatrix(const glm::dvec3& eye, const glm::dvec3& forward, const glm
     return glm::mat4(glm::lookAt(eye, eye + forward, up));
 }
 
-glm::mat4 projectionMatrix(double fovDegrees, double aspect) {
+glm::mat4 projectionMatrix(double fovDegrees, double aspect, double nearPlane, double farPlane) {
     const double fov = std::clamp(fovDegrees, 1.0, 179.0) * kDegrees;
-    return glm::mat4(glm::perspective(fov, std::max(aspect, 1e-3), kNearPlane, kFarPlane));
+    return glm::mat4(glm::perspective(fov, std::max(aspect, 1e-3), nearPlane, farPlane));
 }
 
 }  // namespace app

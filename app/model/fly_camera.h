@@ -39,11 +39,12 @@ void scaleFlySpeed(FlyCamera& camera, double steps);
 
 // View matrix (world to eye) for a camera at `eye` with unit forward and up.
 glm::mat4 viewMatrix(const glm::dvec3& eye, const glm::dvec3& forward, const glm::dvec3& up);
-// OpenGL perspective projection; fov in degrees, aspect = width / height.
-glm::mat4 projectionMatrix(double fovDegrees, double aspect);
-
-// Near and far clip planes of the viewport (scene units).
+// Near and far clip planes of the test scene's viewport (scene units; model/clip_planes.h picks them
+// for a user's scene).
 inline constexpr double kNearPlane = 0.05;
 inline constexpr double kFarPlane = 2000.0;
+
+// OpenGL perspective projection; fov in degrees, aspect = width / height, 0 < nearPlane < farPlane.
+glm::mat4 projectionMatrix(double fovDegrees, double aspect, double nearPlane = kNearPlane, double farPlane = kFarPlane);
 
 }  // namespace app

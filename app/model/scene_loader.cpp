@@ -19,6 +19,8 @@ void SceneLoader::start(const std::string& path) {
         const auto begin = std::chrono::steady_clock::now();
         try {
             r->result = loadScene(path, SceneLoadOptions{}, [r](double f) { r->fraction = f; }, &r->cancel);
+            // A big model also gets the simplified version the viewport draws while the camera moves.
+            if (r->result.model) r->result.model->lod = buildSceneLod(*r->result.model, LodBudget{}, &r->cancel);
         } catch (const std::exception& e) {  // loadScene does not throw; std::bad_alloc may
             r->result = {};
             r->result.diagnostics.push_back(campath::Diagnostic::atFile(campath::Diagnostic::Code::FileUnreadable, path,

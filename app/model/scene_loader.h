@@ -10,8 +10,8 @@
 
 namespace app {
 
-// Loads one model file on a worker thread (loadScene in the file's own axes and units) so the
-// editor keeps drawing. A second start() cancels the load still running (its thread is joined
+// Loads one model file on a worker thread (loadScene in the file's own axes and units, then, for a
+// big model, the simplified version of scene/scene_lod.h in SceneModel::lod) so the editor keeps drawing. A second start() cancels the load still running (its thread is joined
 // later, without waiting now). No GUI, no GL: the caller uploads the model on its own thread.
 class SceneLoader {
 public:

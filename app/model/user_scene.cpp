@@ -144,21 +144,27 @@ std::optional<double> castSceneRay(const EditorState& s, const glm::dvec3& origi
     if (!userSceneActive(s)) return castRay(s.scene, origin, direction);
     std::optional<double> best;
     if (s.userScene.model) best = castRay(*s.userScene.model, userScenePlacement(s), origin, direction);
+    const GroundPlane g = sceneGround(s);
     if (std::abs(direction.y) > 1e-15) {  // the ground square under the grid
-        const double t = -origin.y / direction.y;
+        const double t = (g.y - origin.y) / direction.y;
         const glm::dvec3 p = origin + t * direction;
-        const double h = groundHalfSize(s);
+        const double h = g.halfSize;
         if (t >= 0.0 && std::abs(p.x) <= h && std::abs(p.z) <= h && (!best || t < *best)) best = t;
     }
     return best;
 }
 
-double groundHalfSize(const EditorState& s) {
-    if (!userSceneActive(s)) return s.scene.groundHalfSize;
-    const SceneBounds b = userSceneBounds(s);
-    if (b.empty()) return s.scene.groundHalfSize;
-    const double extent = std::max({std::abs(b.min.x), std::abs(b.max.x), std::abs(b.min.z), std::abs(b.max.z)});
-    return std::max(s.scene.groundHalfSize, 1.25 * extent);
+GroundPlane sceneGround(const EditorState& s) {
+    if (!userSceneActive(s)) return GroundPlane{0.0, s.scene.groundHalfSize, 1.0};
+    return groundUnder(userSceneBounds(s));
+}
+
+double groundHalfSize(const EditorState& s) { return sceneGround(s).halfSize; }
+
+ClipPlanes viewClipPlanes(const EditorState& s, const glm::dvec3& eye) {
+    if (!userSceneActive(s)) return {};
+    const SceneBounds world = viewWorld(userSceneBounds(s), sceneGround(s), s.document.keyframes);
+    return clipPlanesFor(eye, world);
 }
 
 }  // namespace app

@@ -7,6 +7,8 @@
 #include <glm/glm.hpp>
 
 #include "campath/scene_reference.h"
+#include "model/clip_planes.h"
+#include "model/ground_plane.h"
 #include "scene/scene_model.h"
 
 namespace app {
@@ -69,8 +71,13 @@ void openUserScene(EditorState& state, SceneLoader& loader, const std::string& m
 // scene's triangles and points (CPU ray cast) and the ground, or the test scene's boxes and ground.
 std::optional<double> castSceneRay(const EditorState& state, const glm::dvec3& origin, const glm::dvec3& direction);
 
-// Half the side of the ground square (grid) drawn under the scene: 30 for the test scene, at least
-// the user scene's extent around the origin.
+// The ground square (grid) drawn under the scene: the test scene's (y 0, half side 30, spacing 1),
+// or groundUnder() the shown user scene's world bounds.
+GroundPlane sceneGround(const EditorState& state);
+// Half the side of that ground square (sceneGround().halfSize).
 double groundHalfSize(const EditorState& state);
+// Near and far planes of the viewport seen from `eye`: the test scene's fixed 0.05 .. 2000, or
+// clipPlanesFor() the user scene, its ground square and the path's keys and look-at points.
+ClipPlanes viewClipPlanes(const EditorState& state, const glm::dvec3& eye);
 
 }  // namespace app

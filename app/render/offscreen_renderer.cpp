@@ -9,9 +9,10 @@
 
 namespace app {
 
-glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspect) {
+glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspect, const ClipPlanes& planes) {
     // As updateViewportCamera (viewport_panel.cpp) with lookThroughPathCamera on.
-    return projectionMatrix(pose.fov, aspect) * viewMatrix(pose.position, pose.frame.forward, pose.frame.up);
+    return projectionMatrix(pose.fov, aspect, planes.nearPlane, planes.farPlane) *
+           viewMatrix(pose.position, pose.frame.forward, pose.frame.up);
 }
 
 bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std::string& error, const RenderScene& user) {
@@ -123,10 +124,12 @@ void OffscreenRenderer::draw(const campath::CameraPose& pose) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_BLEND);
     const double aspect = static_cast<double>(static_cast<float>(width_)) / static_cast<float>(height_);
-    const glm::mat4 viewProjection = pathCameraViewProjection(pose, aspect);
+    // A user's scene: clip planes from its size, as the viewport picks them; always full detail.
+    const ClipPlanes planes = user_.user ? clipPlanesFor(pose.position, user_.world) : ClipPlanes{};
+    const glm::mat4 viewProjection = pathCameraViewProjection(pose, aspect, planes);
     if (user_.user) {
-        scene_.draw(viewProjection, glm::vec3(pose.position), false, user_.groundHalfSize);
-        model_.draw(viewProjection, user_.placement, user_.pointSize);
+        scene_.draw(viewProjection, glm::vec3(pose.position), false, user_.ground);
+        model_.draw(viewProjection, user_.placement, user_.pointSize, false);
     } else {
         scene_.draw(viewProjection, glm::vec3(pose.position));
     }

@@ -10,7 +10,9 @@
 
 #include "gfx/model_renderer.h"
 #include "gfx/scene_renderer.h"
+#include "model/clip_planes.h"
 #include "model/demo_scene.h"
+#include "model/ground_plane.h"
 
 struct GLFWwindow;
 
@@ -23,13 +25,14 @@ struct RenderScene {
     std::shared_ptr<const SceneModel> model;   // file coordinates
     glm::mat4 placement{1.0f};                 // file -> world
     float pointSize = 2.0f;                    // pixels, > 0
-    float groundHalfSize = 0.0f;               // > 0: half side of the ground square; 0: the test scene's
+    GroundPlane ground;                        // the ground square under the model (model/ground_plane.h)
+    SceneBounds world;                         // what the clip planes keep in view (model/clip_planes.h viewWorld)
 };
 
 // World-to-clip matrix of the path camera at `pose` for a viewport of aspect width / height: the
 // same view (eye at the position, looking along frame.forward with frame.up) and projection
-// (pose.fov, kNearPlane, kFarPlane) as the editor's viewport when it looks through the path camera.
-glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspect);
+// (pose.fov, `planes`) as the editor's viewport when it looks through the path camera.
+glm::mat4 pathCameraViewProjection(const campath::CameraPose& pose, double aspect, const ClipPlanes& planes = {});
 
 // Draws the test scene into a framebuffer object of a fixed size and reads the pixels back. The GL
 // 3.3 core context belongs to a hidden GLFW window (GLFW_VISIBLE false, never shown), so this works

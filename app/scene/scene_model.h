@@ -8,6 +8,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "scene/scene_lod.h"
+
 namespace app {
 
 // An axis-aligned box in scene units. Empty (min > max) until a point is added.
@@ -97,6 +99,7 @@ struct SceneModel {
     bool splats = false;                 // the points came from a 3D Gaussian Splatting PLY
     SceneSplats gaussians;               // their Gaussians (splats only), parallel to points.positions
     std::size_t droppedSplats = 0;       // splats left out for their low opacity
+    SceneLod lod;                        // drawn while the camera moves (built by the editor's loader; inactive else)
 
     std::size_t meshCount() const { return meshes.size(); }
     std::size_t triangleCount() const;

@@ -15,3 +15,9 @@ add_executable(first_use_tests first_use_tests.cpp)
 target_link_libraries(first_use_tests PRIVATE editor_model editor_cli doctest::doctest)
 target_compile_options(first_use_tests PRIVATE -Wall -Wextra)
 doctest_discover_tests(first_use_tests TEST_PREFIX "model: ")
+
+# The viewport's detail while moving, clip planes and ground from the scene's size (GUI-free).
+add_executable(view_detail_tests view_detail_tests.cpp)
+target_link_libraries(view_detail_tests PRIVATE editor_model doctest::doctest)
+target_compile_options(view_detail_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(view_detail_tests TEST_PREFIX "model: ")

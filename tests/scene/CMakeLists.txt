@@ -54,3 +54,9 @@ if(SCENE_XVFB AND SCENE_XDOTOOL)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_open_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:scene_view_tool>)
   set_tests_properties("scene: Scene > Open scene..., save, undo (xdotool)" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
 endif()
+
+# The simplified version drawn while the camera moves (meshoptimizer, the point subset).
+add_executable(scene_lod_tests scene_lod_tests.cpp)
+target_link_libraries(scene_lod_tests PRIVATE editor_scene doctest::doctest)
+target_compile_options(scene_lod_tests PRIVATE -Wall -Wextra)
+doctest_discover_tests(scene_lod_tests TEST_PREFIX "scene lod: ")

@@ -174,7 +174,7 @@ void stepRender(EditorState& s, RenderDialog& d) {
         options.height = d.height;
         if (userSceneActive(s))  // what the viewport shows: the user's scene over the grid
             options.scene = RenderScene{true, s.userScene.model, glm::mat4(userScenePlacement(s)), s.userScene.pointSize,
-                                        static_cast<float>(groundHalfSize(s))};
+                                        sceneGround(s), viewWorld(userSceneBounds(s), sceneGround(s), s.document.keyframes)};
         // Nothing is drawn yet: the editor shows the progress modal before the first (slowest) frame.
         if (!d.job.start(s.path, options, d.runningPath)) d.error = "Could not render: " + d.job.result().message;
         return;

@@ -109,10 +109,10 @@ std::string sceneStatusText(const EditorState& s) {
     if (!u.model) return u.problem.empty() ? std::string() : "Scene not shown: " + u.problem;
     const SceneModel& m = *u.model;
     const SceneBounds b = userSceneBounds(s);
-    std::snprintf(text, sizeof text, "%s: %zu triangles, %zu points, bounds [%.3g %.3g %.3g] - [%.3g %.3g %.3g], loaded in %.2f s%s%s",
+    std::snprintf(text, sizeof text, "%s: %zu triangles, %zu points, bounds [%.3g %.3g %.3g] - [%.3g %.3g %.3g], loaded in %.2f s%s%s%s",
                   std::filesystem::path(u.loadedPath).filename().c_str(), m.triangleCount(), m.pointCount(), b.min.x,
-                  b.min.y, b.min.z, b.max.x, b.max.y, b.max.z, u.loadSeconds, u.problem.empty() ? "" : " | warning: ",
-                  u.problem.c_str());
+                  b.min.y, b.min.z, b.max.x, b.max.y, b.max.z, u.loadSeconds, m.lod.active() ? (" | " + movingDetailText(m)).c_str() : "",
+                  u.problem.empty() ? "" : " | warning: ", u.problem.c_str());
     return text;
 }
 

@@ -15,6 +15,7 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
+#include "model/user_scene.h"
 #include "model/view_navigation.h"
 #include "gfx/path_renderer.h"
 
@@ -311,7 +312,8 @@ void updateViewportCamera(EditorState& s, ImVec2 pos, ImVec2 size) {
         v.fovDegrees = s.camera.fovDegrees;
     }
     v.view = viewMatrix(v.eye, v.forward, v.up);
-    v.projection = projectionMatrix(v.fovDegrees, static_cast<double>(v.size.x) / v.size.y);
+    const ClipPlanes planes = viewClipPlanes(s, v.eye);  // from the scene's size (km or mm alike)
+    v.projection = projectionMatrix(v.fovDegrees, static_cast<double>(v.size.x) / v.size.y, planes.nearPlane, planes.farPlane);
     v.viewProjection = v.projection * v.view;
 }
 
