@@ -160,9 +160,9 @@ void ModelRenderer::dropBuffers() {
     textures_.clear();
     glDeleteBuffers(1, &pointVbo_);
     glDeleteVertexArrays(1, &pointVao_);
-    glDeleteBuffers(1, &pointLodEbo_);
+    glDeleteBuffers(1, &pointLodVbo_);
     glDeleteVertexArrays(1, &pointLodVao_);
-    pointVbo_ = pointVao_ = pointLodEbo_ = pointLodVao_ = 0;
+    pointVbo_ = pointVao_ = pointLodVbo_ = pointLodVao_ = 0;
     pointCount_ = pointLodCount_ = 0;
     simplified_ = false;
     modelPointSize_ = 0.0f;
@@ -248,8 +248,27 @@ void ModelRenderer::upload(const std::shared_ptr<const SceneModel>& model, std::
         pointAttributes(n);
         glBindVertexArray(0);
         if (lod.simplifiesPoints()) {
-            indexedVao(pointVbo_, lod.pointIndices, pointLodVao_, pointLodEbo_, [n] { pointAttributes(n); });
-            pointLodCount_ = static_cast<GLsizei>(lod.pointIndices.size());
+            // A compact copy of the subset (16 bytes a point: a few MB): software GL draws it faster
+            // than the same points gathered by index from the full buffer.
+            const std::size_t k = lod.pointIndices.size();
+            std::vector<glm::vec3> positions(k);
+            std::vector<glm::u8vec4> colours(k, glm::u8vec4(200, 200, 200, 255));
+            for (std::size_t i = 0; i < k; ++i) {
+                positions[i] = p.positions[lod.pointIndices[i]];
+                if (p.colours.size() == n) colours[i] = p.colours[lod.pointIndices[i]];
+            }
+            glGenVertexArrays(1, &pointLodVao_);
+            glGenBuffers(1, &pointLodVbo_);
+            glBindVertexArray(pointLodVao_);
+            glBindBuffer(GL_ARRAY_BUFFER, pointLodVbo_);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(k * (sizeof(glm::vec3) + sizeof(glm::u8vec4))), nullptr,
+                         GL_STATIC_DRAW);
+            glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(k * sizeof(glm::vec3)), positions.data());
+            glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(k * sizeof(glm::vec3)),
+                            static_cast<GLsizeiptr>(k * sizeof(glm::u8vec4)), colours.data());
+            pointAttributes(k);
+            glBindVertexArray(0);
+            pointLodCount_ = static_cast<GLsizei>(k);
         }
         pointCount_ = static_cast<GLsizei>(n);
         modelPointSize_ = p.pointSize.value_or(0.0f);
@@ -292,7 +311,7 @@ void ModelRenderer::draw(const glm::mat4& viewProjection, const glm::mat4& place
         glUniform1f(glGetUniformLocation(pointProgram_, "uPointSize"), modelPointSize_ > 0.0f ? modelPointSize_ : pointSize);
         if (simplified && pointLodCount_ > 0) {
             glBindVertexArray(pointLodVao_);
-            glDrawElements(GL_POINTS, pointLodCount_, GL_UNSIGNED_INT, nullptr);
+            glDrawArrays(GL_POINTS, 0, pointLodCount_);
         } else {
             glBindVertexArray(pointVao_);
             glDrawArrays(GL_POINTS, 0, pointCount_);

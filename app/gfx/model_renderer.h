@@ -47,7 +47,7 @@ private:
     std::vector<GLuint> textures_;
     GLuint pointVao_ = 0, pointVbo_ = 0;
     GLsizei pointCount_ = 0;
-    GLuint pointLodVao_ = 0, pointLodEbo_ = 0;  // the point subset drawn while moving (0: none)
+    GLuint pointLodVao_ = 0, pointLodVbo_ = 0;  // a copy of the point subset drawn while moving (0: none)
     GLsizei pointLodCount_ = 0;
     bool simplified_ = false;
     float modelPointSize_ = 0.0f;  // 0: none in the file

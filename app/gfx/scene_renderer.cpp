@@ -36,7 +36,7 @@ uniform vec3 uSky;
 out vec4 fragColour;
 void main() {
     float contact = mix(0.55, 1.0, smoothstep(0.0, 1.6, vWorld.y));
-    float fog = clamp((length(vWorld - uEye) - uFog.x) * uFog.y, 0.0, 0.85);
+    float fog = clamp((length(vWorld - uEye) - 25.0) * (1.0 / 140.0), 0.0, 0.85);
     fragColour = vec4(mix(vLit * contact, uSky, fog), 1.0);
 }
 )";
@@ -79,7 +79,7 @@ void main() {
     float az = 1.0 - min(abs(p.x) * perPixel.x * (1.0 / 1.5), 1.0);
     c = mix(c, vec3(0.75, 0.25, 0.22), ax);
     c = mix(c, vec3(0.22, 0.35, 0.78), az);
-    float fog = clamp((length(vWorld - uEye) - 25.0) * (1.0 / 140.0), 0.0, 0.85);
+    float fog = clamp((length(vWorld - uEye) - uFog.x) * uFog.y, 0.0, 0.85);
     fragColour = vec4(mix(c, uSky, fog), 1.0);
 }
 )";

@@ -18,15 +18,22 @@ std::uint64_t mix(std::uint64_t x) {
     return x ^ (x >> 31);
 }
 
+// Meshes above this many triangles go straight to clustering: edge collapses cost about 1.7 s for
+// 1,000,000 triangles on the shared machine, clustering 0.22 s (README "Benchmarks").
+constexpr std::size_t kCollapseLimit = 250'000;
+
 // Simplify one mesh to about `targetTriangles` (>= 1). Edge collapses keep the shape best; where they
-// stop above 1.5x the target (UV seams and borders are locked), clustering reaches it.
+// stop above 1.5x the target (UV seams and borders are locked) or the mesh is too big for them,
+// clustering reaches it.
 std::vector<std::uint32_t> simplifyMesh(const SceneMesh& mesh, std::size_t targetTriangles) {
     const std::size_t targetIndices = targetTriangles * 3;
     const float* positions = &mesh.positions[0].x;
     std::vector<std::uint32_t> out(mesh.indices.size());
     float error = 0.0f;
-    std::size_t n = meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(), positions,
-                                     mesh.positions.size(), sizeof(glm::vec3), targetIndices, 0.05f, 0, &error);
+    std::size_t n = mesh.indices.size();
+    if (mesh.triangleCount() <= kCollapseLimit)
+        n = meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(), positions, mesh.positions.size(),
+                             sizeof(glm::vec3), targetIndices, 0.05f, 0, &error);
     if (n > targetIndices + targetIndices / 2)
         n = meshopt_simplifySloppy(out.data(), mesh.indices.data(), mesh.indices.size(), positions,
                                    mesh.positions.size(), sizeof(glm::vec3), targetIndices, 1.0f, &error);

@@ -12,8 +12,8 @@ struct SceneModel;
 // How much the viewport may draw while the camera moves (llvmpipe at 1280x720 keeps a frame within
 // 33 ms at about these counts; README "Benchmarks"). Both > 0.
 struct LodBudget {
-    std::size_t triangles = 200'000;
-    std::size_t points = 150'000;
+    std::size_t triangles = 100'000;
+    std::size_t points = 40'000;
 };
 
 // The simplified version of a big SceneModel that the viewport draws while the camera moves: index

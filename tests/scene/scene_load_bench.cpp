@@ -1,5 +1,6 @@
 // scene_load_bench FILE... [--repeat N]: loads each model file with loadScene as the editor does
-// and prints the wall-clock load time (best and median of N runs, default 3), with its counts.
+// and prints the wall-clock load time (best and median of N runs, default 3), with its counts, then the
+// time of building the simplified version the editor's loader adds (scene/scene_lod.h, once).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "scene/scene_load.h"
+#include "scene/scene_lod.h"
 
 int main(int argc, char** argv) {
     std::vector<std::string> files;
@@ -40,6 +42,11 @@ int main(int argc, char** argv) {
         std::printf("%s: load best %.3f s, median %.3f s over %d runs; %zu meshes, %zu triangles, %zu points\n", f.c_str(),
                     seconds.front(), seconds[seconds.size() / 2], static_cast<int>(seconds.size()), last.model->meshCount(),
                     last.model->triangleCount(), last.model->pointCount());
+        const auto t0 = std::chrono::steady_clock::now();
+        const app::SceneLod lod = app::buildSceneLod(*last.model, app::LodBudget{});
+        const double lodSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("  simplified version: %.3f s, %zu triangles, %zu points drawn while moving (%zu KB of indices)\n",
+                    lodSeconds, lod.triangles, lod.points, lod.bytes() / 1024);
     }
     return status;
 }

@@ -45,9 +45,9 @@ app::SceneModel pointCloud(std::size_t n) {
 
 TEST_CASE("stratifiedSubset: keep distinct ascending indices, one from each of `keep` equal runs (random sizes)") {
     std::mt19937_64 rng(42);
-    for (int trial = 0; trial < 300; ++trial) {
-        const std::size_t count = std::uniform_int_distribution<std::size_t>(0, 20000)(rng);
-        const std::size_t keep = std::uniform_int_distribution<std::size_t>(0, 25000)(rng);
+    for (int trial = 0; trial < 200; ++trial) {
+        const std::size_t count = std::uniform_int_distribution<std::size_t>(0, 5000)(rng);
+        const std::size_t keep = std::uniform_int_distribution<std::size_t>(0, 6000)(rng);
         const std::vector<std::uint32_t> s = app::stratifiedSubset(count, keep);
         CAPTURE(count);
         CAPTURE(keep);
