@@ -123,7 +123,7 @@ TEST_CASE("buildSceneLod: big meshes meet the triangle budget, shared in proport
     }
 }
 
-TEST_CASE("buildSceneLod: a big point cloud keeps exactly the point budget; the text says both") {
+TEST_CASE("buildSceneLod: a big point cloud keeps exactly the point budget, and the text says both") {
     app::SceneModel m = pointCloud(50000);
     m.meshes.push_back(wavyGrid(100, 0.5f));
     m.lod = app::buildSceneLod(m, {2000, 7000});
