@@ -17,6 +17,7 @@
 
 #include "model/document_edits.h"
 #include "model/label_thinning.h"
+#include "model/user_scene.h"
 #include "model/view_navigation.h"
 #include "gfx/path_renderer.h"
 
@@ -323,7 +324,8 @@ void updateViewportCamera(EditorState& s, ImVec2 pos, ImVec2 size) {
         v.fovDegrees = s.camera.fovDegrees;
     }
     v.view = viewMatrix(v.eye, v.forward, v.up);
-    v.projection = projectionMatrix(v.fovDegrees, static_cast<double>(v.size.x) / v.size.y);
+    const ClipPlanes planes = viewClipPlanes(s, v.eye);  // from the scene's size (km or mm alike)
+    v.projection = projectionMatrix(v.fovDegrees, static_cast<double>(v.size.x) / v.size.y, planes.nearPlane, planes.farPlane);
     v.viewProjection = v.projection * v.view;
 }
 
