@@ -95,6 +95,7 @@ std::optional<int> parseOptions(const std::vector<std::string>& args, app::Edito
 bool initWindow(Editor& e, const app::EditorOptions& options) {
     e.state.automated = options.automated();
     e.state.config = e.state.automated ? app::EditorConfig{} : app::loadConfig();
+    if (options.splatsAsPoints) e.state.config.splatsAsPoints = true;
     const int width = e.state.automated ? kAutomatedWidth : e.state.config.windowWidth;
     const int height = e.state.automated ? kAutomatedHeight : e.state.config.windowHeight;
     std::string error;
@@ -109,6 +110,7 @@ bool initWindow(Editor& e, const app::EditorOptions& options) {
         return false;
     }
     e.state.viewport.framebuffer = e.renderer.framebuffer();
+    e.renderer.setExactSplatOrder(!options.screenshotPath.empty());  // deterministic screenshots
     // The docking layout of the last run; none (first start) or automated: the default layout.
     if (!e.state.automated) app::loadLayout();
     return true;
@@ -155,6 +157,8 @@ void drawFrame(Editor& e, double seconds) {
     if (!e.renderer.render(e.state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
                            winHeight > 0 ? float(fbHeight) / winHeight : 1.0f))
         e.state.statusMessage = "The 3D view cannot be drawn: its OpenGL framebuffer is incomplete.";
+    else if (!e.renderer.splatError().empty())
+        e.state.statusMessage = e.renderer.splatError();
     glViewport(0, 0, fbWidth, fbHeight);
     glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
     // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).

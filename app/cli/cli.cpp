@@ -136,7 +136,7 @@ std::string usage() {
            "       camera-editor render FILE --fps N --size WxH [--scene MODEL] -o DIR|OUT.mp4\n"
            "                                            render the flythrough to PNG frames or a video\n"
            "       camera-editor scene-info MODEL       a model's meshes, triangles, points and bounds as JSON\n"
-           "       camera-editor --screenshot OUT.png [--frames N] [--overview] [--scene MODEL] FILE\n"
+           "       camera-editor --screenshot OUT.png [--frames N] [--overview] [--splats-as-points] [--scene MODEL] FILE\n"
            "                                            render N frames (default 3), save the window as PNG\n"
            "       camera-editor ... [--look-through] [--time T] FILE\n"
            "                                            start at time T seconds, looking through the path\n"

@@ -414,11 +414,14 @@ double SplatRenderer::gpuBytesPerSplat() const {
     return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
 }
 
-SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
-    const glm::mat3 r(view);
+SortView SplatRenderer::sortViewOf(const glm::mat4& modelView) {
+    // modelView = view * placement may scale and turn: the eye is the camera origin taken back
+    // through the whole matrix (not -R^T t, which holds for a rigid matrix only), and forward is
+    // minus the camera-z row, so dot(p - eye, forward) = -(modelView * p).z, the view depth in
+    // camera units, whatever the placement's scale (the sorter's near cull matches the shader's).
     SortView v;
-    v.eye = -glm::transpose(r) * glm::vec3(view[3]);
-    v.forward = -glm::vec3(r[0][2], r[1][2], r[2][2]);  // the camera's -Z in world axes
+    v.eye = glm::vec3(glm::inverse(modelView)[3]);
+    v.forward = -glm::vec3(modelView[0][2], modelView[1][2], modelView[2][2]);
     return v;
 }
 
@@ -482,7 +485,8 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         takeOrder();
         const SortView now = sortViewOf(view);
         const auto far = [&](const SortView& a) {
-            return glm::dot(a.forward, now.forward) < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
+            const float turn = glm::dot(a.forward, now.forward) / (glm::length(a.forward) * glm::length(now.forward));
+            return turn < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
         };
         if (!haveRequest_ || far(requestedView_)) {
             sorter_->request(now);  // replaces a request the worker has not started

@@ -65,13 +65,14 @@ public:
     bool empty() const { return count_ == 0; }
 
     // Draw into the bound framebuffer and viewport (`width` x `height` pixels, the size of the
-    // current glViewport, which may start anywhere in the window) seen through `view`
-    // (world -> camera, rigid) and `projection` (a symmetric perspective). Splats mode: asks the
+    // current glViewport, which may start anywhere in the window) seen through `view`, the
+    // model-view (file -> camera: a rigid view times the scene's placement, which may turn, scale
+    // uniformly by > 0 and translate), and `projection` (a symmetric perspective). Splats mode: asks the
     // worker for a new order when the view turned or moved enough since the order in use, and draws
     // with the newest finished order (never waits). Call with blending state free: it sets and
     // restores GL_BLEND, depth mask and the blend function.
     void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode);
-    // Sort for `view` and wait for it, then use that order from now on (offscreen frames, tests).
+    // Sort for `view` (the model-view, as draw's) and wait for it, then use that order from now on (offscreen frames, tests).
     void sortNow(const glm::mat4& view);
     // Wait until the worker has no request left and take its order (bench, tests).
     void waitForSort();
@@ -88,7 +89,7 @@ public:
 private:
     void takeOrder();
     void uploadOrder();
-    static SortView sortViewOf(const glm::mat4& view);
+    static SortView sortViewOf(const glm::mat4& modelView);
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
     GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads; points mode

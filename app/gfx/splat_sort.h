@@ -10,8 +10,9 @@
 
 namespace app {
 
-// The view a sort was made for: the eye and the unit view direction (world units). A splat's sort
-// depth is dot(position - eye, forward), its distance in front of the camera plane.
+// The view a sort was made for, in the splats' (file) coordinates: the eye and the view direction,
+// whose length is the placement's scale (1 for a rigid view), so that a splat's sort depth
+// dot(position - eye, forward) is its distance in front of the camera plane in camera units.
 struct SortView {
     glm::vec3 eye{0.0f};
     glm::vec3 forward{0.0f, 0.0f, -1.0f};

@@ -7,7 +7,8 @@
 namespace app {
 
 bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
-    if (!scene_.init(scene, error) || !model_.init(error) || !path_.init(error)) return false;
+    if (!scene_.init(scene, error) || !model_.init(error) || !path_.init(error) || !splats_.init(error)) return false;
+    splats_.setWriteDepth(true);  // the path hides behind solid splat surfaces
     glGenFramebuffers(1, &framebuffer_);
     glGenTextures(1, &colour_);
     glGenRenderbuffers(1, &depthStencil_);
@@ -22,6 +23,7 @@ void ViewportRenderer::destroy() {
     scene_.destroy();
     model_.destroy();
     path_.destroy();
+    splats_.destroy();
     if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
     if (colour_) glDeleteTextures(1, &colour_);
     if (depthStencil_) glDeleteRenderbuffers(1, &depthStencil_);
@@ -56,6 +58,12 @@ bool ViewportRenderer::resize(int width, int height) {
 bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     path_.update(s.path, s.document, s.pathRevision);
     model_.upload(s.userScene.model, s.userScene.revision);  // on the main thread, once per load
+    // A 3DGS scene as splats (View > Splats as points off): the splat layer draws it, not the
+    // model renderer's points.
+    const SceneModel* model = userSceneActive(s) ? s.userScene.model.get() : nullptr;
+    const bool asSplats = model && model->splats && !s.config.splatsAsPoints;
+    splatError_.clear();
+    if (!splats_.sync(asSplats ? model : nullptr, splatError_)) splatError_ = "splats not drawn: " + splatError_;
     const ViewportFrame& v = s.viewport;
     if (!v.visible || !framebuffer_) return true;
     const int w = std::max(1, static_cast<int>(std::lround(v.size.x * sx)));
@@ -72,11 +80,15 @@ bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     glDisable(GL_BLEND);
     if (userSceneActive(s)) {
         scene_.draw(v.viewProjection, glm::vec3(v.eye), false, static_cast<float>(groundHalfSize(s)));
-        model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize);
+        if (!asSplats || splats_.empty()) model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize);
     } else {
         scene_.draw(v.viewProjection, glm::vec3(v.eye));
     }
     scene_.drawSky();  // before the overlay, which draws some lines without writing depth
+    // Splats after the sky (they blend over it and write no depth of their own but where solid),
+    // depth-tested against the ground; the overlay after them (hidden behind solid splats).
+    if (asSplats)
+        splats_.draw(v.view * glm::mat4(userScenePlacement(s)), v.projection, w, h, SplatMode::Splats, exactSplatOrder_);
     const ViewToggles shown = shownOverlays(s.view);  // none while looking through, unless asked for
     std::optional<campath::CameraPose> pathCamera;
     if (shown.pathCamera && !shown.lookThroughPathCamera && s.path.keyframeCount() >= 2)

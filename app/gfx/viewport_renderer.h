@@ -5,6 +5,7 @@
 #include "gfx/model_renderer.h"
 #include "gfx/path_renderer.h"
 #include "gfx/scene_renderer.h"
+#include "gfx/splat_layer.h"
 
 namespace app {
 
@@ -29,6 +30,13 @@ public:
     // Size of the texture in pixels (0 x 0 before the first render).
     int width() const { return width_; }
     int height() const { return height_; }
+    // true: splats are sorted for each frame's very view before it is drawn (screenshot runs:
+    // deterministic frames); false (the editor): the sorter's newest order, never waiting.
+    void setExactSplatOrder(bool exact) { exactSplatOrder_ = exact; }
+    // What the last frames of the user's splats cost (zeros when the scene has none).
+    const SplatStats& splatStats() const { return splats_.stats(); }
+    // Why the last render drew no splats for a splat scene (the GPU upload failed); "" otherwise.
+    const std::string& splatError() const { return splatError_; }
 
 private:
     // Make the texture and depth-stencil buffer width x height; false when incomplete.
@@ -37,6 +45,9 @@ private:
     SceneRenderer scene_;
     ModelRenderer model_;
     PathRenderer path_;
+    SplatLayer splats_;
+    bool exactSplatOrder_ = false;
+    std::string splatError_;
     GLuint framebuffer_ = 0, colour_ = 0, depthStencil_ = 0;
     int width_ = 0, height_ = 0;
     bool complete_ = false;

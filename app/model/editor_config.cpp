@@ -54,6 +54,7 @@ std::string formatConfig(const EditorConfig& c) {
     out << "windowWidth=" << c.windowWidth << "\n";
     out << "windowHeight=" << c.windowHeight << "\n";
     for (const PanelKey& p : kPanelKeys) out << p.key << "=" << (c.panels.*p.flag ? 1 : 0) << "\n";
+    out << "view.splatsAsPoints=" << (c.splatsAsPoints ? 1 : 0) << "\n";
     for (const std::string& r : c.recentFiles) out << "recent=" << r << "\n";
     return out.str();
 }
@@ -74,6 +75,8 @@ EditorConfig parseConfig(const std::string& text) {
         else if (key.rfind("panel.", 0) == 0 && parseBool(value, b)) {
             for (const PanelKey& p : kPanelKeys)
                 if (key == p.key) c.panels.*p.flag = b;
+        } else if (key == "view.splatsAsPoints" && parseBool(value, b)) {
+            c.splatsAsPoints = b;
         } else if (key == "recent" && !value.empty() && c.recentFiles.size() < kMaxRecentFiles)
             c.recentFiles.push_back(value);
     }

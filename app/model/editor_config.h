@@ -20,6 +20,9 @@ struct EditorConfig {
     int windowWidth = 1280;
     int windowHeight = 720;
     PanelVisibility panels;
+    // View > Splats as points (true) / as splats (false): how a 3D Gaussian Splatting scene is
+    // drawn in the viewport; "view.splatsAsPoints=0|1". Renders always draw splats.
+    bool splatsAsPoints = false;
     // Most recent first, at most kMaxRecentFiles, absolute paths.
     std::vector<std::string> recentFiles;
 };

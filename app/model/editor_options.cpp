@@ -38,6 +38,8 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
             o.scenePath = args[++i];
         } else if (a == "--overview") {
             o.overview = true;
+        } else if (a == "--splats-as-points") {
+            o.splatsAsPoints = true;
         } else if (a == "--look-through") {
             o.lookThrough = true;
         } else if (a == "--time") {

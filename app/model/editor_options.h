@@ -8,7 +8,7 @@
 namespace app {
 
 // How the editor was started: camera-editor [--scene MODEL] [--screenshot OUT.png] [--frames N]
-// [--bench-frames N [--bench-edit velocity]] [--overview] [--look-through [--time T]] [FILE].
+// [--bench-frames N [--bench-edit velocity]] [--overview] [--splats-as-points] [--look-through [--time T]] [FILE].
 struct EditorOptions {
     // Scene to open; empty starts with a new, untitled document.
     std::string file;
@@ -25,6 +25,9 @@ struct EditorOptions {
     BenchEdit benchEdit = BenchEdit::None;
     // Start with the free camera framing the whole path instead of at the current keyframe.
     bool overview = false;
+    // --splats-as-points: start with View > Splats as points (screenshot runs, which read no
+    // config; the editor otherwise takes it from editor.ini).
+    bool splatsAsPoints = false;
     // Start looking through the path camera with the path overlay hidden (View > Keyframes,
     // Look-at lines, Path, Tangent handles, Path camera off): the viewport then shows what
     // `camera-editor render` draws for t = time. A screenshot run also prints

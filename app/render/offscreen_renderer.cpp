@@ -71,7 +71,7 @@ bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std:
         close();
         return false;
     }
-    if (!scene_.init(scene, error) || !model_.init(error)) {
+    if (!scene_.init(scene, error) || !model_.init(error) || !splats_.init(error)) {
         error = "OpenGL setup failed: " + error;
         sceneReady_ = true;  // destroy what was made
         close();
@@ -80,6 +80,11 @@ bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std:
     sceneReady_ = true;
     user_ = user;
     if (user_.user) model_.upload(user_.model, 1);
+    if (user_.user && user_.model && user_.model->splats && !splats_.sync(user_.model.get(), error)) {
+        error = "cannot upload the scene's splats: " + error;
+        close();
+        return false;
+    }
     restoreCaller();
     return true;
 }
@@ -90,6 +95,7 @@ void OffscreenRenderer::close() {
     if (sceneReady_) {
         scene_.destroy();
         model_.destroy();
+        splats_.destroy();
     }
     sceneReady_ = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -126,7 +132,16 @@ void OffscreenRenderer::draw(const campath::CameraPose& pose) {
     const glm::mat4 viewProjection = pathCameraViewProjection(pose, aspect);
     if (user_.user) {
         scene_.draw(viewProjection, glm::vec3(pose.position), false, user_.groundHalfSize);
-        model_.draw(viewProjection, user_.placement, user_.pointSize);
+        if (splats_.empty()) {
+            model_.draw(viewProjection, user_.placement, user_.pointSize);
+        } else {
+            // As the viewport: over the sky, depth-tested against the ground; sorted for this
+            // very view and waited for, so that every frame (and every chunk) is the same.
+            const glm::mat4 view = viewMatrix(pose.position, pose.frame.forward, pose.frame.up);
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LEQUAL);
+            splats_.draw(view * user_.placement, projectionMatrix(pose.fov, aspect), width_, height_, SplatMode::Splats, true);
+        }
     } else {
         scene_.draw(viewProjection, glm::vec3(pose.position));
     }

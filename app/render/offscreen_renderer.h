@@ -10,6 +10,7 @@
 
 #include "gfx/model_renderer.h"
 #include "gfx/scene_renderer.h"
+#include "gfx/splat_layer.h"
 #include "model/demo_scene.h"
 
 struct GLFWwindow;
@@ -18,6 +19,7 @@ namespace app {
 
 // The user's scene a render draws instead of the test scene, as the editor's viewport does: the
 // model placed by `placement` over the ground grid (a null model: the grid alone, e.g. a missing file).
+// A 3D Gaussian Splatting model is drawn as splats (whatever View > Splats as points says).
 struct RenderScene {
     bool user = false;                         // false: the test scene (the rest is unused)
     std::shared_ptr<const SceneModel> model;   // file coordinates
@@ -66,6 +68,7 @@ private:
     GLFWwindow* caller_ = nullptr;
     SceneRenderer scene_;
     ModelRenderer model_;
+    SplatLayer splats_;  // a 3DGS scene: drawn as splats, sorted for each frame (deterministic)
     RenderScene user_;
     bool sceneReady_ = false;
     GLuint fbo_ = 0, colour_ = 0, depth_ = 0;

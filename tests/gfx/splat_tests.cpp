@@ -282,6 +282,73 @@ TEST_CASE("GL splats match the CPU reference rasterizer: PSNR >= 40 dB at 320x24
     fs::remove_all(dir);
 }
 
+TEST_CASE("GL splats placed by a scaled, turned model matrix (Z up, scale 2.5, translate) match the reference") {
+    // The editor draws a file's splats with view * placement. A similarity placement P changes no
+    // pixel when the camera moves with it: the GL frame of the file's splats seen from the world
+    // camera P * (file camera), drawn with lookAt(world camera) * P, must match the reference of
+    // the file's splats seen from the file camera. SH degree 3: the view direction of the colours
+    // must come out in file axes too.
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    app::SplatRenderer renderer;
+    REQUIRE_MESSAGE(renderer.init(error), error);
+    const fs::path dir = workDir();
+    const glm::dvec3 bg(0.62, 0.71, 0.80);
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    struct Placement {
+        const char* name;
+        float scale;
+        glm::mat3 turn;  // file -> world axes
+        glm::vec3 translate;
+    };
+    const glm::mat3 zUp(glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));  // file +z -> world +y
+    const Placement placements[] = {
+        {"identity", 1.0f, glm::mat3(1.0f), glm::vec3(0.0f)},
+        {"Z up, scale 2.5, translated", 2.5f, zUp, glm::vec3(1.0f, -2.0f, 3.0f)},
+        {"Z up, scale 0.4, translated", 0.4f, zUp, glm::vec3(-4.0f, 0.5f, 2.0f)},
+    };
+    const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 4321);
+    const fs::path file = dir / "placed.ply";
+    splattest::writeSplatPly(file.string(), raw, 3);
+    const app::SceneModel m = loadSplats(file);
+    REQUIRE(renderer.upload(m.points, m.gaussians, error));
+    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, cam, bg));
+    const glm::mat4 fileView = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    for (const Placement& pl : placements) {
+        const std::string name = pl.name;
+        CAPTURE(name);
+        glm::mat4 placement = glm::mat4(pl.turn * pl.scale);
+        placement[3] = glm::vec4(pl.translate, 1.0f);
+        // The near cull is at view depth 0.2 in camera units, i.e. 0.2 / scale in file units: the
+        // frame equals the reference only when no splat lies between the two cut-offs.
+        const float lo = std::min(app::kSplatNearCull, app::kSplatNearCull / pl.scale);
+        const float hi = std::max(app::kSplatNearCull, app::kSplatNearCull / pl.scale);
+        for (const splatref::RawSplat& r : raw) {
+            const float d = -(fileView * glm::vec4(glm::vec3(r.position), 1.0f)).z;
+            REQUIRE_FALSE((d > lo && d <= hi));
+        }
+        const auto toWorld = [&](const glm::dvec3& p) { return glm::vec3(placement * glm::vec4(glm::vec3(p), 1.0f)); };
+        const glm::mat4 worldView = glm::lookAt(toWorld(cam.eye), toWorld(cam.target), pl.turn * glm::vec3(cam.up));
+        const glm::mat4 modelView = worldView * placement;
+        renderer.sortNow(modelView);
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        renderer.draw(modelView, proj, W, H, app::SplatMode::Splats);
+        const std::vector<unsigned char> got = gl.read();
+        const double db = psnr(got, want);
+        MESSAGE(name << ": " << db << " dB");
+        CHECK(db >= 40.0);
+        CHECK_FALSE(renderer.stats().orderStale);
+        const std::vector<unsigned char> plain = toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg));
+        CHECK(psnr(got, plain) < 30.0);
+        maybeWritePng(std::string("placed_") + std::to_string(int(pl.scale * 10)), got, W, H);
+    }
+    renderer.destroy();
+    fs::remove_all(dir);
+}
+
 TEST_CASE("SplatLayer (the editor's hook) in a viewport that does not start at the window's corner") {
     constexpr int W = 320, H = 240;
     std::string error;

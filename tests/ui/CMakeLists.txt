@@ -23,6 +23,11 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:png_check>
             ${GUI_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/screenshot.png)
   set_tests_properties("gui: screenshot shows the scene and the path" PROPERTIES TIMEOUT 180 LABELS gui RUN_SERIAL TRUE)
+  if(PYTHON3)  # issue 21: a 3DGS scene in --screenshot (as splats, as points) and in render --scene
+    add_test(NAME "gui: a splat scene as splats and as points (screenshot) and in render --scene"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/splat_view_test.sh $<TARGET_FILE:camera-editor> ${CMAKE_CURRENT_BINARY_DIR}/splat_view)
+    set_tests_properties("gui: a splat scene as splats and as points (screenshot) and in render --scene" PROPERTIES TIMEOUT 300 LABELS gui)
+  endif()
   add_test(NAME "gui: bench 1000 keyframes"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>
             ${CMAKE_CURRENT_BINARY_DIR})

@@ -67,6 +67,10 @@ void viewMenu(EditorState& s) {
     ImGui::MenuItem("Look through path camera", "V", &s.view.lookThroughPathCamera);
     ImGui::MenuItem("Overlays while looking through", "O", &s.view.overlaysInLookThrough);
     ImGui::Separator();
+    // A radio pair for 3D Gaussian Splatting scenes (kept in editor.ini); other scenes are points.
+    if (ImGui::MenuItem("Splats as points", nullptr, s.config.splatsAsPoints)) s.config.splatsAsPoints = true;
+    if (ImGui::MenuItem("Splats as splats", nullptr, !s.config.splatsAsPoints)) s.config.splatsAsPoints = false;
+    ImGui::Separator();
     if (ImGui::MenuItem("Frame whole path", "F")) frameWholePath(s);
     if (ImGui::MenuItem("View from current keyframe", nullptr, false, !s.document.keyframes.empty()))
         viewFromCurrentKeyframe(s);

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Issue 21 in the real binary under Xvfb: a document names a synthetic 3DGS PLY (written here; up
+# axis z, scale 2), drawn by --screenshot as splats (the default) and with --splats-as-points, and
+# by `render --scene` as splats. The splats are a wall of opaque Gaussians facing the camera, red
+# on the file's -x half and blue on its +x half: as splats the wall covers the middle of the view
+# in those colours (red left, blue right); as points it is dots over the sky; two renders of the
+# same frames are byte-identical (exact order).
+#   splat_view_test.sh EDITOR WORKDIR
+set -euo pipefail
+editor=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work"
+export XDG_CONFIG_HOME=$work/config
+python3 - "$work" <<'PY'
+import json, math, struct, sys
+work = sys.argv[1]
+C0 = 0.28209479177387814
+rows = []
+# File plane y = 0 (with up axis z it is the world's x-y plane, facing a camera on the world's +z):
+# x in [-0.5, 0.5], z in [-0.4, 0.4], 0.04 apart; sigma 0.03 file units (0.06 in the world).
+n = 0
+for i in range(26):
+    for k in range(21):
+        x, z = -0.5 + i * 0.04, -0.4 + k * 0.04
+        if abs(x) < 0.02: continue  # a gap between the halves
+        red = x < 0
+        dc = [(0.9 - 0.5) / C0, (0.1 - 0.5) / C0, (0.1 - 0.5) / C0] if red else [(0.1 - 0.5) / C0, (0.2 - 0.5) / C0, (0.9 - 0.5) / C0]
+        rows.append(struct.pack("<14f", x, 0.0, z, *dc, 6.0, math.log(0.03), math.log(0.03), math.log(0.03), 1.0, 0.0, 0.0, 0.0))
+props = ["x", "y", "z", "f_dc_0", "f_dc_1", "f_dc_2", "opacity", "scale_0", "scale_1", "scale_2", "rot_0", "rot_1", "rot_2", "rot_3"]
+head = "ply\nformat binary_little_endian 1.0\nelement vertex %d\n" % len(rows) + "".join("property float %s\n" % p for p in props) + "end_header\n"
+open(work + "/wall.ply", "wb").write(head.encode() + b"".join(rows))
+key = lambda x: {"position": [x, 0.0, 4.0], "lookAt": [x, 0.0, 0.0], "velocity": 0.1, "fov": 50, "roll": 0}
+doc = {"version": 1, "scene": {"file": "wall.ply", "upAxis": "z", "scale": 2.0}, "keyframes": [key(0.0), key(0.1)]}
+json.dump(doc, open(work + "/wall.json", "w"), indent=1)
+PY
+
+shot() {  # shot OUT.png [extra options]: the path camera's view at t = 0; prints the viewport rectangle
+    local out=$1; shift
+    timeout 120 "$here/../support/with_xvfb.sh" "$editor" --screenshot "$out" --frames 3 --look-through --time 0 "$@" \
+        "$work/wall.json" | grep '^viewport'
+}
+splats_rect=$(shot "$work/splats.png")
+points_rect=$(shot "$work/points.png" --splats-as-points)
+test "$splats_rect" = "$points_rect"
+timeout 120 "$here/../support/with_xvfb.sh" "$editor" render "$work/wall.json" --fps 4 --size 320x240 --frames 0:2 \
+    --scene "$work/wall.ply" -o "$work/render1" >/dev/null
+timeout 120 "$here/../support/with_xvfb.sh" "$editor" render "$work/wall.json" --fps 4 --size 320x240 --frames 0:2 \
+    --scene "$work/wall.ply" -o "$work/render2" >/dev/null
+cmp "$work/render1/frame_000000.png" "$work/render2/frame_000000.png"
+cmp "$work/render1/frame_000001.png" "$work/render2/frame_000001.png"
+
+PYTHONPATH=$here python3 - "$work" $splats_rect <<'PY'
+import sys
+from png_rgb import load
+work = sys.argv[1]
+vx, vy, vw, vh = (float(v) for v in sys.argv[3:7])
+
+def classify(p):
+    r, g, b = p[0], p[1], p[2]
+    if r > 150 and g < 90 and b < 90: return "red"
+    if b > 150 and r < 90 and g < 110: return "blue"
+    return "other"
+
+def counts(path, x0, y0, w, h, fx0, fx1, fy0, fy1):
+    width, height, bpp, rows = load(path)
+    got = {"red": 0, "blue": 0, "other": 0}
+    for y in range(int(y0 + fy0 * h), int(y0 + fy1 * h)):
+        for x in range(int(x0 + fx0 * w), int(x0 + fx1 * w)):
+            got[classify(rows[y][x * bpp:x * bpp + 3])] += 1
+    total = sum(got.values())
+    return {k: v / total for k, v in got.items()}
+
+failed = []
+def check(what, cond):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond: failed.append(what)
+
+# The wall spans world x in [-1, 1], y in [-0.8, 0.8] at distance 4 with a 50 degree field of view:
+# about +-0.27 of the view's height around the centre. Sample well inside each half.
+for name in ("splats", "points"):
+    left = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.5 - 0.16, 0.5 - 0.04, 0.4, 0.6)
+    right = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.5 + 0.04, 0.5 + 0.16, 0.4, 0.6)
+    outside = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.05, 0.2, 0.05, 0.2)
+    print(name, "left", left, "right", right, "corner", outside)
+    if name == "splats":
+        check("splats: the left half of the wall is red", left["red"] > 0.9)
+        check("splats: the right half of the wall is blue", right["blue"] > 0.9)
+    else:
+        check("points: dots of the wall's colours on the left and right", left["red"] > 0.01 and right["blue"] > 0.01)
+        check("points: mostly sky between the dots", left["red"] < 0.5 and right["blue"] < 0.5)
+    check(name + ": no wall colour in the view's corner", outside["red"] == 0 and outside["blue"] == 0)
+for f in ("frame_000000", "frame_000001"):
+    left = counts(f"{work}/render1/{f}.png", 0, 0, 320, 240, 0.34, 0.46, 0.4, 0.6)
+    right = counts(f"{work}/render1/{f}.png", 0, 0, 320, 240, 0.54, 0.66, 0.4, 0.6)
+    print(f, "left", left, "right", right)
+    check(f"render {f}: red left, blue right (drawn as splats)", left["red"] > 0.9 and right["blue"] > 0.9)
+sys.exit(1 if failed else 0)
+PY
