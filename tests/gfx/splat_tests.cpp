@@ -310,26 +310,25 @@ TEST_CASE("GL splats placed by a scaled, turned model matrix (Z up, scale 2.5, t
         {"Z up, scale 2.5, translated", 2.5f, zUp, glm::vec3(1.0f, -2.0f, 3.0f)},
         {"Z up, scale 0.4, translated", 0.4f, zUp, glm::vec3(-4.0f, 0.5f, 2.0f)},
     };
-    const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 4321);
+    const glm::mat4 fileView = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    // The near cull is at view depth 0.2 in camera units, i.e. 0.2 / scale in file units: the
+    // frames equal the reference only without splats between the cut-offs (0.08 .. 0.5 here).
+    std::vector<splatref::RawSplat> raw;
+    for (const splatref::RawSplat& r : splattest::makeScene(Kind::Mixed, 400, 3, 4321)) {
+        const float d = -(fileView * glm::vec4(glm::vec3(r.position), 1.0f)).z;
+        if (!(d > app::kSplatNearCull / 2.5f && d <= app::kSplatNearCull / 0.4f)) raw.push_back(r);
+    }
+    REQUIRE(raw.size() > 350);
     const fs::path file = dir / "placed.ply";
     splattest::writeSplatPly(file.string(), raw, 3);
     const app::SceneModel m = loadSplats(file);
     REQUIRE(renderer.upload(m.points, m.gaussians, error));
     const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, cam, bg));
-    const glm::mat4 fileView = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
     for (const Placement& pl : placements) {
         const std::string name = pl.name;
         CAPTURE(name);
         glm::mat4 placement = glm::mat4(pl.turn * pl.scale);
         placement[3] = glm::vec4(pl.translate, 1.0f);
-        // The near cull is at view depth 0.2 in camera units, i.e. 0.2 / scale in file units: the
-        // frame equals the reference only when no splat lies between the two cut-offs.
-        const float lo = std::min(app::kSplatNearCull, app::kSplatNearCull / pl.scale);
-        const float hi = std::max(app::kSplatNearCull, app::kSplatNearCull / pl.scale);
-        for (const splatref::RawSplat& r : raw) {
-            const float d = -(fileView * glm::vec4(glm::vec3(r.position), 1.0f)).z;
-            REQUIRE_FALSE((d > lo && d <= hi));
-        }
         const auto toWorld = [&](const glm::dvec3& p) { return glm::vec3(placement * glm::vec4(glm::vec3(p), 1.0f)); };
         const glm::mat4 worldView = glm::lookAt(toWorld(cam.eye), toWorld(cam.target), pl.turn * glm::vec3(cam.up));
         const glm::mat4 modelView = worldView * placement;

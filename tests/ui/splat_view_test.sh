@@ -29,7 +29,7 @@ for i in range(26):
 props = ["x", "y", "z", "f_dc_0", "f_dc_1", "f_dc_2", "opacity", "scale_0", "scale_1", "scale_2", "rot_0", "rot_1", "rot_2", "rot_3"]
 head = "ply\nformat binary_little_endian 1.0\nelement vertex %d\n" % len(rows) + "".join("property float %s\n" % p for p in props) + "end_header\n"
 open(work + "/wall.ply", "wb").write(head.encode() + b"".join(rows))
-key = lambda x: {"position": [x, 0.0, 4.0], "lookAt": [x, 0.0, 0.0], "velocity": 0.1, "fov": 50, "roll": 0}
+key = lambda x: {"position": [x, 0.0, 4.0], "lookAt": [x, 0.0, 0.0], "velocity": 0.1, "tangentLength": 0.03, "fov": 50, "roll": 0}
 doc = {"version": 1, "scene": {"file": "wall.ply", "upAxis": "z", "scale": 2.0}, "keyframes": [key(0.0), key(0.1)]}
 json.dump(doc, open(work + "/wall.json", "w"), indent=1)
 PY
@@ -75,11 +75,12 @@ def check(what, cond):
     print(("ok   " if cond else "FAIL ") + what)
     if not cond: failed.append(what)
 
-# The wall spans world x in [-1, 1], y in [-0.8, 0.8] at distance 4 with a 50 degree field of view:
-# about +-0.27 of the view's height around the centre. Sample well inside each half.
+# The wall spans world x in [-1, 1], y in [-0.8, 0.8] at distance 4 with a 50 degree vertical field
+# of view: +-0.21 of the view's height around the centre, +-0.11 of its width in the editor's wide
+# viewport (aspect 2.3), +-0.2 in the 4:3 render. Sample well inside each half.
 for name in ("splats", "points"):
-    left = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.5 - 0.16, 0.5 - 0.04, 0.4, 0.6)
-    right = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.5 + 0.04, 0.5 + 0.16, 0.4, 0.6)
+    left = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.5 - 0.09, 0.5 - 0.02, 0.4, 0.6)
+    right = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.5 + 0.02, 0.5 + 0.09, 0.4, 0.6)
     outside = counts(f"{work}/{name}.png", vx, vy, vw, vh, 0.05, 0.2, 0.05, 0.2)
     print(name, "left", left, "right", right, "corner", outside)
     if name == "splats":
