@@ -31,7 +31,7 @@ uniform int uShDegree;
 uniform int uShTexels;
 out vec4 oCentre;              // window coordinates of the mean (pixel centres at i + 0.5), NDC depth, radius (px; 0: culled)
 out vec4 oConic;               // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2, opacity
-out vec4 oColour;              // rgb, the quad's half height in pixels (the half width is oCentre.w)
+out vec4 oColour;              // rgb, k^2 = 2 ln(255 opacity): alpha >= 1/255 where d^T conic d <= k^2
 
 // Colour from the SH at the unit direction `d` (file axes), coefficients packed 3 floats each into
 // texels: coefficient k channel c is float 3k + c. Named texels, no arrays: software GL keeps
@@ -105,32 +105,71 @@ void main() {
     float k2 = 2.0 * log(255.0 * t0.w);
     if (k2 <= 0.0) return;  // never reaches 1/255
     vec2 halfSize = min(vec2(radius), sqrt(k2 * vec2(a, c)) + 1.0);
-    oCentre = vec4(uOrigin + (ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, halfSize.x);
+    vec2 centre = uOrigin + (ndc.xy * 0.5 + 0.5) * uViewport;
+    // A box wholly outside the viewport shades no pixel: culled here, so pass 2 emits no quad.
+    if (any(lessThan(centre + halfSize, uOrigin)) || any(greaterThan(centre - halfSize, uOrigin + uViewport))) return;
+    oCentre = vec4(centre, ndc.z, radius);
     oConic = vec4(vec3(c, -b, a) / det, t0.w);
-    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), halfSize.y);
+    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), k2);
 }
 )";
 
-// Pass 2, four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3,
-// the box pass 1 found around the centre.
+// Pass 2, one vertex a splat (GL_POINTS, splat k of the order): hands pass 1's texels to the
+// geometry shader, which emits the quad of the box pass 1 found around the centre, or nothing for
+// a culled splat (radius 0: behind the near plane, off the viewport, never reaching 1/255). One
+// vertex and one primitive a culled splat instead of four vertices and two triangles: software GL
+// pays per vertex and per triangle (docs/splats.md, "Speed").
 const char* kSplatVertex = R"(#version 330 core
 uniform samplerBuffer uProjected;  // pass 1's output, 3 texels a splat in drawing order
+out vec4 gCentre;
+out vec4 gConic;
+out vec4 gColour;
+void main() {
+    int k = gl_VertexID;
+    gCentre = texelFetch(uProjected, 3 * k);
+    gConic = texelFetch(uProjected, 3 * k + 1);
+    gColour = texelFetch(uProjected, 3 * k + 2);
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+}
+)";
+
+const char* kSplatGeometry = R"(#version 330 core
+layout(points) in;
+layout(triangle_strip, max_vertices = 4) out;
 uniform vec2 uViewport;
 uniform vec2 uOrigin;
+in vec4 gCentre[];
+in vec4 gConic[];
+in vec4 gColour[];
 flat out vec3 vConic;
 flat out vec4 vColour;
-flat out vec2 vCentre;
+flat out vec3 vCentre;  // window position of the mean, the reference's square radius (px)
 void main() {
-    int k = gl_VertexID >> 2;
-    vec4 centre = texelFetch(uProjected, 3 * k);
-    vec4 conic = texelFetch(uProjected, 3 * k + 1);
-    vec4 colour = texelFetch(uProjected, 3 * k + 2);
-    vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
-    vec2 pixel = centre.xy + corner * vec2(centre.w, colour.w);  // 0 (culled): an empty quad
-    gl_Position = vec4((pixel - uOrigin) / uViewport * 2.0 - 1.0, centre.z, 1.0);
-    vConic = conic.xyz;
-    vColour = vec4(colour.rgb, conic.w);
-    vCentre = centre.xy;
+    vec4 centre = gCentre[0];
+    if (centre.w <= 0.0) return;  // culled in pass 1
+    // The quad is the ellipse d^T conic d = k^2 (alpha = 1/255) boxed along its own axes, the
+    // eigenvectors of the 2D covariance (the conic's inverse), each half side at most the square's
+    // half diagonal (the fragment shader cuts the square): far fewer fragments than an axis-aligned
+    // box for an elongated, turned splat, and the same pixels pass.
+    float A = gConic[0].x, B = gConic[0].y, C = gConic[0].z;
+    float det = A * C - B * B;
+    float ca = C / det, cb = -B / det, cc = A / det;  // the 2D covariance
+    float mid = 0.5 * (ca + cc);
+    float disc = sqrt(max(mid * mid - (ca * cc - cb * cb), 0.0));
+    float l1 = mid + disc, l2 = max(mid - disc, 0.0);
+    vec2 u = abs(cb) > 1e-9 * (ca + cc) ? normalize(vec2(cb, l1 - ca)) : (ca >= cc ? vec2(1.0, 0.0) : vec2(0.0, 1.0));
+    vec2 v = vec2(-u.y, u.x);
+    vec2 r = min(sqrt(gColour[0].w * vec2(l1, l2)), vec2(1.4142136 * centre.w)) + 0.5;
+    for (int i = 0; i < 4; ++i) {
+        vec2 corner = vec2((i & 1) == 0 ? -1.0 : 1.0, (i & 2) == 0 ? -1.0 : 1.0);
+        vec2 pixel = centre.xy + corner.x * r.x * u + corner.y * r.y * v;
+        gl_Position = vec4((pixel - uOrigin) / uViewport * 2.0 - 1.0, centre.z, 1.0);
+        vConic = gConic[0].xyz;
+        vColour = vec4(gColour[0].rgb, gConic[0].w);
+        vCentre = centre.xyw;
+        EmitVertex();
+    }
+    EndPrimitive();
 }
 )";
 
@@ -138,10 +177,11 @@ void main() {
 const char* kSplatFragment = R"(#version 330 core
 flat in vec3 vConic;
 flat in vec4 vColour;
-flat in vec2 vCentre;
+flat in vec3 vCentre;
 out vec4 fragColour;
 void main() {
-    vec2 d = gl_FragCoord.xy - vCentre;
+    vec2 d = gl_FragCoord.xy - vCentre.xy;
+    if (max(abs(d.x), abs(d.y)) > vCentre.z) discard;  // the reference's square of +-radius pixels
     float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
     if (power > 0.0) discard;
     float alpha = min(0.99, vColour.a * exp(power));
@@ -155,10 +195,10 @@ void main() {
 const char* kDepthFragment = R"(#version 330 core
 flat in vec3 vConic;
 flat in vec4 vColour;
-flat in vec2 vCentre;
+flat in vec3 vCentre;
 out vec4 fragColour;
 void main() {
-    vec2 d = gl_FragCoord.xy - vCentre;
+    vec2 d = gl_FragCoord.xy - vCentre.xy;
     float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
     if (power > 0.0 || vColour.a * exp(power) < 0.5) discard;
     fragColour = vec4(0.0);
@@ -220,6 +260,46 @@ GLuint buildFeedbackProgram(const char* vertexSource, std::string& error) {
     return program;
 }
 
+// Compiles and links vertex, geometry and fragment shaders; 0 and `error` on failure.
+GLuint buildGeometryProgram(const char* vertexSource, const char* geometrySource, const char* fragmentSource,
+                            std::string& error) {
+    const GLenum kinds[3] = {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
+    const char* sources[3] = {vertexSource, geometrySource, fragmentSource};
+    GLuint shaders[3] = {0, 0, 0};
+    const auto cleanup = [&] {
+        for (GLuint sh : shaders)
+            if (sh) glDeleteShader(sh);
+    };
+    for (int i = 0; i < 3; ++i) {
+        shaders[i] = glCreateShader(kinds[i]);
+        glShaderSource(shaders[i], 1, &sources[i], nullptr);
+        glCompileShader(shaders[i]);
+        GLint ok = 0;
+        glGetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            char log[2048] = {};
+            glGetShaderInfoLog(shaders[i], sizeof log, nullptr, log);
+            error = std::string("splat shader ") + std::to_string(i) + ": " + log;
+            cleanup();
+            return 0;
+        }
+    }
+    const GLuint program = glCreateProgram();
+    for (GLuint sh : shaders) glAttachShader(program, sh);
+    glLinkProgram(program);
+    cleanup();
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        error = std::string("splat program link: ") + log;
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
 // The view turned by more than this (cosine of 0.25 degrees) or moved by more than this fraction of
 // the scene's radius since the order in use: ask for a new order.
 constexpr float kResortCos = 0.99999048f;
@@ -232,11 +312,11 @@ SplatRenderer::~SplatRenderer() { sorter_.reset(); }
 bool SplatRenderer::init(std::string& error) {
     projectProgram_ = buildFeedbackProgram(kProjectVertex, error);
     if (!projectProgram_) return false;
-    splatProgram_ = buildProgram(kSplatVertex, kSplatFragment, error);
+    splatProgram_ = buildGeometryProgram(kSplatVertex, kSplatGeometry, kSplatFragment, error);
     if (!splatProgram_) return false;
     pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
     if (!pointProgram_) return false;
-    depthProgram_ = buildProgram(kSplatVertex, kDepthFragment, error);
+    depthProgram_ = buildGeometryProgram(kSplatVertex, kSplatGeometry, kDepthFragment, error);
     if (!depthProgram_) return false;
     const auto loc = [&](const char* name) { return glGetUniformLocation(projectProgram_, name); };
     uView_ = loc("uView");
@@ -270,7 +350,6 @@ bool SplatRenderer::init(std::string& error) {
 
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &orderBuffer_);
-    glGenBuffers(1, &quadIndices_);
     glGenTextures(1, &orderTexture_);
     glGenBuffers(1, &projectedBuffer_);
     glGenTextures(1, &projectedTexture_);
@@ -289,13 +368,13 @@ void SplatRenderer::destroy() {
     if (splatProgram_) glDeleteProgram(splatProgram_);
     if (pointProgram_) glDeleteProgram(pointProgram_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    const GLuint buffers[5] = {orderBuffer_, dataBuffer_, shBuffer_, quadIndices_, projectedBuffer_};
-    glDeleteBuffers(5, buffers);
+    const GLuint buffers[4] = {orderBuffer_, dataBuffer_, shBuffer_, projectedBuffer_};
+    glDeleteBuffers(4, buffers);
     const GLuint textures[4] = {dataTexture_, shTexture_, orderTexture_, projectedTexture_};
     glDeleteTextures(4, textures);
     projectProgram_ = projectedBuffer_ = projectedTexture_ = 0;
     splatProgram_ = pointProgram_ = vao_ = orderBuffer_ = dataBuffer_ = shBuffer_ = dataTexture_ = shTexture_ = 0;
-    quadIndices_ = orderTexture_ = 0;
+    orderTexture_ = 0;
     count_ = 0;
 }
 
@@ -376,8 +455,7 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
         error = "could not allocate the GPU buffers for " + std::to_string(n) + " splats";
         return false;
     }
-    // The order (a texture buffer the vertex shader reads) and the quads' indices: corners
-    // 0 1 2, 2 1 3 of each splat's four vertices.
+    // The order (a texture buffer the vertex shader reads).
     glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
     glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
@@ -389,19 +467,6 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
     glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
     glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, projectedBuffer_);
     glBindTexture(GL_TEXTURE_BUFFER, 0);
-    {
-        std::vector<std::uint32_t> quads(n * 6);
-        for (std::size_t q = 0; q < n; ++q) {
-            const auto v = static_cast<std::uint32_t>(4 * q);
-            const std::uint32_t corners[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
-            std::copy_n(corners, 6, &quads[q * 6]);
-        }
-        glBindVertexArray(vao_);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(quads.size() * sizeof(std::uint32_t)), quads.data(),
-                     GL_STATIC_DRAW);
-        glBindVertexArray(0);
-    }
     orderCapacity_ = n;
     count_ = n;
     stats_.splats = n;
@@ -410,8 +475,8 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
 }
 
 double SplatRenderer::gpuBytesPerSplat() const {
-    // data, SH, order, quad indices, pass 1's output.
-    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
+    // data, SH, order, pass 1's output.
+    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 1.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
 }
 
 SortView SplatRenderer::sortViewOf(const glm::mat4& modelView) {
@@ -535,7 +600,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glDepthMask(GL_FALSE);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+        glDrawArrays(GL_POINTS, 0, drawn);
         if (writeDepth_) {
             GLboolean colourMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
             glGetBooleanv(GL_COLOR_WRITEMASK, colourMask);
@@ -547,7 +612,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             glUseProgram(depthProgram_);
             glUniform2f(dViewport_, static_cast<float>(width), static_cast<float>(height));
             glUniform2f(dOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
-            glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+            glDrawArrays(GL_POINTS, 0, drawn);
             glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
             if (!depthTest) glDisable(GL_DEPTH_TEST);
         }

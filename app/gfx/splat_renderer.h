@@ -38,7 +38,7 @@ struct SplatStats {
 };
 
 // Draws 3D Gaussian splats (GL 3.3 core features: texture buffers of per-splat data and of the order,
-// transform feedback, indexed quads), the forward model of Kerbl et al. 2023: per splat the 3D
+// transform feedback, quads made by a geometry shader), the forward model of Kerbl et al. 2023: per splat the 3D
 // covariance R S S^T R^T (built once at upload), projected each frame with the view's Jacobian to a
 // 2D conic (+ kSplatLowPass) in a per-splat pass, then a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
 // colour from the SH at the view direction, premultiplied "over" blending back to front.
@@ -92,13 +92,12 @@ private:
     static SortView sortViewOf(const glm::mat4& modelView);
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
-    GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads; points mode
+    GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads (vertex + geometry shader); points mode
     GLuint depthProgram_ = 0;                  // setWriteDepth's pass
     bool writeDepth_ = false;
     GLuint projectedBuffer_ = 0, projectedTexture_ = 0;  // pass 1's output, 3 RGBA32F texels a splat
-    GLuint vao_ = 0;                           // holds the quads' element buffer
+    GLuint vao_ = 0;                           // empty (core profile draws need one bound)
     GLuint orderBuffer_ = 0, orderTexture_ = 0;  // the back-to-front order (R32UI texture buffer)
-    GLuint quadIndices_ = 0;                   // 6 indices a splat: two triangles of its 4 vertices
     GLuint dataBuffer_ = 0, dataTexture_ = 0;  // 3 RGBA32F texels a splat: position+opacity, covariance
     GLuint shBuffer_ = 0, shTexture_ = 0;      // SH coefficients, shTexels_ RGBA32F texels a splat
     std::size_t count_ = 0;
