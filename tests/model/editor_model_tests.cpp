@@ -342,6 +342,28 @@ TEST_CASE("config: an editor.ini of the splitter layout still reads, its panel s
     CHECK(c.panels.settings);
 }
 
+TEST_CASE("config and options: View > Splats as points round-trips; --splats-as-points sets it") {
+    struct Row {
+        const char* text;  // editor.ini text
+        bool asPoints;     // splatsAsPoints after parsing it
+    } rows[] = {{"", false}, {"view.splatsAsPoints=1\n", true}, {"view.splatsAsPoints=0\n", false},
+                {"view.splatsAsPoints=yes\n", false}, {"view.splatsAsPoint=1\n", false}};
+    for (const Row& r : rows) {
+        CAPTURE(r.text);
+        const app::EditorConfig c = app::parseConfig(r.text);
+        CHECK(c.splatsAsPoints == r.asPoints);
+        CHECK(app::parseConfig(app::formatConfig(c)).splatsAsPoints == r.asPoints);
+    }
+    std::string error;
+    const auto with = app::parseEditorOptions({"--screenshot", "a.png", "--splats-as-points", "f.json"}, error);
+    REQUIRE(with);
+    CHECK(with->splatsAsPoints);
+    CHECK(with->file == "f.json");
+    const auto without = app::parseEditorOptions({"--screenshot", "a.png", "f.json"}, error);
+    REQUIRE(without);
+    CHECK_FALSE(without->splatsAsPoints);
+}
+
 TEST_CASE("options: screenshot, frames, bench, file") {
     std::string error;
     auto o = app::parseEditorOptions({"--screenshot", "x.png", "--frames", "5", "scene.json"}, error);
