@@ -26,7 +26,12 @@ void SplatLayer::draw(const glm::mat4& view, const glm::mat4& projection, int wi
                       bool exactOrder) {
     if (renderer_.empty()) return;
     if (exactOrder && mode == SplatMode::Splats) renderer_.sortNow(view);
-    renderer_.draw(view, projection, width, height, mode);
+    const bool moving = view != lastView_ || projection != lastProjection_ || width != lastWidth_ || height != lastHeight_;
+    lastView_ = view;
+    lastProjection_ = projection;
+    lastWidth_ = width;
+    lastHeight_ = height;
+    renderer_.draw(view, projection, width, height, mode, moving && !exactOrder ? movingResolution_ : 1.0f);
 }
 
 }  // namespace app

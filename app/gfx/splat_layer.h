@@ -29,6 +29,11 @@ public:
     // worker's newest order is used and a new one asked for when the view moved (interactive).
     void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode, bool exactOrder);
 
+    // Resolution (0, 1] of frames whose view, projection or size differs from the previous
+    // frame's (the camera moves; SplatRenderer::draw's `resolution`); frames of an unchanged view
+    // and exactOrder frames (render, screenshots) are always full resolution. Default 1.
+    void setMovingResolution(float resolution) { movingResolution_ = resolution; }
+
     // See SplatRenderer::setWriteDepth (the editor wants it on, so the path hides behind splats).
     void setWriteDepth(bool on) { renderer_.setWriteDepth(on); }
 
@@ -40,6 +45,9 @@ private:
     const SceneModel* model_ = nullptr;
     std::string file_;
     std::size_t count_ = 0;
+    float movingResolution_ = 1.0f;
+    glm::mat4 lastView_{0.0f}, lastProjection_{0.0f};
+    int lastWidth_ = 0, lastHeight_ = 0;
 };
 
 }  // namespace app

@@ -205,6 +205,23 @@ void main() {
 }
 )";
 
+// Reduced resolution: lowFbo_'s premultiplied splats over the caller's viewport, linearly
+// filtered (one triangle covering the viewport).
+const char* kCompositeVertex = R"(#version 330 core
+void main() {
+    vec2 p = vec2((gl_VertexID & 1) == 0 ? -1.0 : 3.0, (gl_VertexID & 2) == 0 ? -1.0 : 3.0);
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+const char* kCompositeFragment = R"(#version 330 core
+uniform sampler2D uLow;
+uniform vec2 uOrigin;  // the viewport's lower left corner and size in window pixels
+uniform vec2 uSize;
+out vec4 fragColour;
+void main() { fragColour = texture(uLow, (gl_FragCoord.xy - uOrigin) / uSize); }
+)";
+
 // Points mode: one dot per splat at its mean, colour 0.5 + C0 * f_dc (degree 0), no sort.
 const char* kPointVertex = R"(#version 330 core
 uniform samplerBuffer uData;
@@ -316,6 +333,13 @@ bool SplatRenderer::init(std::string& error) {
     if (!splatProgram_) return false;
     pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
     if (!pointProgram_) return false;
+    compositeProgram_ = buildProgram(kCompositeVertex, kCompositeFragment, error);
+    if (!compositeProgram_) return false;
+    glUseProgram(compositeProgram_);
+    glUniform1i(glGetUniformLocation(compositeProgram_, "uLow"), 4);
+    cOrigin_ = glGetUniformLocation(compositeProgram_, "uOrigin");
+    cSize_ = glGetUniformLocation(compositeProgram_, "uSize");
+    glUseProgram(0);
     depthProgram_ = buildGeometryProgram(kSplatVertex, kSplatGeometry, kDepthFragment, error);
     if (!depthProgram_) return false;
     const auto loc = [&](const char* name) { return glGetUniformLocation(projectProgram_, name); };
@@ -362,6 +386,13 @@ bool SplatRenderer::init(std::string& error) {
 
 void SplatRenderer::destroy() {
     sorter_.reset();
+    if (compositeProgram_) glDeleteProgram(compositeProgram_);
+    compositeProgram_ = 0;
+    if (lowFbo_) glDeleteFramebuffers(1, &lowFbo_);
+    if (lowColour_) glDeleteTextures(1, &lowColour_);
+    if (lowDepth_) glDeleteRenderbuffers(1, &lowDepth_);
+    lowFbo_ = lowColour_ = lowDepth_ = 0;
+    lowWidth_ = lowHeight_ = 0;
     if (projectProgram_) glDeleteProgram(projectProgram_);
     if (depthProgram_) glDeleteProgram(depthProgram_);
     depthProgram_ = 0;
@@ -474,6 +505,35 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
     return true;
 }
 
+bool SplatRenderer::ensureLowRes(int width, int height) {
+    if (lowFbo_ && width == lowWidth_ && height == lowHeight_) return true;
+    if (!lowFbo_) {
+        glGenFramebuffers(1, &lowFbo_);
+        glGenTextures(1, &lowColour_);
+        glGenRenderbuffers(1, &lowDepth_);
+    }
+    glBindTexture(GL_TEXTURE_2D, lowColour_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, lowDepth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);  // the callers' depth format
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, lowColour_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, lowDepth_);
+    const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    lowWidth_ = ok ? width : 0;
+    lowHeight_ = ok ? height : 0;
+    return ok;
+}
+
 double SplatRenderer::gpuBytesPerSplat() const {
     // data, SH, order, pass 1's output.
     return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 1.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
@@ -525,7 +585,8 @@ void SplatRenderer::waitForSort() {
     takeOrder();
 }
 
-void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode) {
+void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
+                         float resolution) {
     if (count_ == 0 || width <= 0 || height <= 0) return;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
@@ -566,6 +627,52 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             return;
         }
         const GLsizei drawn = static_cast<GLsizei>(order_.size());
+        // Reduced resolution: the splats go into lowFbo_ (cleared to transparent, the caller's
+        // depth copied in), then over the caller's pixels as one premultiplied, linearly filtered
+        // quad; with setWriteDepth the splats' depth is copied back.
+        GLint outer[4] = {0, 0, width, height}, outerFbo = 0;
+        const bool reduced = resolution > 0.0f && resolution < 1.0f;
+        bool copyDepth = false;
+        if (reduced) {
+            glGetIntegerv(GL_VIEWPORT, outer);
+            glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &outerFbo);
+            const int lw = std::max(1, static_cast<int>(std::ceil(width * resolution)));
+            const int lh = std::max(1, static_cast<int>(std::ceil(height * resolution)));
+            if (!ensureLowRes(lw, lh)) {
+                glUseProgram(0);
+                glBindVertexArray(0);
+                return;
+            }
+            // A depth blit needs the same format on both sides: only from a depth-24 stencil-8
+            // attachment (the viewport's and render's); else nothing hides the splats.
+            GLint depthBits = 0, stencilBits = 0;
+            if (outerFbo != 0) {
+                glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                                      GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+                glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                                      GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+            }
+            copyDepth = depthBits == 24 && stencilBits == 8;
+            glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
+            glViewport(0, 0, lw, lh);
+            GLfloat clear[4] = {0, 0, 0, 0};
+            glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+            GLboolean depthMaskNow = GL_TRUE;
+            glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMaskNow);
+            glDepthMask(GL_TRUE);
+            glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            glClearColor(clear[0], clear[1], clear[2], clear[3]);
+            glDepthMask(depthMaskNow);
+            if (copyDepth) {
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+                glBlitFramebuffer(outer[0], outer[1], outer[0] + outer[2], outer[1] + outer[3], 0, 0, lw, lh,
+                                  GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
+            }
+            width = lw;
+            height = lh;
+        }
         glUseProgram(projectProgram_);
         glUniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(view));
         glUniformMatrix4fv(uProj_, 1, GL_FALSE, glm::value_ptr(projection));
@@ -615,6 +722,30 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             glDrawArrays(GL_POINTS, 0, drawn);
             glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
             if (!depthTest) glDisable(GL_DEPTH_TEST);
+        }
+        if (reduced) {
+            glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+            glViewport(outer[0], outer[1], outer[2], outer[3]);
+            const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST);
+            glDisable(GL_DEPTH_TEST);
+            glDepthMask(GL_FALSE);
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            glUseProgram(compositeProgram_);
+            glUniform2f(cOrigin_, static_cast<float>(outer[0]), static_cast<float>(outer[1]));
+            glUniform2f(cSize_, static_cast<float>(outer[2]), static_cast<float>(outer[3]));
+            glActiveTexture(GL_TEXTURE4);
+            glBindTexture(GL_TEXTURE_2D, lowColour_);
+            glActiveTexture(GL_TEXTURE0);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            if (depthTest) glEnable(GL_DEPTH_TEST);
+            if (writeDepth_ && copyDepth) {
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, lowFbo_);
+                glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+                glBlitFramebuffer(0, 0, width, height, outer[0], outer[1], outer[0] + outer[2], outer[1] + outer[3],
+                                  GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+            }
         }
         glDepthMask(depthMask);
         if (!blend) glDisable(GL_BLEND);

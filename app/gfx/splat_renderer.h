@@ -71,7 +71,12 @@ public:
     // worker for a new order when the view turned or moved enough since the order in use, and draws
     // with the newest finished order (never waits). Call with blending state free: it sets and
     // restores GL_BLEND, depth mask and the blend function.
-    void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode);
+    // resolution in (0, 1): Splats mode draws at ceil(width x resolution) x ceil(height x
+    // resolution) pixels into a framebuffer of its own and blends that, linearly filtered, over the
+    // viewport (while the camera moves: llvmpipe's cost is half per pixel); 1 (or out of range):
+    // full resolution. The caller's depth buffer must be GL_DEPTH24_STENCIL8 for the reduced path.
+    void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
+              float resolution = 1.0f);
     // Sort for `view` (the model-view, as draw's) and wait for it, then use that order from now on (offscreen frames, tests).
     void sortNow(const glm::mat4& view);
     // Wait until the worker has no request left and take its order (bench, tests).
@@ -88,12 +93,17 @@ public:
 
 private:
     void takeOrder();
+    bool ensureLowRes(int width, int height);  // lowFbo_ of width x height; false when incomplete
     void uploadOrder();
     static SortView sortViewOf(const glm::mat4& modelView);
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
     GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads (vertex + geometry shader); points mode
     GLuint depthProgram_ = 0;                  // setWriteDepth's pass
+    GLuint compositeProgram_ = 0;              // reduced resolution: lowFbo_ over the viewport
+    GLuint lowFbo_ = 0, lowColour_ = 0, lowDepth_ = 0;  // reduced resolution's framebuffer
+    int lowWidth_ = 0, lowHeight_ = 0;
+    GLint cOrigin_ = -1, cSize_ = -1;
     bool writeDepth_ = false;
     GLuint projectedBuffer_ = 0, projectedTexture_ = 0;  // pass 1's output, 3 RGBA32F texels a splat
     GLuint vao_ = 0;                           // empty (core profile draws need one bound)

@@ -1,6 +1,6 @@
 // splat_bench: measures the splat renderer (app/gfx/splat_renderer) offscreen.
 //   splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR]
-//               [--write PLY] [--points]
+//               [--write PLY] [--points] [--resolution R]
 // Without --file it draws N synthetic splats (default 200,000, SH degree D = 3) spread over a
 // 20 x 3 x 20 unit block, seen by a camera that orbits it by 0.5 degree a frame (flying: the order
 // goes stale and the worker re-sorts while frames go on). Prints per-frame times (median, p95, max;
@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
     int width = 1280, height = 720, frames = 120, degree = 3;
     std::string file, shots, write;
     bool pointsMode = false;
+    float resolution = 1.0f;  // --resolution R: SplatRenderer::draw's reduced resolution while flying
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -105,8 +106,9 @@ int main(int argc, char** argv) {
         else if (a == "--shots") shots = next();
         else if (a == "--write") write = next();
         else if (a == "--points") pointsMode = true;
+        else if (a == "--resolution") resolution = std::stof(next());
         else {
-            std::fprintf(stderr, "usage: splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR] [--write PLY] [--points]\n");
+            std::fprintf(stderr, "usage: splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR] [--write PLY] [--points] [--resolution R]\n");
             return 2;
         }
     }
@@ -183,7 +185,7 @@ int main(int argc, char** argv) {
         t = Clock::now();
         const double cpu0 = cpuMs();
         gl.clear(0.62f, 0.71f, 0.80f);
-        renderer.draw(viewAt(f), proj, width, height, mode);
+        renderer.draw(viewAt(f), proj, width, height, mode, resolution);
         glFinish();
         frameMs.push_back(msSince(t));
         cpuFrameMs.push_back(cpuMs() - cpu0);

@@ -348,6 +348,57 @@ TEST_CASE("GL splats placed by a scaled, turned model matrix (Z up, scale 2.5, t
     fs::remove_all(dir);
 }
 
+TEST_CASE("reduced resolution (while flying): half-size splats blended over the frame stay close to the reference") {
+    // Drawn at 160 x 120 and blended, linearly filtered, over a 320 x 240 background: not the
+    // reference's pixels, but close (edges blur), and the background outside the splats untouched.
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    app::SplatRenderer renderer;
+    REQUIRE_MESSAGE(renderer.init(error), error);
+    const fs::path dir = workDir();
+    const glm::dvec3 bg(0.62, 0.71, 0.80);
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 777);
+    const fs::path file = dir / "reduced.ply";
+    splattest::writeSplatPly(file.string(), raw, 3);
+    const app::SceneModel m = loadSplats(file);
+    REQUIRE(renderer.upload(m.points, m.gaussians, error));
+    renderer.sortNow(view);
+    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, cam, bg));
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f);
+    const std::vector<unsigned char> full = gl.read();
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(view, proj, W, H, app::SplatMode::Splats, 0.5f);
+    const std::vector<unsigned char> half = gl.read();
+    const double dbFull = psnr(full, want), dbHalf = psnr(half, want);
+    MESSAGE("full " << dbFull << " dB, half resolution " << dbHalf << " dB");
+    CHECK(dbFull >= 40.0);
+    CHECK(dbHalf >= 24.0);
+    CHECK(dbHalf < dbFull);  // the reduced path was taken
+    const std::vector<unsigned char> plain = toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg));
+    CHECK(psnr(half, plain) < 30.0);
+    // Pixels the splats leave alone keep the background exactly (the low-resolution frame is
+    // cleared to transparent); those within ~2 px of a splat's edge take some of its blur, which
+    // in this busy scene is about a quarter of them (1719 of 2260 kept when written).
+    std::size_t same = 0, total = 0;
+    for (std::size_t i = 0; i < want.size(); i += 3) {
+        if (want[i] != plain[i] || want[i + 1] != plain[i + 1] || want[i + 2] != plain[i + 2]) continue;
+        ++total;
+        same += half[i] == plain[i] && half[i + 1] == plain[i + 1] && half[i + 2] == plain[i + 2];
+    }
+    CHECK(total > 0);
+    MESSAGE(same << " of " << total << " background pixels kept exactly");
+    CHECK(double(same) >= 0.7 * double(total));
+    maybeWritePng("reduced_half", half, W, H);
+    renderer.destroy();
+    fs::remove_all(dir);
+}
+
 TEST_CASE("SplatLayer (the editor's hook) in a viewport that does not start at the window's corner") {
     constexpr int W = 320, H = 240;
     std::string error;

@@ -342,7 +342,7 @@ TEST_CASE("config: an editor.ini of the splitter layout still reads, its panel s
     CHECK(c.panels.settings);
 }
 
-TEST_CASE("config and options: View > Splats as points round-trips; --splats-as-points sets it") {
+TEST_CASE("config and options: View > Splats as points round-trips, --splats-as-points sets it") {
     struct Row {
         const char* text;  // editor.ini text
         bool asPoints;     // splatsAsPoints after parsing it
