@@ -31,7 +31,7 @@ uniform int uShDegree;
 uniform int uShTexels;
 out vec4 oCentre;              // window coordinates of the mean (pixel centres at i + 0.5), NDC depth, radius (px; 0: culled)
 out vec4 oConic;               // (A, B, C) of the quadratic form A dx^2 + 2 B dx dy + C dy^2, opacity
-out vec4 oColour;              // rgb, the quad's half height in pixels (the half width is oCentre.w)
+out vec4 oColour;              // rgb, k^2 = 2 ln(255 opacity): alpha >= 1/255 where d^T conic d <= k^2
 
 // Colour from the SH at the unit direction `d` (file axes), coefficients packed 3 floats each into
 // texels: coefficient k channel c is float 3k + c. Named texels, no arrays: software GL keeps
@@ -105,32 +105,71 @@ void main() {
     float k2 = 2.0 * log(255.0 * t0.w);
     if (k2 <= 0.0) return;  // never reaches 1/255
     vec2 halfSize = min(vec2(radius), sqrt(k2 * vec2(a, c)) + 1.0);
-    oCentre = vec4(uOrigin + (ndc.xy * 0.5 + 0.5) * uViewport, ndc.z, halfSize.x);
+    vec2 centre = uOrigin + (ndc.xy * 0.5 + 0.5) * uViewport;
+    // A box wholly outside the viewport shades no pixel: culled here, so pass 2 emits no quad.
+    if (any(lessThan(centre + halfSize, uOrigin)) || any(greaterThan(centre - halfSize, uOrigin + uViewport))) return;
+    oCentre = vec4(centre, ndc.z, radius);
     oConic = vec4(vec3(c, -b, a) / det, t0.w);
-    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), halfSize.y);
+    oColour = vec4(shColour(index * uShTexels, uShFrame * normalize(t0.xyz - uEye)), k2);
 }
 )";
 
-// Pass 2, four vertices a splat (an indexed quad): splat k of the order, corner gl_VertexID & 3,
-// the box pass 1 found around the centre.
+// Pass 2, one vertex a splat (GL_POINTS, splat k of the order): hands pass 1's texels to the
+// geometry shader, which emits the quad of the box pass 1 found around the centre, or nothing for
+// a culled splat (radius 0: behind the near plane, off the viewport, never reaching 1/255). One
+// vertex and one primitive a culled splat instead of four vertices and two triangles: software GL
+// pays per vertex and per triangle (docs/splats.md, "Speed").
 const char* kSplatVertex = R"(#version 330 core
 uniform samplerBuffer uProjected;  // pass 1's output, 3 texels a splat in drawing order
+out vec4 gCentre;
+out vec4 gConic;
+out vec4 gColour;
+void main() {
+    int k = gl_VertexID;
+    gCentre = texelFetch(uProjected, 3 * k);
+    gConic = texelFetch(uProjected, 3 * k + 1);
+    gColour = texelFetch(uProjected, 3 * k + 2);
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+}
+)";
+
+const char* kSplatGeometry = R"(#version 330 core
+layout(points) in;
+layout(triangle_strip, max_vertices = 4) out;
 uniform vec2 uViewport;
 uniform vec2 uOrigin;
+in vec4 gCentre[];
+in vec4 gConic[];
+in vec4 gColour[];
 flat out vec3 vConic;
 flat out vec4 vColour;
-flat out vec2 vCentre;
+flat out vec3 vCentre;  // window position of the mean, the reference's square radius (px)
 void main() {
-    int k = gl_VertexID >> 2;
-    vec4 centre = texelFetch(uProjected, 3 * k);
-    vec4 conic = texelFetch(uProjected, 3 * k + 1);
-    vec4 colour = texelFetch(uProjected, 3 * k + 2);
-    vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
-    vec2 pixel = centre.xy + corner * vec2(centre.w, colour.w);  // 0 (culled): an empty quad
-    gl_Position = vec4((pixel - uOrigin) / uViewport * 2.0 - 1.0, centre.z, 1.0);
-    vConic = conic.xyz;
-    vColour = vec4(colour.rgb, conic.w);
-    vCentre = centre.xy;
+    vec4 centre = gCentre[0];
+    if (centre.w <= 0.0) return;  // culled in pass 1
+    // The quad is the ellipse d^T conic d = k^2 (alpha = 1/255) boxed along its own axes, the
+    // eigenvectors of the 2D covariance (the conic's inverse), each half side at most the square's
+    // half diagonal (the fragment shader cuts the square): far fewer fragments than an axis-aligned
+    // box for an elongated, turned splat, and the same pixels pass.
+    float A = gConic[0].x, B = gConic[0].y, C = gConic[0].z;
+    float det = A * C - B * B;
+    float ca = C / det, cb = -B / det, cc = A / det;  // the 2D covariance
+    float mid = 0.5 * (ca + cc);
+    float disc = sqrt(max(mid * mid - (ca * cc - cb * cb), 0.0));
+    float l1 = mid + disc, l2 = max(mid - disc, 0.0);
+    vec2 u = abs(cb) > 1e-9 * (ca + cc) ? normalize(vec2(cb, l1 - ca)) : (ca >= cc ? vec2(1.0, 0.0) : vec2(0.0, 1.0));
+    vec2 v = vec2(-u.y, u.x);
+    vec2 r = min(sqrt(gColour[0].w * vec2(l1, l2)), vec2(1.4142136 * centre.w)) + 0.5;
+    for (int i = 0; i < 4; ++i) {
+        vec2 corner = vec2((i & 1) == 0 ? -1.0 : 1.0, (i & 2) == 0 ? -1.0 : 1.0);
+        vec2 pixel = centre.xy + corner.x * r.x * u + corner.y * r.y * v;
+        gl_Position = vec4((pixel - uOrigin) / uViewport * 2.0 - 1.0, centre.z, 1.0);
+        vConic = gConic[0].xyz;
+        vColour = vec4(gColour[0].rgb, gConic[0].w);
+        vCentre = centre.xyw;
+        EmitVertex();
+    }
+    EndPrimitive();
 }
 )";
 
@@ -138,10 +177,11 @@ void main() {
 const char* kSplatFragment = R"(#version 330 core
 flat in vec3 vConic;
 flat in vec4 vColour;
-flat in vec2 vCentre;
+flat in vec3 vCentre;
 out vec4 fragColour;
 void main() {
-    vec2 d = gl_FragCoord.xy - vCentre;
+    vec2 d = gl_FragCoord.xy - vCentre.xy;
+    if (max(abs(d.x), abs(d.y)) > vCentre.z) discard;  // the reference's square of +-radius pixels
     float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
     if (power > 0.0) discard;
     float alpha = min(0.99, vColour.a * exp(power));
@@ -155,14 +195,31 @@ void main() {
 const char* kDepthFragment = R"(#version 330 core
 flat in vec3 vConic;
 flat in vec4 vColour;
-flat in vec2 vCentre;
+flat in vec3 vCentre;
 out vec4 fragColour;
 void main() {
-    vec2 d = gl_FragCoord.xy - vCentre;
+    vec2 d = gl_FragCoord.xy - vCentre.xy;
     float power = -0.5 * (vConic.x * d.x * d.x + vConic.z * d.y * d.y) - vConic.y * d.x * d.y;
     if (power > 0.0 || vColour.a * exp(power) < 0.5) discard;
     fragColour = vec4(0.0);
 }
+)";
+
+// Reduced resolution: lowFbo_'s premultiplied splats over the caller's viewport, linearly
+// filtered (one triangle covering the viewport).
+const char* kCompositeVertex = R"(#version 330 core
+void main() {
+    vec2 p = vec2((gl_VertexID & 1) == 0 ? -1.0 : 3.0, (gl_VertexID & 2) == 0 ? -1.0 : 3.0);
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+const char* kCompositeFragment = R"(#version 330 core
+uniform sampler2D uLow;
+uniform vec2 uOrigin;  // the viewport's lower left corner and size in window pixels
+uniform vec2 uSize;
+out vec4 fragColour;
+void main() { fragColour = texture(uLow, (gl_FragCoord.xy - uOrigin) / uSize); }
 )";
 
 // Points mode: one dot per splat at its mean, colour 0.5 + C0 * f_dc (degree 0), no sort.
@@ -220,6 +277,46 @@ GLuint buildFeedbackProgram(const char* vertexSource, std::string& error) {
     return program;
 }
 
+// Compiles and links vertex, geometry and fragment shaders; 0 and `error` on failure.
+GLuint buildGeometryProgram(const char* vertexSource, const char* geometrySource, const char* fragmentSource,
+                            std::string& error) {
+    const GLenum kinds[3] = {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
+    const char* sources[3] = {vertexSource, geometrySource, fragmentSource};
+    GLuint shaders[3] = {0, 0, 0};
+    const auto cleanup = [&] {
+        for (GLuint sh : shaders)
+            if (sh) glDeleteShader(sh);
+    };
+    for (int i = 0; i < 3; ++i) {
+        shaders[i] = glCreateShader(kinds[i]);
+        glShaderSource(shaders[i], 1, &sources[i], nullptr);
+        glCompileShader(shaders[i]);
+        GLint ok = 0;
+        glGetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            char log[2048] = {};
+            glGetShaderInfoLog(shaders[i], sizeof log, nullptr, log);
+            error = std::string("splat shader ") + std::to_string(i) + ": " + log;
+            cleanup();
+            return 0;
+        }
+    }
+    const GLuint program = glCreateProgram();
+    for (GLuint sh : shaders) glAttachShader(program, sh);
+    glLinkProgram(program);
+    cleanup();
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        error = std::string("splat program link: ") + log;
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
 // The view turned by more than this (cosine of 0.25 degrees) or moved by more than this fraction of
 // the scene's radius since the order in use: ask for a new order.
 constexpr float kResortCos = 0.99999048f;
@@ -232,11 +329,18 @@ SplatRenderer::~SplatRenderer() { sorter_.reset(); }
 bool SplatRenderer::init(std::string& error) {
     projectProgram_ = buildFeedbackProgram(kProjectVertex, error);
     if (!projectProgram_) return false;
-    splatProgram_ = buildProgram(kSplatVertex, kSplatFragment, error);
+    splatProgram_ = buildGeometryProgram(kSplatVertex, kSplatGeometry, kSplatFragment, error);
     if (!splatProgram_) return false;
     pointProgram_ = buildProgram(kPointVertex, kPointFragment, error);
     if (!pointProgram_) return false;
-    depthProgram_ = buildProgram(kSplatVertex, kDepthFragment, error);
+    compositeProgram_ = buildProgram(kCompositeVertex, kCompositeFragment, error);
+    if (!compositeProgram_) return false;
+    glUseProgram(compositeProgram_);
+    glUniform1i(glGetUniformLocation(compositeProgram_, "uLow"), 4);
+    cOrigin_ = glGetUniformLocation(compositeProgram_, "uOrigin");
+    cSize_ = glGetUniformLocation(compositeProgram_, "uSize");
+    glUseProgram(0);
+    depthProgram_ = buildGeometryProgram(kSplatVertex, kSplatGeometry, kDepthFragment, error);
     if (!depthProgram_) return false;
     const auto loc = [&](const char* name) { return glGetUniformLocation(projectProgram_, name); };
     uView_ = loc("uView");
@@ -270,7 +374,6 @@ bool SplatRenderer::init(std::string& error) {
 
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &orderBuffer_);
-    glGenBuffers(1, &quadIndices_);
     glGenTextures(1, &orderTexture_);
     glGenBuffers(1, &projectedBuffer_);
     glGenTextures(1, &projectedTexture_);
@@ -283,19 +386,26 @@ bool SplatRenderer::init(std::string& error) {
 
 void SplatRenderer::destroy() {
     sorter_.reset();
+    if (compositeProgram_) glDeleteProgram(compositeProgram_);
+    compositeProgram_ = 0;
+    if (lowFbo_) glDeleteFramebuffers(1, &lowFbo_);
+    if (lowColour_) glDeleteTextures(1, &lowColour_);
+    if (lowDepth_) glDeleteRenderbuffers(1, &lowDepth_);
+    lowFbo_ = lowColour_ = lowDepth_ = 0;
+    lowWidth_ = lowHeight_ = 0;
     if (projectProgram_) glDeleteProgram(projectProgram_);
     if (depthProgram_) glDeleteProgram(depthProgram_);
     depthProgram_ = 0;
     if (splatProgram_) glDeleteProgram(splatProgram_);
     if (pointProgram_) glDeleteProgram(pointProgram_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    const GLuint buffers[5] = {orderBuffer_, dataBuffer_, shBuffer_, quadIndices_, projectedBuffer_};
-    glDeleteBuffers(5, buffers);
+    const GLuint buffers[4] = {orderBuffer_, dataBuffer_, shBuffer_, projectedBuffer_};
+    glDeleteBuffers(4, buffers);
     const GLuint textures[4] = {dataTexture_, shTexture_, orderTexture_, projectedTexture_};
     glDeleteTextures(4, textures);
     projectProgram_ = projectedBuffer_ = projectedTexture_ = 0;
     splatProgram_ = pointProgram_ = vao_ = orderBuffer_ = dataBuffer_ = shBuffer_ = dataTexture_ = shTexture_ = 0;
-    quadIndices_ = orderTexture_ = 0;
+    orderTexture_ = 0;
     count_ = 0;
 }
 
@@ -376,8 +486,7 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
         error = "could not allocate the GPU buffers for " + std::to_string(n) + " splats";
         return false;
     }
-    // The order (a texture buffer the vertex shader reads) and the quads' indices: corners
-    // 0 1 2, 2 1 3 of each splat's four vertices.
+    // The order (a texture buffer the vertex shader reads).
     glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
     glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
@@ -389,19 +498,6 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
     glBindTexture(GL_TEXTURE_BUFFER, projectedTexture_);
     glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, projectedBuffer_);
     glBindTexture(GL_TEXTURE_BUFFER, 0);
-    {
-        std::vector<std::uint32_t> quads(n * 6);
-        for (std::size_t q = 0; q < n; ++q) {
-            const auto v = static_cast<std::uint32_t>(4 * q);
-            const std::uint32_t corners[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
-            std::copy_n(corners, 6, &quads[q * 6]);
-        }
-        glBindVertexArray(vao_);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quadIndices_);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(quads.size() * sizeof(std::uint32_t)), quads.data(),
-                     GL_STATIC_DRAW);
-        glBindVertexArray(0);
-    }
     orderCapacity_ = n;
     count_ = n;
     stats_.splats = n;
@@ -409,16 +505,48 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
     return true;
 }
 
-double SplatRenderer::gpuBytesPerSplat() const {
-    // data, SH, order, quad indices, pass 1's output.
-    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 7.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
+bool SplatRenderer::ensureLowRes(int width, int height) {
+    if (lowFbo_ && width == lowWidth_ && height == lowHeight_) return true;
+    if (!lowFbo_) {
+        glGenFramebuffers(1, &lowFbo_);
+        glGenTextures(1, &lowColour_);
+        glGenRenderbuffers(1, &lowDepth_);
+    }
+    glBindTexture(GL_TEXTURE_2D, lowColour_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, lowDepth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);  // the callers' depth format
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, lowColour_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, lowDepth_);
+    const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    lowWidth_ = ok ? width : 0;
+    lowHeight_ = ok ? height : 0;
+    return ok;
 }
 
-SortView SplatRenderer::sortViewOf(const glm::mat4& view) {
-    const glm::mat3 r(view);
+double SplatRenderer::gpuBytesPerSplat() const {
+    // data, SH, order, pass 1's output.
+    return 12.0 * sizeof(float) + 4.0 * sizeof(float) * shTexels_ + 1.0 * sizeof(std::uint32_t) + 12.0 * sizeof(float);
+}
+
+SortView SplatRenderer::sortViewOf(const glm::mat4& modelView) {
+    // modelView = view * placement may scale and turn: the eye is the camera origin taken back
+    // through the whole matrix (not -R^T t, which holds for a rigid matrix only), and forward is
+    // minus the camera-z row, so dot(p - eye, forward) = -(modelView * p).z, the view depth in
+    // camera units, whatever the placement's scale (the sorter's near cull matches the shader's).
     SortView v;
-    v.eye = -glm::transpose(r) * glm::vec3(view[3]);
-    v.forward = -glm::vec3(r[0][2], r[1][2], r[2][2]);  // the camera's -Z in world axes
+    v.eye = glm::vec3(glm::inverse(modelView)[3]);
+    v.forward = -glm::vec3(modelView[0][2], modelView[1][2], modelView[2][2]);
     return v;
 }
 
@@ -457,7 +585,8 @@ void SplatRenderer::waitForSort() {
     takeOrder();
 }
 
-void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode) {
+void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
+                         float resolution) {
     if (count_ == 0 || width <= 0 || height <= 0) return;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
@@ -482,7 +611,8 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         takeOrder();
         const SortView now = sortViewOf(view);
         const auto far = [&](const SortView& a) {
-            return glm::dot(a.forward, now.forward) < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
+            const float turn = glm::dot(a.forward, now.forward) / (glm::length(a.forward) * glm::length(now.forward));
+            return turn < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
         };
         if (!haveRequest_ || far(requestedView_)) {
             sorter_->request(now);  // replaces a request the worker has not started
@@ -497,6 +627,52 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             return;
         }
         const GLsizei drawn = static_cast<GLsizei>(order_.size());
+        // Reduced resolution: the splats go into lowFbo_ (cleared to transparent, the caller's
+        // depth copied in), then over the caller's pixels as one premultiplied, linearly filtered
+        // quad; with setWriteDepth the splats' depth is copied back.
+        GLint outer[4] = {0, 0, width, height}, outerFbo = 0;
+        const bool reduced = resolution > 0.0f && resolution < 1.0f;
+        bool copyDepth = false;
+        if (reduced) {
+            glGetIntegerv(GL_VIEWPORT, outer);
+            glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &outerFbo);
+            const int lw = std::max(1, static_cast<int>(std::ceil(width * resolution)));
+            const int lh = std::max(1, static_cast<int>(std::ceil(height * resolution)));
+            if (!ensureLowRes(lw, lh)) {
+                glUseProgram(0);
+                glBindVertexArray(0);
+                return;
+            }
+            // A depth blit needs the same format on both sides: only from a depth-24 stencil-8
+            // attachment (the viewport's and render's); else nothing hides the splats.
+            GLint depthBits = 0, stencilBits = 0;
+            if (outerFbo != 0) {
+                glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                                      GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+                glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                                      GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
+            }
+            copyDepth = depthBits == 24 && stencilBits == 8;
+            glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
+            glViewport(0, 0, lw, lh);
+            GLfloat clear[4] = {0, 0, 0, 0};
+            glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+            GLboolean depthMaskNow = GL_TRUE;
+            glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMaskNow);
+            glDepthMask(GL_TRUE);
+            glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            glClearColor(clear[0], clear[1], clear[2], clear[3]);
+            glDepthMask(depthMaskNow);
+            if (copyDepth) {
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+                glBlitFramebuffer(outer[0], outer[1], outer[0] + outer[2], outer[1] + outer[3], 0, 0, lw, lh,
+                                  GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
+            }
+            width = lw;
+            height = lh;
+        }
         glUseProgram(projectProgram_);
         glUniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(view));
         glUniformMatrix4fv(uProj_, 1, GL_FALSE, glm::value_ptr(projection));
@@ -531,7 +707,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         glDepthMask(GL_FALSE);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+        glDrawArrays(GL_POINTS, 0, drawn);
         if (writeDepth_) {
             GLboolean colourMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
             glGetBooleanv(GL_COLOR_WRITEMASK, colourMask);
@@ -543,9 +719,33 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             glUseProgram(depthProgram_);
             glUniform2f(dViewport_, static_cast<float>(width), static_cast<float>(height));
             glUniform2f(dOrigin_, static_cast<float>(box[0]), static_cast<float>(box[1]));
-            glDrawElements(GL_TRIANGLES, drawn * 6, GL_UNSIGNED_INT, nullptr);
+            glDrawArrays(GL_POINTS, 0, drawn);
             glColorMask(colourMask[0], colourMask[1], colourMask[2], colourMask[3]);
             if (!depthTest) glDisable(GL_DEPTH_TEST);
+        }
+        if (reduced) {
+            glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+            glViewport(outer[0], outer[1], outer[2], outer[3]);
+            const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST);
+            glDisable(GL_DEPTH_TEST);
+            glDepthMask(GL_FALSE);
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            glUseProgram(compositeProgram_);
+            glUniform2f(cOrigin_, static_cast<float>(outer[0]), static_cast<float>(outer[1]));
+            glUniform2f(cSize_, static_cast<float>(outer[2]), static_cast<float>(outer[3]));
+            glActiveTexture(GL_TEXTURE4);
+            glBindTexture(GL_TEXTURE_2D, lowColour_);
+            glActiveTexture(GL_TEXTURE0);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            if (depthTest) glEnable(GL_DEPTH_TEST);
+            if (writeDepth_ && copyDepth) {
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, lowFbo_);
+                glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+                glBlitFramebuffer(0, 0, width, height, outer[0], outer[1], outer[0] + outer[2], outer[1] + outer[3],
+                                  GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
+            }
         }
         glDepthMask(depthMask);
         if (!blend) glDisable(GL_BLEND);

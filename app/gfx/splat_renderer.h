@@ -38,7 +38,7 @@ struct SplatStats {
 };
 
 // Draws 3D Gaussian splats (GL 3.3 core features: texture buffers of per-splat data and of the order,
-// transform feedback, indexed quads), the forward model of Kerbl et al. 2023: per splat the 3D
+// transform feedback, quads made by a geometry shader), the forward model of Kerbl et al. 2023: per splat the 3D
 // covariance R S S^T R^T (built once at upload), projected each frame with the view's Jacobian to a
 // 2D conic (+ kSplatLowPass) in a per-splat pass, then a screen quad of kSplatExtentSigmas std-devs, alpha = min(0.99, opacity * exp(-d^T conic d / 2)),
 // colour from the SH at the view direction, premultiplied "over" blending back to front.
@@ -65,13 +65,19 @@ public:
     bool empty() const { return count_ == 0; }
 
     // Draw into the bound framebuffer and viewport (`width` x `height` pixels, the size of the
-    // current glViewport, which may start anywhere in the window) seen through `view`
-    // (world -> camera, rigid) and `projection` (a symmetric perspective). Splats mode: asks the
+    // current glViewport, which may start anywhere in the window) seen through `view`, the
+    // model-view (file -> camera: a rigid view times the scene's placement, which may turn, scale
+    // uniformly by > 0 and translate), and `projection` (a symmetric perspective). Splats mode: asks the
     // worker for a new order when the view turned or moved enough since the order in use, and draws
     // with the newest finished order (never waits). Call with blending state free: it sets and
     // restores GL_BLEND, depth mask and the blend function.
-    void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode);
-    // Sort for `view` and wait for it, then use that order from now on (offscreen frames, tests).
+    // resolution in (0, 1): Splats mode draws at ceil(width x resolution) x ceil(height x
+    // resolution) pixels into a framebuffer of its own and blends that, linearly filtered, over the
+    // viewport (while the camera moves: llvmpipe's cost is half per pixel); 1 (or out of range):
+    // full resolution. The caller's depth buffer must be GL_DEPTH24_STENCIL8 for the reduced path.
+    void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
+              float resolution = 1.0f);
+    // Sort for `view` (the model-view, as draw's) and wait for it, then use that order from now on (offscreen frames, tests).
     void sortNow(const glm::mat4& view);
     // Wait until the worker has no request left and take its order (bench, tests).
     void waitForSort();
@@ -87,17 +93,21 @@ public:
 
 private:
     void takeOrder();
+    bool ensureLowRes(int width, int height);  // lowFbo_ of width x height; false when incomplete
     void uploadOrder();
-    static SortView sortViewOf(const glm::mat4& view);
+    static SortView sortViewOf(const glm::mat4& modelView);
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
-    GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads; points mode
+    GLuint splatProgram_ = 0, pointProgram_ = 0;  // pass 2: the quads (vertex + geometry shader); points mode
     GLuint depthProgram_ = 0;                  // setWriteDepth's pass
+    GLuint compositeProgram_ = 0;              // reduced resolution: lowFbo_ over the viewport
+    GLuint lowFbo_ = 0, lowColour_ = 0, lowDepth_ = 0;  // reduced resolution's framebuffer
+    int lowWidth_ = 0, lowHeight_ = 0;
+    GLint cOrigin_ = -1, cSize_ = -1;
     bool writeDepth_ = false;
     GLuint projectedBuffer_ = 0, projectedTexture_ = 0;  // pass 1's output, 3 RGBA32F texels a splat
-    GLuint vao_ = 0;                           // holds the quads' element buffer
+    GLuint vao_ = 0;                           // empty (core profile draws need one bound)
     GLuint orderBuffer_ = 0, orderTexture_ = 0;  // the back-to-front order (R32UI texture buffer)
-    GLuint quadIndices_ = 0;                   // 6 indices a splat: two triangles of its 4 vertices
     GLuint dataBuffer_ = 0, dataTexture_ = 0;  // 3 RGBA32F texels a splat: position+opacity, covariance
     GLuint shBuffer_ = 0, shTexture_ = 0;      // SH coefficients, shTexels_ RGBA32F texels a splat
     std::size_t count_ = 0;
