@@ -14,6 +14,8 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The bake splits its segments over a few threads (detail/parallel_for.h).
+find_package(Threads REQUIRED)
 
 add_library(campath STATIC
   src/arc_length_table.cpp
@@ -28,6 +30,7 @@ add_library(campath STATIC
   src/frame_sampling.cpp
   src/hermite_segment.cpp
   src/keyframe_list.cpp
+  src/parallel_for.cpp
   src/path_settings.cpp
   src/scene_file.cpp
   src/scene_reference.cpp
@@ -44,7 +47,7 @@ set_target_properties(campath PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT
 target_include_directories(campath PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(campath PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(campath PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(campath PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # The core never reads errno: without this, every sqrt carries a branch to the library call and
 # the quadrature loops (HermiteSegment::speeds) cannot be vectorized.

@@ -1,6 +1,7 @@
 #include "render/flythrough.h"
 
 #include <algorithm>
+#include <deque>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -97,6 +98,7 @@ struct FlythroughJob::Run {
     std::vector<double> times;   // of each frame of the whole render (campath::frameTimes)
     std::size_t first = 0, end = 0;  // the frames wanted, [first, end) of `times`
     std::size_t next = 0;        // the frame the next step draws
+    std::deque<std::size_t> reading;  // frames drawn and queued for readback (OffscreenRenderer::startRead), oldest first
     bool opened = false;         // renderer (and ffmpeg) started by the first step
     Clock::time_point start;     // after opening
     OffscreenRenderer renderer;
@@ -166,7 +168,7 @@ bool FlythroughJob::step() {
         run_.reset();
         return false;
     }
-    if (run_->next == run_->end) {
+    if (run_->next == run_->end && run_->reading.empty()) {
         finish();
         return false;
     }
@@ -213,39 +215,55 @@ bool FlythroughJob::open() {
     return true;
 }
 
-// Draw frame r.next, hand it to ffmpeg or a PNG encoder; false (with result_.message) on failure,
-// after which the caller drops the run (closing the renderer restores the caller's context).
+// Draw frame r.next and queue its readback; then hand the oldest frame read to ffmpeg or a PNG
+// encoder once both pixel-pack buffers are in use (frame k is read while frame k + 1 draws), or
+// every queued frame after the last one is drawn. False (with result_.message) on failure, after
+// which the caller drops the run (closing the renderer restores the caller's context).
 bool FlythroughJob::renderFrame() {
     Run& r = *run_;
-    const std::size_t k = r.next;
     const auto t0 = Clock::now();
     r.renderer.makeCurrent();
-    r.renderer.draw(r.path.evaluate(r.times[k]));
-    if (!r.video) r.pixels = r.pngs->takeBuffer();
-    // RGBA: Mesa copies it straight from the framebuffer; the PNG encoder drops the alpha byte.
-    r.renderer.read(GL_RGBA, r.pixels);
-    const auto t1 = Clock::now();
-    if (r.video) {
-        if (!r.encoder.write(r.pixels.data(), r.pixels.size())) {
-            const int status = r.encoder.finish();
-            stopVideo("ffmpeg stopped at frame " + std::to_string(k) + " of " + std::to_string(r.times.size()) +
-                      " (exit status " + std::to_string(status) + ")");
+    if (r.next < r.end) {
+        r.renderer.draw(r.path.evaluate(r.times[r.next]), false);
+        // RGBA: Mesa copies it straight from the framebuffer; the PNG encoder drops the alpha byte.
+        r.renderer.startRead(GL_RGBA);
+        r.reading.push_back(r.next);
+        ++r.next;
+    }
+    result_.renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    while (!r.reading.empty() && (r.reading.size() >= static_cast<std::size_t>(OffscreenRenderer::kReadBuffers) || r.next == r.end)) {
+        const std::size_t k = r.reading.front();
+        r.reading.pop_front();
+        const auto t1 = Clock::now();
+        if (!r.video) r.pixels = r.pngs->takeBuffer();
+        if (!r.renderer.finishRead(r.pixels)) {
+            result_.message = "reading frame " + std::to_string(k) + " back from OpenGL failed";
+            if (r.pngs) r.pngs->drain();
+            if (r.video) stopVideo(result_.message);
             return false;
         }
-    } else if (!r.pngs->submit((r.target / frameName(k)).string(), std::move(r.pixels), r.options.width,
-                               r.options.height, 4)) {
-        r.pngs->drain();
-        result_.message = r.pngs->error();
-        return false;
+        const auto t2 = Clock::now();
+        if (r.video) {
+            if (!r.encoder.write(r.pixels.data(), r.pixels.size())) {
+                const int status = r.encoder.finish();
+                stopVideo("ffmpeg stopped at frame " + std::to_string(k) + " of " + std::to_string(r.times.size()) +
+                          " (exit status " + std::to_string(status) + ")");
+                return false;
+            }
+        } else if (!r.pngs->submit((r.target / frameName(k)).string(), std::move(r.pixels), r.options.width,
+                                   r.options.height, 4)) {
+            r.pngs->drain();
+            result_.message = r.pngs->error();
+            return false;
+        }
+        result_.renderSeconds += std::chrono::duration<double>(t2 - t1).count();
+        result_.encodeSeconds += std::chrono::duration<double>(Clock::now() - t2).count();
+        result_.frames = k + 1 - r.first;
     }
-    const auto t2 = Clock::now();
-    result_.renderSeconds += std::chrono::duration<double>(t1 - t0).count();
-    result_.encodeSeconds += std::chrono::duration<double>(t2 - t1).count();
-    result_.frames = k + 1 - r.first;
-    r.next = k + 1;
     r.renderer.restoreCaller();
     const double elapsed = std::chrono::duration<double>(Clock::now() - r.start).count();
-    secondsLeft_ = elapsed / static_cast<double>(result_.frames) * static_cast<double>(r.end - k - 1);
+    if (result_.frames > 0)
+        secondsLeft_ = elapsed / static_cast<double>(result_.frames) * static_cast<double>(r.end - r.first - result_.frames);
     return true;
 }
 

@@ -1,6 +1,8 @@
 #include "render/offscreen_renderer.h"
 
 #include <algorithm>
+#include <cassert>
+#include <cstring>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -64,6 +66,14 @@ bool OffscreenRenderer::open(const DemoScene& scene, int width, int height, std:
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    // The pixel-pack buffers of startRead / finishRead, sized for RGBA.
+    glGenBuffers(kReadBuffers, packBuffers_);
+    for (GLuint buffer : packBuffers_) {
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+        glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(width) * height * 4, nullptr, GL_STREAM_READ);
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    readOldest_ = readCount_ = 0;
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE || glGetError() != GL_NO_ERROR) {
         error = "cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
@@ -93,6 +103,9 @@ void OffscreenRenderer::close() {
     }
     sceneReady_ = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (packBuffers_[0]) glDeleteBuffers(kReadBuffers, packBuffers_);
+    for (int i = 0; i < kReadBuffers; ++i) packBuffers_[i] = 0;
+    readOldest_ = readCount_ = 0;
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
     if (colour_) glDeleteRenderbuffers(1, &colour_);
     if (depth_) glDeleteRenderbuffers(1, &depth_);
@@ -113,7 +126,7 @@ void OffscreenRenderer::restoreCaller() {
     if (caller_ && glfwGetCurrentContext() != caller_) glfwMakeContextCurrent(caller_);
 }
 
-void OffscreenRenderer::draw(const campath::CameraPose& pose) {
+void OffscreenRenderer::draw(const campath::CameraPose& pose, bool wait) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glViewport(0, 0, width_, height_);
     glDisable(GL_SCISSOR_TEST);
@@ -131,7 +144,8 @@ void OffscreenRenderer::draw(const campath::CameraPose& pose) {
         scene_.draw(viewProjection, glm::vec3(pose.position));
     }
     glDisable(GL_DEPTH_TEST);
-    glFinish();
+    if (wait) glFinish();
+    else glFlush();
 }
 
 void OffscreenRenderer::read(GLenum format, std::vector<unsigned char>& pixels) const {
@@ -141,6 +155,38 @@ void OffscreenRenderer::read(GLenum format, std::vector<unsigned char>& pixels) 
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width_, height_, format, GL_UNSIGNED_BYTE, pixels.data());
+}
+
+void OffscreenRenderer::startRead(GLenum format) {
+    assert(readCount_ < kReadBuffers && packBuffers_[0] != 0);
+    const int slot = (readOldest_ + readCount_) % kReadBuffers;
+    const std::size_t channels = format == GL_RGBA ? 4 : 3;
+    readBytes_[slot] = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * channels;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, packBuffers_[slot]);
+    glReadPixels(0, 0, width_, height_, format, GL_UNSIGNED_BYTE, nullptr);  // into the buffer, at offset 0
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    ++readCount_;
+}
+
+bool OffscreenRenderer::finishRead(std::vector<unsigned char>& pixels) {
+    if (readCount_ == 0) return false;
+    const int slot = readOldest_;
+    readOldest_ = (readOldest_ + 1) % kReadBuffers;
+    --readCount_;
+    const std::size_t bytes = readBytes_[slot];
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, packBuffers_[slot]);
+    const void* mapped = glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
+    bool ok = mapped != nullptr;
+    if (ok) {
+        pixels.resize(bytes);
+        std::memcpy(pixels.data(), mapped, bytes);
+        ok = glUnmapBuffer(GL_PIXEL_PACK_BUFFER) == GL_TRUE;  // false: the contents were lost (rare)
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    return ok;
 }
 
 }  // namespace app

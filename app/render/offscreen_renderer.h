@@ -51,12 +51,23 @@ public:
     void makeCurrent();
     void restoreCaller();
 
-    // Clear to the sky and draw the scene seen by the path camera at `pose`, then wait for GL.
-    // Needs makeCurrent().
-    void draw(const campath::CameraPose& pose);
+    // Clear to the sky and draw the scene seen by the path camera at `pose`, then wait for GL
+    // (unless !wait: startRead follows, which waits only where the driver has to). Needs makeCurrent().
+    void draw(const campath::CameraPose& pose, bool wait = true);
     // Read the frame as tightly packed rows, bottom row first (GL order): 4 bytes per pixel for
     // GL_RGBA, 3 for GL_RGB. Needs makeCurrent().
     void read(GLenum format, std::vector<unsigned char>& pixels) const;
+
+    // Pipelined readback through kReadBuffers pixel-pack buffers: startRead queues the copy of the
+    // frame just drawn into the next free buffer and returns (on a GPU the copy runs while the
+    // next frame is drawn); finishRead waits for the oldest queued frame and copies it into
+    // `pixels` (the same bytes as read(format, pixels) right after its draw). startRead needs a
+    // free buffer (pendingReads() < kReadBuffers); finishRead returns false when none is queued or
+    // the driver lost the buffer's contents. Both need makeCurrent().
+    static constexpr int kReadBuffers = 2;
+    void startRead(GLenum format);
+    bool finishRead(std::vector<unsigned char>& pixels);
+    int pendingReads() const { return readCount_; }
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -69,6 +80,9 @@ private:
     RenderScene user_;
     bool sceneReady_ = false;
     GLuint fbo_ = 0, colour_ = 0, depth_ = 0;
+    GLuint packBuffers_[kReadBuffers] = {0, 0};  // width * height * 4 bytes each
+    std::size_t readBytes_[kReadBuffers] = {0, 0};  // bytes of the frame queued in each
+    int readOldest_ = 0, readCount_ = 0;          // ring of queued reads
     int width_ = 0, height_ = 0;
 };
 

@@ -4,6 +4,8 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -237,6 +239,25 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
 ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings) { assign(curve, settings); }
 
 void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& settings) {
+    // Built in this thread's scratch arrays (they grow while the pieces are split), then copied
+    // at their exact size: a vector grown by doubling holds up to twice the pieces it needs
+    // (~420 bytes per segment of the 100,000-key test path).
+    thread_local std::vector<Entry> scratchEntries;
+    thread_local std::vector<Guess> scratchGuesses;
+    std::swap(entries_, scratchEntries);
+    std::swap(guesses_, scratchGuesses);
+    build(curve, settings);
+    std::swap(entries_, scratchEntries);
+    std::swap(guesses_, scratchGuesses);
+    const auto copyExact = [](auto& to, const auto& from) {
+        if (to.capacity() == from.size()) to.assign(from.begin(), from.end());
+        else to = std::decay_t<decltype(to)>(from.begin(), from.end());
+    };
+    copyExact(entries_, scratchEntries);
+    copyExact(guesses_, scratchGuesses);
+}
+
+void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& settings) {
     method_ = settings.arcLength;
     entries_.clear();  // keeps its memory for the new entries
     guesses_.clear();

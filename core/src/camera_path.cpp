@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "campath/detail/parallel_for.h"
 #include "campath/detail/timing_solve.h"
 #include "campath/bake_budget.h"
 #include "campath/tangents.h"
@@ -19,6 +20,10 @@ namespace {
 
 // Above this turn a Slerp segment's view direction is reported as ambiguous.
 constexpr double kAmbiguousTurnDegrees = 179.0;
+
+// Below 2x this many segments a rebuild bakes in one thread (a thread costs ~50 us; 1,000
+// segments take ~0.7 ms).
+constexpr std::size_t kMinSegmentsPerThread = 2000;
 
 // Segments slower than this count as never arriving (keeps every sum of durations finite).
 constexpr double kMaxSegmentDuration = 1e12;  // seconds, ~31,700 years
@@ -269,10 +274,12 @@ void CameraPath::rebuild(const Document& document) {
     smoothRates_.assign(settings_.viewInterpolation == ViewInterpolation::Smooth ? segments_.size() : 0, SmoothRates{});
     tableHints_.resize(segments_.size());
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i, settings_.closed);
-    for (std::size_t i = 0; i < segments_.size(); ++i) {
-        bakeGeometry(i);
-        bakeFrames(i);
-    }
+    // Each segment's geometry reads only the baked keys and writes only its own segment: split
+    // over threads (the same result as one loop). Frames carry the previous segment's exit.
+    parallelFor(segments_.size(), kMinSegmentsPerThread, [this](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) bakeGeometry(i);
+    });
+    for (std::size_t i = 0; i < segments_.size(); ++i) bakeFrames(i);
     bakeAllTiming();
 }
 

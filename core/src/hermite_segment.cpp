@@ -8,12 +8,10 @@ namespace campath {
 
 HermiteSegment::HermiteSegment(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& t0,
                                const glm::dvec3& t1)
-    : p0_(p0), p1_(p1), t0_(t0), t1_(t1) {
+    : p0_(p0), p1_(p1), t1_(t1) {
     a_ = 2.0 * p0 - 2.0 * p1 + t0 + t1;
     b_ = -3.0 * p0 + 3.0 * p1 - 2.0 * t0 - t1;
     c_ = t0;
-    a3_ = 3.0 * a_;
-    b2_ = 2.0 * b_;
 }
 
 glm::dvec3 HermiteSegment::position(double u) const {
@@ -23,7 +21,7 @@ glm::dvec3 HermiteSegment::position(double u) const {
 }
 
 double HermiteSegment::controlPolygonLength() const {
-    const glm::dvec3 q1 = p0_ + t0_ / 3.0;
+    const glm::dvec3 q1 = p0_ + c_ / 3.0;
     const glm::dvec3 q2 = p1_ - t1_ / 3.0;
     return glm::length(q1 - p0_) + glm::length(q2 - q1) + glm::length(p1_ - q2);
 }
@@ -31,11 +29,11 @@ double HermiteSegment::controlPolygonLength() const {
 double HermiteSegment::derivativeBound() const {
     // Rounding in the power-form coefficients is relative to the points they came from.
     const double pointScale = glm::length(p0_) + glm::length(p1_);
-    return glm::length(a3_) + glm::length(b2_) + glm::length(c_) + pointScale;
+    return glm::length(3.0 * a_) + glm::length(2.0 * b_) + glm::length(c_) + pointScale;
 }
 
 bool HermiteSegment::isPoint() const {
-    return p0_ == p1_ && t0_ == glm::dvec3(0.0) && t1_ == glm::dvec3(0.0);
+    return p0_ == p1_ && c_ == glm::dvec3(0.0) && t1_ == glm::dvec3(0.0);
 }
 
 }  // namespace campath

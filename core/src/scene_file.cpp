@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -346,6 +349,126 @@ private:
     std::string key_;
 };
 
+// The fast path of a keyframe: the fields of one element of "keyframes" read straight from the
+// SAX events, without building its JSON tree, as long as the element has the canonical shape (an
+// object of known keys, each once, numbers, "position" and "lookAt" arrays of exactly 3 numbers)
+// and every value passes readKeyframe's checks. The events are logged (a few bytes each) so that
+// any other element -- a string, a nested object, a 4th coordinate, an unknown or repeated key, a
+// value out of range -- is replayed into a tree and read by readKeyframe: its diagnostics are
+// exactly those of the tree reader.
+class FastKeyframe {
+public:
+    enum Field : std::uint8_t { Position, LookAt, Velocity, TangentLength, Fov, Roll, Duration, Hold, kFieldCount, None };
+    static constexpr const char* kNames[kFieldCount] = {"position", "lookAt", "velocity", "tangentLength",
+                                                         "fov", "roll", "duration", "hold"};
+    struct Event {
+        enum Kind : std::uint8_t { StartObject, StartArray, End, Key, Integer, Unsigned, Float } kind;
+        Field field = None;  // Key
+        union {
+            json::number_integer_t integer;
+            json::number_unsigned_t unsignedValue;
+            double floatValue;
+        };
+    };
+
+    // A new element (an object) begins.
+    void begin() {
+        key_ = Keyframe{};
+        seen_ = 0;
+        field_ = None;
+        inArray_ = false;
+        coordinates_ = 0;
+        log_.clear();
+        log_.push_back(event(Event::StartObject));
+    }
+    // Each returns false when the element leaves the fast path (the caller then replays the log).
+    bool key(const std::string& name) {
+        Field f = None;
+        for (int i = 0; i < kFieldCount; ++i)
+            if (name == kNames[i]) f = static_cast<Field>(i);
+        if (f == None || (seen_ & (1u << f))) return false;
+        seen_ |= 1u << f;
+        field_ = f;
+        Event e = event(Event::Key);
+        e.field = f;
+        log_.push_back(e);
+        return true;
+    }
+    bool startArray() {
+        if (inArray_ || (field_ != Position && field_ != LookAt)) return false;
+        inArray_ = true;
+        coordinates_ = 0;
+        log_.push_back(event(Event::StartArray));
+        return true;
+    }
+    // The end of the array (inArray) or of the element.
+    bool end() {
+        log_.push_back(event(Event::End));
+        if (!inArray_) return true;
+        inArray_ = false;
+        return coordinates_ == 3;
+    }
+    template <class Number>
+    bool number(Number v) {
+        Event e = event(std::is_same_v<Number, double> ? Event::Float
+                        : std::is_signed_v<Number> ? Event::Integer : Event::Unsigned);
+        if constexpr (std::is_same_v<Number, double>) e.floatValue = v;
+        else if constexpr (std::is_signed_v<Number>) e.integer = v;
+        else e.unsignedValue = v;
+        log_.push_back(e);
+        const double d = static_cast<double>(v);  // as json::get<double>()
+        if (!std::isfinite(d)) return false;
+        if (inArray_) {
+            if (coordinates_ >= 3) return false;
+            (field_ == Position ? key_.position : key_.lookAt)[coordinates_++] = d;
+            return true;
+        }
+        switch (field_) {
+            case Velocity: key_.velocity = d; return d >= 0.0;
+            case TangentLength: key_.tangentLength = d; return d >= 0.0;
+            case Fov: key_.fov = d; return d > 0.0 && d < 180.0;
+            case Roll: key_.roll = d; return true;
+            case Duration: key_.duration = d; return d > 0.0;
+            case Hold: key_.hold = d; return d >= 0.0;
+            default: return false;  // a number for position or lookAt
+        }
+    }
+    // The element as read, when it is complete and valid (every required field given).
+    const Keyframe* result() const {
+        constexpr unsigned required = (1u << Position) | (1u << LookAt) | (1u << Velocity) | (1u << TangentLength);
+        return (seen_ & required) == required ? &key_ : nullptr;
+    }
+    // The events so far, into `tree` (a DomBuilder reset to the element's json).
+    template <class Tree>
+    void replay(Tree& tree) const {
+        for (const Event& e : log_) {
+            switch (e.kind) {
+                case Event::StartObject: tree.add(json::object(), true); break;
+                case Event::StartArray: tree.add(json::array(), true); break;
+                case Event::End: tree.close(); break;
+                case Event::Key: tree.key(kNames[e.field]); break;
+                case Event::Integer: tree.add(json(e.integer), false); break;
+                case Event::Unsigned: tree.add(json(e.unsignedValue), false); break;
+                case Event::Float: tree.add(json(e.floatValue), false); break;
+            }
+        }
+    }
+
+private:
+    static Event event(typename Event::Kind kind) {
+        Event e;
+        e.kind = kind;
+        e.integer = 0;
+        return e;
+    }
+    Keyframe key_;
+    unsigned seen_ = 0;
+    Field field_ = None;
+    bool inArray_ = false;
+    int coordinates_ = 0;
+    std::vector<Event> log_;
+};
+
 // The streaming parse of a scene (nlohmann's SAX interface): the root object and its small members
 // (version, settings, scene, unknown keys) become a JSON tree; each element of the root's
 // "keyframes" array is built alone, read into a Keyframe at once (readKeyframe, its diagnostics
@@ -354,7 +477,11 @@ private:
 // Malformed JSON throws nlohmann's parse exceptions, as json::parse does.
 class SceneSax {
 public:
-    SceneSax(Reader& duplicates, Reader& keyReader) : dup_(duplicates), keyReader_(keyReader) { root_.reset(root); }
+    // textBytes: the size of the text parsed (bounds the keys reserved).
+    SceneSax(Reader& duplicates, Reader& keyReader, std::size_t textBytes)
+        : dup_(duplicates), keyReader_(keyReader), textBytes_(textBytes) {
+        root_.reset(root);
+    }
 
     json root;                       // the document without the keyframes (an empty array in their place)
     std::vector<Keyframe> keys;      // of the last "keyframes" array, when it has at most kMaxKeyframes
@@ -362,9 +489,9 @@ public:
 
     bool null() { return scalar(json(nullptr)); }
     bool boolean(bool v) { return scalar(json(v)); }
-    bool number_integer(json::number_integer_t v) { return scalar(json(v)); }
-    bool number_unsigned(json::number_unsigned_t v) { return scalar(json(v)); }
-    bool number_float(json::number_float_t v, const std::string&) { return scalar(json(v)); }
+    bool number_integer(json::number_integer_t v) { return number(v); }
+    bool number_unsigned(json::number_unsigned_t v) { return number(v); }
+    bool number_float(json::number_float_t v, const std::string&) { return number(v); }
     bool string(std::string& v) { return scalar(json(std::move(v))); }
     bool binary(json::binary_t& v) { return scalar(json::binary(std::move(v))); }
     bool start_object(std::size_t) { return start(false); }
@@ -374,7 +501,8 @@ public:
     bool key(std::string& name) {
         keyEvent(name);
         if (inKeyframes()) {
-            if (frames_.size() > 2) element_.key(name);
+            if (fast_ && !fastKey_.key(name)) leaveFastPath();
+            if (!fast_ && frames_.size() > 2) element_.key(name);
         } else {
             root_.key(name);
         }
@@ -429,7 +557,23 @@ private:
         return where;
     }
 
+    // A number: on the fast path of a keyframe (FastKeyframe) when it is on one, else a scalar.
+    template <class Number>
+    bool number(Number v) {
+        if (!fast_) return scalar(json(v));
+        countElement();
+        if (!fastKey_.number(v)) leaveFastPath();
+        return true;
+    }
+    // The keyframe being read leaves the fast path: its events so far become its tree.
+    void leaveFastPath() {
+        fast_ = false;
+        element_.reset(element);
+        fastKey_.replay(element_);
+    }
+
     bool scalar(json&& value) {
+        if (fast_) leaveFastPath();
         countElement();
         if (!inKeyframes()) {
             root_.add(std::move(value), false);
@@ -449,11 +593,20 @@ private:
             root_.add(json::array(), false);
             streaming_ = true;
             keys.clear();
+            // Room for as many keys as the text could hold (a valid keyframe takes at least 64
+            // bytes): pages of it that are never written are never resident.
+            keys.reserve(std::min<std::size_t>(textBytes_ / 64, kMaxKeyframes));
             keyCount = 0;
             keyReader_.clear();
         } else if (!inKeyframes()) {
             root_.add(isArray ? json::array() : json::object(), true);
+        } else if (frames_.size() == 2 && !isArray) {  // a keyframe object: try the fast path
+            fast_ = true;
+            fastKey_.begin();
+        } else if (fast_ && frames_.size() == 3 && isArray && fastKey_.startArray()) {
+            // position or lookAt, on the fast path
         } else {
+            if (fast_) leaveFastPath();
             if (frames_.size() == 2) element_.reset(element);
             element_.add(isArray ? json::array() : json::object(), true);
         }
@@ -464,6 +617,14 @@ private:
         if (inKeyframes()) {
             if (frames_.size() == 2) {
                 streaming_ = false;  // the keyframes array ends
+            } else if (fast_) {
+                if (!fastKey_.end()) leaveFastPath();
+                if (frames_.size() == 3) {
+                    const Keyframe* read = fast_ ? fastKey_.result() : nullptr;
+                    if (fast_ && !read) leaveFastPath();  // a required field is missing: readKeyframe says so
+                    fast_ = false;
+                    readElement(read);
+                }
             } else {
                 element_.close();
                 if (frames_.size() == 3) readElement();
@@ -474,14 +635,20 @@ private:
         if (!frames_.empty()) frames_.pop_back();
         return true;
     }
-    // The keyframe just completed, keyframes[keyCount].
-    void readElement() {
+    // The keyframe just completed, keyframes[keyCount]: `fast` when the fast path read it, else
+    // from its tree `element`.
+    void readElement(const Keyframe* fast = nullptr) {
         const std::size_t index = keyCount++;
         if (keyCount > kMaxKeyframes) {
             if (!keys.empty()) {  // refused as TooMany with the count; the keys are not kept
                 keys = {};
                 keyReader_.clear();
             }
+            element = json();
+            return;
+        }
+        if (fast) {
+            keys.push_back(*fast);
             return;
         }
         keys.emplace_back();
@@ -491,8 +658,11 @@ private:
 
     Reader& dup_;
     Reader& keyReader_;
+    std::size_t textBytes_ = 0;
     DomBuilder root_, element_;
     json element;
+    FastKeyframe fastKey_;
+    bool fast_ = false;  // the keyframe being read is on the fast path (its tree is not built)
     bool streaming_ = false;
     std::vector<Frame> frames_;
 };
@@ -520,7 +690,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
     }
     Diagnostics duplicates, keyDiagnostics;
     Reader duplicateReader(duplicates), keyReader(keyDiagnostics);
-    SceneSax sax(duplicateReader, keyReader);
+    SceneSax sax(duplicateReader, keyReader, text.size());
     try {
         json::sax_parse(text.begin(), text.end(), &sax);
     } catch (const json::parse_error& e) {
@@ -565,6 +735,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         // Read while parsing (SceneSax): their diagnostics come after the root's, as they always did.
         result.diagnostics.insert(result.diagnostics.end(), keyDiagnostics.begin(), keyDiagnostics.end());
         keys = std::move(sax.keys);
+        if (keys.capacity() > keys.size()) keys.shrink_to_fit();  // the estimate's or the growth's spare room
     }
     if (hasErrors(result.diagnostics)) return result;
     doc.keyframes = KeyframeList(std::move(keys));
@@ -598,16 +769,21 @@ LoadResult loadSceneFile(const std::string& path) {
         ::close(fd);
         return refuse(Code::NotARegularFile, fileKindName(opened.st_mode) + ", not a scene file; refused");
     }
-    // A hard bound whatever the size said: at most one byte more than the limit is read.
-    std::string text;
-    text.resize(std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), kMaxSceneFileBytes) + 1);
+    // A hard bound whatever the size said: at most one byte more than the limit is read. The
+    // buffer is not zero-filled first (read() writes every byte that is used).
+    std::size_t capacity = std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), kMaxSceneFileBytes) + 1;
+    std::unique_ptr<char[]> text(new char[capacity]);
     std::size_t got = 0;
     for (;;) {
-        if (got == text.size()) {
-            if (text.size() > kMaxSceneFileBytes) break;
-            text.resize(std::min(text.size() * 2, kMaxSceneFileBytes + 1));
+        if (got == capacity) {
+            if (capacity > kMaxSceneFileBytes) break;
+            const std::size_t larger = std::min(capacity * 2, kMaxSceneFileBytes + 1);
+            std::unique_ptr<char[]> grown(new char[larger]);
+            std::memcpy(grown.get(), text.get(), got);
+            text = std::move(grown);
+            capacity = larger;
         }
-        const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+        const ssize_t n = ::read(fd, text.get() + got, capacity - got);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
             const int e = errno;
@@ -620,8 +796,7 @@ LoadResult loadSceneFile(const std::string& path) {
     ::close(fd);
     if (got > kMaxSceneFileBytes)
         return refuse(Code::FileTooLarge, "file is larger than 512 MiB (grew while read); refused");
-    text.resize(got);
-    result = parseScene(text, path);
+    result = parseScene(std::string_view(text.get(), got), path);
     // A scene model that is not there is a warning, never a refusal: the path still opens.
     if (result.document && result.document->scene) {
         const std::string model = resolveScenePath(path, result.document->scene->file);

@@ -92,7 +92,7 @@ glm::dvec3 rotateMinimal(const glm::dvec3& v, const glm::dvec3& from, const glm:
 
 ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm::dvec3& start,
                      const glm::dvec3& end, const glm::dvec3& after)
-    : mode_(mode), startToEnd_(start, end), start_(start) {
+    : mode_(mode), startToEnd_(start, end) {
     if (mode_ != ViewInterpolation::Smooth) return;
     // The offsets are projected onto the tangent planes at the keys, so that the control points
     // either side of a key (Y of the segment before, X of the one after) sit at the same angle in
@@ -105,7 +105,7 @@ ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm
 
 glm::dvec3 ViewCurve::at(double u) const {
     if (mode_ == ViewInterpolation::Slerp) return startToEnd_.at(u);
-    if (u <= 0.0) return start_;
+    if (u <= 0.0) return startToEnd_.from();
     if (u >= 1.0) return startToEnd_.at(1.0);
     // De Casteljau with slerp: level 1 on precomputed arcs, then two more levels.
     const glm::dvec3 a = legs_[0].at(u), b = legs_[1].at(u), c = legs_[2].at(u);
@@ -131,7 +131,7 @@ bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
 
 glm::dvec3 ViewCurve::transport(const glm::dvec3& v, double u, const glm::dvec3& directionAtU) const {
     if (mode_ == ViewInterpolation::Slerp) return startToEnd_.rotate(v, u);
-    return rotateMinimal(v, start_, directionAtU);
+    return rotateMinimal(v, startToEnd_.from(), directionAtU);
 }
 
 }  // namespace campath

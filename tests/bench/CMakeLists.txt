@@ -53,3 +53,12 @@ if(TARGET editor_render)
            --benchmark_filter=BM_PngEncoder/1/2|BM_StbImageWrite)
   set_tests_properties(bench.png_encoder_bench.smoke PROPERTIES LABELS bench TIMEOUT 300)
 endif()
+
+# Opening a large scene (issue 19, target 2): load and bake time and the heap bytes per key, counted
+# by the program's own operator new. Full run:
+#   build/tests/ui/make_scene 100000 /tmp/k100k.json && load_bench /tmp/k100k.json --repeat 3
+add_executable(load_bench load_bench.cpp)
+target_link_libraries(load_bench PRIVATE campath::campath)
+target_compile_options(load_bench PRIVATE -Wall -Wextra)
+add_test(NAME bench.load_bench.smoke COMMAND load_bench ${PROJECT_SOURCE_DIR}/assets/demo.json)
+set_tests_properties(bench.load_bench.smoke PROPERTIES LABELS bench TIMEOUT 300)

@@ -72,6 +72,8 @@ public:
 private:
 
     // Midpoint / Variance: depth-first adaptive subdivision into chords.
+    // assign()'s work, into entries_ and guesses_ as they are (assign gives them scratch memory).
+    void build(const HermiteSegment& curve, const PathSettings& settings);
     void buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings);
 
     struct Entry {

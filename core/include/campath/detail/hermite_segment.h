@@ -21,7 +21,7 @@ public:
     glm::dvec3 position(double u) const;
     // First derivative dC/du at u (scene units per unit u).
     glm::dvec3 derivative(double u) const {
-        return (a3_ * u + b2_) * u + c_;
+        return (3.0 * a_ * u + 2.0 * b_) * u + c_;
     }
     // |dC/du| at u: the integrand of the arc length.
     double speed(double u) const {
@@ -36,8 +36,9 @@ public:
         int j = 0;
 #if defined(__SSE2__)
         typedef double Double2 __attribute__((vector_size(16)));
-        const Double2 ax = {a3_.x, a3_.x}, ay = {a3_.y, a3_.y}, az = {a3_.z, a3_.z};
-        const Double2 bx = {b2_.x, b2_.x}, by = {b2_.y, b2_.y}, bz = {b2_.z, b2_.z};
+        const glm::dvec3 a3 = 3.0 * a_, b2 = 2.0 * b_;
+        const Double2 ax = {a3.x, a3.x}, ay = {a3.y, a3.y}, az = {a3.z, a3.z};
+        const Double2 bx = {b2.x, b2.x}, by = {b2.y, b2.y}, bz = {b2.z, b2.z};
         const Double2 cx = {c_.x, c_.x}, cy = {c_.y, c_.y}, cz = {c_.z, c_.z};
         for (; j + 2 <= N; j += 2) {
             const Double2 v = {u[j], u[j + 1]};
@@ -52,9 +53,12 @@ public:
         for (; j < N; ++j) out[j] = speed(u[j]);
     }
     // Second derivative d2C/du2 at u.
-    glm::dvec3 secondDerivative(double u) const { return 2.0 * a3_ * u + b2_; }
+    glm::dvec3 secondDerivative(double u) const { return 2.0 * (3.0 * a_) * u + 2.0 * b_; }
     // |d3C/du3|, the same for every u (6 |a| of the power form).
-    double thirdDerivativeNorm() const { return 2.0 * std::sqrt(a3_.x * a3_.x + a3_.y * a3_.y + a3_.z * a3_.z); }
+    double thirdDerivativeNorm() const {
+        const glm::dvec3 a3 = 3.0 * a_;
+        return 2.0 * std::sqrt(a3.x * a3.x + a3.y * a3.y + a3.z * a3.z);
+    }
 
     const glm::dvec3& start() const { return p0_; }
     const glm::dvec3& end() const { return p1_; }
@@ -68,9 +72,10 @@ public:
     bool isPoint() const;
 
 private:
-    glm::dvec3 p0_{0.0}, p1_{0.0}, t0_{0.0}, t1_{0.0};
-    glm::dvec3 a_{0.0}, b_{0.0}, c_{0.0};  // power-form coefficients (d = p0_)
-    glm::dvec3 a3_{0.0}, b2_{0.0};         // 3a and 2b, for the derivative
+    // 144 bytes: the start tangent T0 is c_, and the derivative's 3a and 2b are formed where they
+    // are used (the same products, so the same bits as when they were stored).
+    glm::dvec3 p0_{0.0}, p1_{0.0}, t1_{0.0};
+    glm::dvec3 a_{0.0}, b_{0.0}, c_{0.0};  // power-form coefficients (d = p0_, c = T0)
 };
 
 }  // namespace campath

@@ -33,6 +33,8 @@ public:
     glm::dvec3 rotate(const glm::dvec3& v, double u) const;
     // Angle between from and to, in radians, in [0, pi].
     double angle() const { return angle_; }
+    // The start direction, as given.
+    const glm::dvec3& from() const { return from_; }
     // Largest |y| (the sine of the elevation) of at(u) over u in [0, 1], exactly.
     double maxAbsY() const;
     // True when the turn was numerically antipodal and the world-up rule chose the circle.
@@ -88,8 +90,8 @@ private:
     GreatCircleArc startToEnd_;          // D_i -> D_{i+1}
     // Smooth only (empty for Slerp, which keeps a baked segment small): D_i -> X_i, X_i -> Y_i,
     // Y_i -> D_{i+1}.
+    // (D_i itself is startToEnd_.from().)
     std::vector<GreatCircleArc> legs_;
-    glm::dvec3 start_{0.0, 0.0, -1.0};
 };
 
 }  // namespace campath
