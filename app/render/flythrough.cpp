@@ -215,15 +215,15 @@ bool FlythroughJob::open() {
     return true;
 }
 
-// Draw frame r.next and queue its readback; then hand the oldest frame read to ffmpeg or a PNG
-// encoder once both pixel-pack buffers are in use (frame k is read while frame k + 1 draws), or
-// every queued frame after the last one is drawn. False (with result_.message) on failure, after
-// which the caller drops the run (closing the renderer restores the caller's context).
+// Keep both pixel-pack buffers busy -- draw the next frames and queue their readback -- then hand
+// the oldest frame read to ffmpeg or a PNG encoder: one frame per step, and frame k is read back
+// while frame k + 1 draws. False (with result_.message) on failure, after which the caller drops
+// the run (closing the renderer restores the caller's context).
 bool FlythroughJob::renderFrame() {
     Run& r = *run_;
     const auto t0 = Clock::now();
     r.renderer.makeCurrent();
-    if (r.next < r.end) {
+    while (r.next < r.end && r.reading.size() < static_cast<std::size_t>(OffscreenRenderer::kReadBuffers)) {
         r.renderer.draw(r.path.evaluate(r.times[r.next]), false);
         // RGBA: Mesa copies it straight from the framebuffer; the PNG encoder drops the alpha byte.
         r.renderer.startRead(GL_RGBA);
@@ -231,7 +231,7 @@ bool FlythroughJob::renderFrame() {
         ++r.next;
     }
     result_.renderSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
-    while (!r.reading.empty() && (r.reading.size() >= static_cast<std::size_t>(OffscreenRenderer::kReadBuffers) || r.next == r.end)) {
+    {
         const std::size_t k = r.reading.front();
         r.reading.pop_front();
         const auto t1 = Clock::now();

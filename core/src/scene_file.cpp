@@ -141,24 +141,6 @@ bool looksLikeUtf16(std::string_view text) {
     return false;
 }
 
-// Depth of [ and { nesting outside strings, to refuse absurd nesting before parsing.
-int maxNesting(std::string_view text) {
-    int depth = 0, deepest = 0;
-    bool inString = false, escaped = false;
-    for (char c : text) {
-        if (inString) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') inString = false;
-            continue;
-        }
-        if (c == '"') inString = true;
-        else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-        else if (c == ']' || c == '}') --depth;
-    }
-    return deepest;
-}
-
 // 1-based line and column of byte offset `byte` (nlohmann reports one past the bad character).
 std::pair<std::size_t, std::size_t> lineAndColumn(std::string_view text, std::size_t byte) {
     std::size_t line = 1, column = 1;
@@ -486,6 +468,7 @@ public:
     json root;                       // the document without the keyframes (an empty array in their place)
     std::vector<Keyframe> keys;      // of the last "keyframes" array, when it has at most kMaxKeyframes
     std::size_t keyCount = 0;        // elements of that array
+    bool tooDeep = false;            // a container nested deeper than kMaxJsonNesting stopped the parse
 
     bool null() { return scalar(json(nullptr)); }
     bool boolean(bool v) { return scalar(json(v)); }
@@ -586,6 +569,11 @@ private:
         return true;
     }
     bool start(bool isArray) {
+        // Deeper than kMaxJsonNesting: stop here (sax_parse returns false), refused as NestingTooDeep.
+        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonNesting)) {
+            tooDeep = true;
+            return false;
+        }
         countElement();
         const bool keyframesStart = isArray && frames_.size() == 1 && !frames_[0].isArray && frames_[0].key == "keyframes";
         if (keyframesStart) {
@@ -683,17 +671,20 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
             Diagnostic::atFile(Code::UnsupportedEncoding, source, "UTF-16 is not supported, save as UTF-8"));
         return result;
     }
-    if (maxNesting(text) > kMaxJsonNesting) {
-        result.diagnostics.push_back(Diagnostic::atFile(
-            Code::NestingTooDeep, source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused"));
-        return result;
-    }
     Diagnostics duplicates, keyDiagnostics;
     Reader duplicateReader(duplicates), keyReader(keyDiagnostics);
     SceneSax sax(duplicateReader, keyReader, text.size());
+    const auto tooDeep = [&] {
+        result.diagnostics.push_back(Diagnostic::atFile(
+            Code::NestingTooDeep, source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused"));
+        return result;
+    };
     try {
         json::sax_parse(text.begin(), text.end(), &sax);
     } catch (const json::parse_error& e) {
+        // The parse stops at the first container too deep (SceneSax::start), so nothing after it
+        // is seen; a syntax error before that point is reported as such.
+        if (sax.tooDeep) return tooDeep();
         result.diagnostics.push_back(
             atPosition(source, lineAndColumn(text, e.byte), "malformed JSON: " + parseErrorReason(e.what())));
         return result;
@@ -708,6 +699,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
                                                                 : "number out of range: " + literal + " (not a finite double)"));
         return result;
     }
+    if (sax.tooDeep) return tooDeep();
     result.diagnostics.insert(result.diagnostics.end(), duplicates.begin(), duplicates.end());
     const json& root = sax.root;
     if (!root.is_object()) {

@@ -6,6 +6,7 @@ add_executable(core_tests
   test_crash_safe_save.cpp
   test_hostile_input.cpp
   test_keyframe_list.cpp
+  test_parallel_for.cpp
   test_scene_file.cpp
   test_segment_time_index.cpp
   test_sin_cos.cpp

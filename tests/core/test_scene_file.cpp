@@ -1,10 +1,13 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -238,4 +241,111 @@ TEST_CASE("scene file: save is atomic, keeps a .bak, and loads back, load errors
     CHECK_FALSE(denied.ok);
     CHECK(denied.message.find("x.json") != std::string::npos);
     fs::remove_all(dir);
+}
+
+namespace {
+// One random keyframe object as JSON text: mostly valid, sometimes with a value out of range, a
+// wrong type, a missing or repeated field, a 2- or 4-element array, integers, or a nested value.
+std::string randomKeyframeText(std::mt19937& rng) {
+    std::uniform_real_distribution<double> coordinate(-100.0, 100.0), chance(0.0, 1.0);
+    const auto number = [&](double lo, double hi) {
+        const double v = std::uniform_real_distribution<double>(lo, hi)(rng);
+        if (chance(rng) < 0.1) return std::to_string(static_cast<long long>(v));  // an integer
+        nlohmann::json j = v;
+        return j.dump();
+    };
+    const auto vec3 = [&] {
+        const double c = chance(rng);
+        if (c < 0.03) return std::string("[1, 2]");
+        if (c < 0.06) return std::string("[1, 2, 3, 4]");
+        if (c < 0.08) return std::string("[1, \"2\", 3]");
+        if (c < 0.10) return std::string("[1, [2], 3]");
+        if (c < 0.11) return std::string("{\"x\": 1}");
+        if (c < 0.12) return std::string("7");
+        std::string v(1, '[');  // appended, not "[" + ...: GCC 12 warns (-Wrestrict) falsely on that
+        for (int c3 = 0; c3 < 3; ++c3) v.append(c3 ? ", " : "").append(number(-100, 100));
+        return v.append("]");
+    };
+    std::vector<std::string> fields;
+    const auto maybe = [&](const char* name, const std::string& value, double present) {
+        if (chance(rng) < present) fields.push_back(std::string("\"") + name + "\": " + value);
+    };
+    maybe("position", vec3(), 0.97);
+    maybe("lookAt", vec3(), 0.97);
+    maybe("velocity", chance(rng) < 0.05 ? std::string("null") : number(-0.5, 10), 0.97);
+    maybe("tangentLength", number(-0.5, 10), 0.97);
+    maybe("fov", number(-5, 190), 0.5);
+    maybe("roll", chance(rng) < 0.03 ? std::string("true") : number(-360, 360), 0.5);
+    maybe("duration", number(-1, 5), 0.2);
+    maybe("hold", number(-0.5, 3), 0.2);
+    if (chance(rng) < 0.05 && !fields.empty()) fields.push_back(fields[0]);  // a key given twice
+    std::shuffle(fields.begin(), fields.end(), rng);
+    std::string text = "{";
+    for (std::size_t i = 0; i < fields.size(); ++i) text += (i ? ", " : "") + fields[i];
+    return text + "}";
+}
+
+// The same element with a leading unknown key: never on the keyframe fast path (scene_file.cpp's
+// FastKeyframe), so it is read from its JSON tree.
+std::string treeOnly(const std::string& keyframe) {
+    return keyframe == "{}" ? std::string("{\"zz\": 0}") : std::string("{\"zz\": 0, ") + keyframe.substr(1);
+}
+
+std::string sceneText(const std::vector<std::string>& keyframes) {
+    std::string text = "{\"version\": 1, \"keyframes\": [";
+    for (std::size_t i = 0; i < keyframes.size(); ++i) text += (i ? ",\n" : "\n") + keyframes[i];
+    return text + "]}";
+}
+
+// The diagnostics as text, without the unknown-key warnings treeOnly adds.
+std::vector<std::string> diagnosticTexts(const LoadResult& r) {
+    std::vector<std::string> out;
+    for (const Diagnostic& d : r.diagnostics)
+        if (!(d.code == Diagnostic::Code::UnknownKey && d.field == "zz")) out.push_back(d.text());
+    return out;
+}
+}  // namespace
+
+TEST_CASE("scene file: keyframes read from SAX events equal those read from a JSON tree (random files)") {
+    std::mt19937 rng(19);
+    int valid = 0, invalid = 0;
+    for (int file = 0; file < 300; ++file) {
+        const int count = 1 + static_cast<int>(rng() % 6);
+        std::vector<std::string> fast, tree;
+        for (int i = 0; i < count; ++i) {
+            fast.push_back(randomKeyframeText(rng));
+            tree.push_back(treeOnly(fast.back()));
+        }
+        const LoadResult a = parseScene(sceneText(fast), "a.json");
+        const LoadResult b = parseScene(sceneText(tree), "a.json");
+        CAPTURE(sceneText(fast));
+        CHECK(diagnosticTexts(a) == diagnosticTexts(b));
+        REQUIRE(a.document.has_value() == b.document.has_value());
+        if (a.document) {
+            CHECK(a.document->keyframes.keys() == b.document->keyframes.keys());
+            ++valid;
+        } else {
+            ++invalid;
+        }
+    }
+    // Both kinds of file were drawn (the generator is not degenerate).
+    CHECK(valid > 20);
+    CHECK(invalid > 20);
+}
+
+TEST_CASE("scene file: large files load the same keys whatever the reserve estimate") {
+    // Compact keys (the estimate of 64 bytes per key is below their size) and padded ones.
+    for (const std::string& pad : {std::string(""), std::string(300, ' ')}) {
+        std::vector<std::string> keys;
+        for (int i = 0; i < 2000; ++i)
+            keys.push_back(std::string("{\"position\":[") + std::to_string(i) + ",0,0],\"lookAt\":[0,0,-1],\"velocity\":1,\"tangentLength\":" +
+                           std::to_string(i % 7) + pad + "}");
+        const LoadResult r = parseScene(sceneText(keys), "big.json");
+        REQUIRE(r.document);
+        REQUIRE(r.document->keyframes.size() == 2000);
+        for (std::size_t i = 0; i < 2000; i += 397) {
+            CHECK(r.document->keyframes[i].position.x == static_cast<double>(i));
+            CHECK(r.document->keyframes[i].tangentLength == static_cast<double>(i % 7));
+        }
+    }
 }

@@ -216,3 +216,44 @@ TEST_CASE("a frame range renders those frames only, numbered as in the whole ren
     }
     CHECK(countFiles(folder) == 4);
 }
+
+TEST_CASE("pipelined readback (two pixel-pack buffers) gives each frame the bytes of a direct read") {
+    CallerContext caller;
+    const campath::CameraPath path = demoPath();
+    const std::vector<double> times = campath::frameTimes(path, 2.0);
+    app::OffscreenRenderer renderer;
+    std::string error;
+    REQUIRE_MESSAGE(renderer.open(app::makeDemoScene(), 80, 46, error), error);
+    renderer.makeCurrent();
+    std::vector<unsigned char> none;
+    CHECK_FALSE(renderer.finishRead(none));  // nothing queued
+    CHECK(renderer.pendingReads() == 0);
+    for (GLenum format : {GLenum(GL_RGBA), GLenum(GL_RGB)}) {
+        CAPTURE(format);
+        std::vector<std::vector<unsigned char>> direct(times.size()), piped;
+        for (std::size_t k = 0; k < times.size(); ++k) {
+            renderer.draw(path.evaluate(times[k]));
+            renderer.read(format, direct[k]);
+        }
+        // Frame k is read while frame k + 1 draws, as the render does.
+        std::size_t drawn = 0;
+        while (piped.size() < times.size()) {
+            while (drawn < times.size() && renderer.pendingReads() < app::OffscreenRenderer::kReadBuffers) {
+                renderer.draw(path.evaluate(times[drawn++]), false);
+                renderer.startRead(format);
+            }
+            piped.emplace_back(1, 0xAB);  // stale contents are overwritten
+            REQUIRE(renderer.finishRead(piped.back()));
+        }
+        CHECK(renderer.pendingReads() == 0);
+        std::size_t differing = 0;
+        for (std::size_t k = 0; k < times.size(); ++k) differing += piped[k] != direct[k];
+        CHECK(differing == 0);
+        CHECK(direct[0].size() == 80u * 46u * (format == GL_RGBA ? 4u : 3u));
+        // Frames differ from each other (the camera moves): the comparison can fail.
+        CHECK(direct.front() != direct.back());
+    }
+    renderer.restoreCaller();
+    renderer.close();
+    CHECK(glfwGetCurrentContext() == caller.window);
+}

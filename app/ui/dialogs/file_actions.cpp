@@ -108,13 +108,14 @@ bool saveDocument(EditorState& s, FileUi& f) {
 void requestSaveAs(const EditorState& s, FileUi& f) { openFileBrowser(f.browser, FileBrowser::Purpose::SaveAs, s.filePath); }
 
 bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
-    const campath::LoadResult loaded = campath::loadSceneFile(path);
+    campath::LoadResult loaded = campath::loadSceneFile(path);
     if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics); e || !loaded.document) {
         showFileError(f, "Could not open " + path,
                   (e ? e->text() : std::string("unknown error")) + "\n\nThe open document was not changed.");
         return false;
     }
-    replaceDocument(s, *loaded.document, absolutePath(path));
+    // Moved, not copied: the keys are held once while the path bakes.
+    replaceDocument(s, std::move(*loaded.document), absolutePath(path));
     // Temporaries of a save killed midway (".NAME.tmp-PID-XXXXXX" of a process that is gone).
     const std::filesystem::path opened(s.filePath);
     campath::removeStaleTemporaries(opened.parent_path().string(), opened.filename().string());
