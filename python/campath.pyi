@@ -95,7 +95,7 @@ class Keyframe:
 
 SpeedProfile = Literal["linear", "sine"]
 TangentMode = Literal["view", "catmullRom"]
-ViewInterpolation = Literal["slerp", "smooth"]
+ViewInterpolation = Literal["slerp", "smooth", "lookAt"]
 ArcLengthMethod = Literal["accurate", "table", "tableLerp", "midpoint", "variance"]
 
 class Settings:
@@ -125,7 +125,8 @@ class Settings:
     speed_profile: SpeedProfile
     # Tangent direction: "view" (the view direction) or "catmullRom" (towards the next key).
     tangent_mode: TangentMode
-    # "slerp" (per segment) or "smooth" (spherical cubic Bezier).
+    # "slerp" (per segment), "smooth" (spherical cubic Bezier) or "lookAt" (the look-at point
+    # follows a curve through the keys' lookAt points).
     view_interpolation: ViewInterpolation
     # How arc length is measured and inverted ("accurate" is the default).
     arc_length: ArcLengthMethod

@@ -64,6 +64,7 @@ void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, s
     b.direction = viewDirection(keys, local, wrap);
     b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension, wrap);
     b.lookDistance = lookDistance(k);
+    lookAts_[i] = k.lookAt;
     KeyTiming& timing = keyTiming_[i];
     timing.userVelocity = k.velocity;
     timing.hold = k.hold;
@@ -84,6 +85,13 @@ void CameraPath::bakeGeometry(std::size_t i) {
     tableHints_[i] = s.arc.memoryHint();
     const glm::dvec3& before = settings_.closed ? keys_[(i + n - 1) % n].direction : i == 0 ? k0.direction : keys_[i - 1].direction;
     const glm::dvec3& after = settings_.closed ? keys_[(i + 2) % n].direction : i + 2 < n ? keys_[i + 2].direction : k1.direction;
+    if (settings_.viewInterpolation == ViewInterpolation::LookAt) {
+        const std::size_t i1 = nextKey(i);
+        const glm::dvec3& b0 = settings_.closed ? lookAts_[(i + n - 1) % n] : lookAts_[i == 0 ? 0 : i - 1];
+        const glm::dvec3& b3 = settings_.closed ? lookAts_[(i + 2) % n] : lookAts_[i + 2 < n ? i + 2 : i1];
+        s.view = ViewCurve(s.curve, ViewCurve::lookAtCurve(b0, lookAts_[i], lookAts_[i1], b3), k0.direction, k1.direction);
+        return;
+    }
     s.view = ViewCurve(settings_.viewInterpolation, before, k0.direction, k1.direction, after);
 }
 
@@ -264,9 +272,10 @@ void CameraPath::rebuild(const Document& document) {
     // (bakeKey, bakeGeometry, bakeTiming, solveRuns and bakeFrames set every field).
     keys_.resize(n);
     keyTiming_.resize(n);
+    lookAts_.resize(n);
     segments_.resize(n > 1 ? (settings_.closed ? n : n - 1) : 0);
     segmentTiming_.resize(segments_.size());
-    smoothRates_.assign(settings_.viewInterpolation == ViewInterpolation::Smooth ? segments_.size() : 0, SmoothRates{});
+    smoothRates_.assign(settings_.viewInterpolation != ViewInterpolation::Slerp ? segments_.size() : 0, SmoothRates{});
     tableHints_.resize(segments_.size());
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i, settings_.closed);
     for (std::size_t i = 0; i < segments_.size(); ++i) {
@@ -294,7 +303,7 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     const std::size_t winEnd = std::min(keyEnd + 1, n);
     const std::vector<Keyframe> window = sanitizedKeys(document.keyframes.keys(), winBegin, winEnd);
     for (std::size_t i = keyBegin; i < keyEnd; ++i) bakeKey(window, i - winBegin, i);
-    // Segments that read any changed key: j uses keys j, j+1 and (Smooth) j-1, j+2.
+    // Segments that read any changed key: j uses keys j, j+1 and (Smooth, LookAt) j-1, j+2.
     const std::size_t segCount = segments_.size();
     const std::size_t segBegin = keyBegin >= 2 ? keyBegin - 2 : 0;
     const std::size_t segEnd = std::min(keyEnd + 1, segCount);
@@ -443,7 +452,8 @@ CameraPose CameraPath::evaluate(double t) const {
         forward = s.view.at(u);
         pose.frame = frameFromUnitRight(forward, at.sign * s.frames.rightAt(u, forward), pose.roll);
     }
-    pose.lookAt = pose.position + ((1.0 - u) * k0.lookDistance + u * k1.lookDistance) * forward;
+    pose.lookAt = s.view.followsPoint() ? s.view.lookAtPoint(u)
+                                        : pose.position + ((1.0 - u) * k0.lookDistance + u * k1.lookDistance) * forward;
     return pose;
 }
 

@@ -13,8 +13,9 @@ constexpr NameTable<TangentMode, 2> kTangentModes{{{TangentMode::View, "view"},
                                                    {TangentMode::CatmullRom, "catmullRom"}}};
 constexpr NameTable<SpeedProfile, 2> kSpeedProfiles{{{SpeedProfile::Linear, "linear"},
                                                      {SpeedProfile::Sine, "sine"}}};
-constexpr NameTable<ViewInterpolation, 2> kViewModes{{{ViewInterpolation::Slerp, "slerp"},
-                                                      {ViewInterpolation::Smooth, "smooth"}}};
+constexpr NameTable<ViewInterpolation, 3> kViewModes{{{ViewInterpolation::Slerp, "slerp"},
+                                                      {ViewInterpolation::Smooth, "smooth"},
+                                                      {ViewInterpolation::LookAt, "lookAt"}}};
 constexpr NameTable<ArcLengthMethod, 5> kArcMethods{{{ArcLengthMethod::Accurate, "accurate"},
                                                      {ArcLengthMethod::Table, "table"},
                                                      {ArcLengthMethod::TableLerp, "tableLerp"},

@@ -103,8 +103,32 @@ ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm
     legs_ = {GreatCircleArc(start, x), GreatCircleArc(x, y), GreatCircleArc(y, end)};
 }
 
+ViewCurve::ViewCurve(const HermiteSegment& position, const HermiteSegment& lookAt, const glm::dvec3& start,
+                     const glm::dvec3& end)
+    : mode_(ViewInterpolation::LookAt), startToEnd_(start, end), curves_{position, lookAt}, start_(start) {}
+
+HermiteSegment ViewCurve::lookAtCurve(const glm::dvec3& before, const glm::dvec3& start, const glm::dvec3& end,
+                                      const glm::dvec3& after) {
+    return HermiteSegment(start, end, (end - before) * 0.5, (after - start) * 0.5);
+}
+
 glm::dvec3 ViewCurve::at(double u) const {
-    if (mode_ == ViewInterpolation::Slerp) return startToEnd_.at(u);
+    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && curves_.empty()))
+        return startToEnd_.at(u);
+    if (mode_ == ViewInterpolation::LookAt) {
+        if (u <= 0.0) return start_;
+        if (u >= 1.0) return startToEnd_.at(1.0);
+        const glm::dvec3 c = curves_[0].position(u);
+        const glm::dvec3 l = curves_[1].position(u);
+        const glm::dvec3 d = l - c;
+        const double scale = 1.0 + std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z), std::abs(l.x), std::abs(l.y), std::abs(l.z)});
+        const double len = glm::length(d);
+        if (len > 1e-12 * scale) return d / len;
+        const glm::dvec3 along = curves_[0].derivative(u);
+        const double alongLen = glm::length(along);
+        if (alongLen > 1e-300) return along / alongLen;
+        return startToEnd_.at(u);
+    }
     if (u <= 0.0) return start_;
     if (u >= 1.0) return startToEnd_.at(1.0);
     // De Casteljau with slerp: level 1 on precomputed arcs, then two more levels.
@@ -115,7 +139,21 @@ glm::dvec3 ViewCurve::at(double u) const {
 
 bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
     const double maxY = std::sqrt(std::max(0.0, 1.0 - sineLimit * sineLimit));
-    if (mode_ == ViewInterpolation::Slerp) return startToEnd_.maxAbsY() < maxY;
+    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && curves_.empty()))
+        return startToEnd_.maxAbsY() < maxY;
+    if (mode_ == ViewInterpolation::LookAt) {
+        constexpr int kSamples = 32;
+        const double limitAngle = std::asin(std::min(1.0, sineLimit));
+        double step = 0.0, closest = std::numbers::pi;
+        glm::dvec3 previous = at(0.0);
+        for (int k = 0; k <= kSamples; ++k) {
+            const glm::dvec3 d = at(static_cast<double>(k) / kSamples);
+            step = std::max(step, std::acos(std::clamp(glm::dot(d, previous), -1.0, 1.0)));
+            closest = std::min(closest, std::acos(std::min(1.0, std::abs(d.y))));
+            previous = d;
+        }
+        return closest > limitAngle + 2.0 * step;
+    }
     // |D'(u)| <= 3 * (largest control leg angle): between two samples 1/16 apart the direction
     // moves at most that / 16, so a sample farther than half of it from the zone is safe.
     const double legMax = std::max({legs_[0].angle(), legs_[1].angle(), legs_[2].angle()});
@@ -130,7 +168,8 @@ bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
 }
 
 glm::dvec3 ViewCurve::transport(const glm::dvec3& v, double u, const glm::dvec3& directionAtU) const {
-    if (mode_ == ViewInterpolation::Slerp) return startToEnd_.rotate(v, u);
+    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && curves_.empty()))
+        return startToEnd_.rotate(v, u);
     return rotateMinimal(v, start_, directionAtU);
 }
 

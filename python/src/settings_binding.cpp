@@ -52,7 +52,8 @@ void bindSettings(pybind11::module_& m) {
                  "Tangent direction: \"view\" (the view direction) or \"catmullRom\" (towards the next key).");
     enumProperty(cls, "view_interpolation", "viewInterpolation", &PathSettings::viewInterpolation,
                  &campath::parseViewInterpolation, &campath::viewInterpolationNames,
-                 "\"slerp\" (per segment) or \"smooth\" (spherical cubic Bezier, no jump in turn rate at keys).");
+                 "\"slerp\" (per segment), \"smooth\" (spherical cubic Bezier, no jump in turn rate at keys) or\n"
+                 "\"lookAt\" (the look-at point follows a curve through the keys' lookAt points).");
     enumProperty(cls, "arc_length", "arcLength", &PathSettings::arcLength, &campath::parseArcLengthMethod,
                  &campath::arcLengthMethodNames,
                  "How arc length is measured and inverted: \"accurate\" (the default), \"table\", \"tableLerp\",\n"

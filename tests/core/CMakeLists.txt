@@ -13,6 +13,7 @@ add_executable(core_tests
   test_timing.cpp
   test_timing_reference.cpp
   test_view_direction.cpp
+  test_look_at_view.cpp
 )
 target_link_libraries(core_tests PRIVATE campath::campath doctest::doctest)
 target_compile_options(core_tests PRIVATE -Wall -Wextra)

@@ -48,7 +48,8 @@ void drawPathSettingsContent(EditorState& s) {
     enumCombo(s, "tangent mode", &campath::PathSettings::tangentMode,
               {campath::TangentMode::View, campath::TangentMode::CatmullRom});
     enumCombo(s, "view interpolation", &campath::PathSettings::viewInterpolation,
-              {campath::ViewInterpolation::Slerp, campath::ViewInterpolation::Smooth});
+              {campath::ViewInterpolation::Slerp, campath::ViewInterpolation::Smooth,
+               campath::ViewInterpolation::LookAt});
     enumCombo(s, "arc length", &campath::PathSettings::arcLength,
               {campath::ArcLengthMethod::Accurate, campath::ArcLengthMethod::Table});
     if (s.document.settings.arcLength == campath::ArcLengthMethod::Table) {

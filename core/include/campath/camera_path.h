@@ -19,11 +19,12 @@ namespace campath {
 // The camera at one moment of the animation.
 struct CameraPose {
     glm::dvec3 position{0.0};
-    // position + look distance * forward: the interpolated center of interest.
+    // position + look distance * forward: the interpolated center of interest; in lookAt view
+    // mode the look-at curve's point L(u) itself.
     glm::dvec3 lookAt{0.0, 0.0, -1.0};
     CameraFrame frame;
     // Vertical field of view (degrees) and roll (degrees): linear in u per segment in slerp view
-    // mode; in smooth mode a cubic Hermite in the segment's normalised time tau whose rates at
+    // mode; in smooth and lookAt modes a cubic Hermite in the segment's normalised time tau whose rates at
     // the keys are (x_{i+1} - x_{i-1}) / (T_{i-1} + T_i) (one-sided at an open path's ends, 0 at
     // a hold or where the durations are 0), so they are C1 in time across keys.
     double fov = 60.0;
@@ -188,9 +189,10 @@ private:
     Diagnostics budget_;
     std::vector<BakedKey> keys_;
     std::vector<KeyTiming> keyTiming_;  // parallel to keys_
+    std::vector<glm::dvec3> lookAts_;   // parallel to keys_: the keys' lookAt points B_i (sanitised)
     std::vector<BakedSegment> segments_;
     std::vector<SegmentTiming> segmentTiming_;  // parallel to segments_
-    std::vector<SmoothRates> smoothRates_;       // parallel to segments_ in smooth mode, else empty
+    std::vector<SmoothRates> smoothRates_;       // parallel to segments_ in smooth and lookAt modes, else empty
     // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()
     // prefetches the table before the segment's own cache lines have arrived.
     std::vector<ArcLengthTable::MemoryHint> tableHints_;

@@ -9,8 +9,15 @@ namespace campath {
 enum class TangentMode { View, CatmullRom };
 // Shape of the speed ramp between two keys: w(x) = x or (1 - cos(pi x)) / 2.
 enum class SpeedProfile { Linear, Sine };
-// How the view direction is interpolated along a segment.
-enum class ViewInterpolation { Slerp, Smooth };
+// How the view direction is interpolated along a segment (file names "slerp", "smooth", "lookAt"):
+//  Slerp:  the key directions, slerped per segment;
+//  Smooth: the key directions on a spherical cubic Bezier, C1 across keys;
+//  LookAt: the look-at POINT follows a Catmull-Rom cubic L(u) through the keys' lookAt points,
+//          parametrised by the segment's u like the position, and the view direction is
+//          normalize(L(u) - C(u)): C1 across keys, and keys that share one look-at point keep
+//          the camera looking exactly at it (orbits, turntables). Where L(u) == C(u) the
+//          direction falls back to the path direction C'(u), as a key with lookAt == position does.
+enum class ViewInterpolation { Slerp, Smooth, LookAt };
 // How arc length is measured and inverted (see arc_length_table.h).
 enum class ArcLengthMethod { Accurate, Table, TableLerp, Midpoint, Variance };
 

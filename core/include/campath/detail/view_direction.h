@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "campath/path_settings.h"
+#include "campath/detail/hermite_segment.h"
 #include "campath/detail/sin_cos.h"
 
 namespace campath {
@@ -60,11 +61,30 @@ glm::dvec3 rotateMinimal(const glm::dvec3& v, const glm::dvec3& from, const glm:
 //          through every D_i and is C1 in u across keys (X_i and Y_{i-1} at equal angles atan(|P_i w|)
 //          on either side of D_i), hence C1 in time on a path (du/dt = v / |C'| is continuous at
 //          keys: both segments share the tangent T_i and the speed v_i).
+//  LookAt: normalize(L(u) - C(u)) for the segment's position curve C and look-at curve L (see
+//          lookAtCurve); where |L(u) - C(u)| is below 1e-12 of the coordinates' scale, the path
+//          direction normalize(C'(u)), then slerp(D_i, D_{i+1}; u). C1 in u wherever L != C.
 class ViewCurve {
 public:
     ViewCurve() = default;
+    // Slerp or Smooth (a LookAt mode passed here behaves as Slerp: use the other constructor).
     ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm::dvec3& start,
               const glm::dvec3& end, const glm::dvec3& after);
+    // LookAt: the segment's position curve, its look-at curve, and the key directions D_i, D_{i+1}
+    // (at(0) and at(1) return them exactly).
+    ViewCurve(const HermiteSegment& position, const HermiteSegment& lookAt, const glm::dvec3& start,
+              const glm::dvec3& end);
+
+    // The look-at curve of segment i for ViewInterpolation::LookAt: the cubic Hermite from B_i to
+    // B_{i+1} with Catmull-Rom tangents M_k = (B_{k+1} - B_{k-1}) / 2 (neighbours clamped at an
+    // open path's ends, so M_0 = (B_1 - B_0) / 2), shared by both segments at a key: C1 in u.
+    // Equal look-at points give the constant curve L(u) == B exactly.
+    static HermiteSegment lookAtCurve(const glm::dvec3& before, const glm::dvec3& start, const glm::dvec3& end,
+                                      const glm::dvec3& after);
+    // True for LookAt: lookAtPoint() is defined.
+    bool followsPoint() const { return mode_ == ViewInterpolation::LookAt; }
+    // LookAt only: the look-at point L(u) (scene units).
+    glm::dvec3 lookAtPoint(double u) const { return curves_[1].position(u); }
 
     // Unit view direction at u in [0, 1].
     glm::dvec3 at(double u) const;
@@ -80,7 +100,8 @@ public:
     bool ambiguous() const { return mode_ == ViewInterpolation::Slerp && startToEnd_.ambiguous(); }
     // True when the direction provably keeps |cross(D(u), up)| >= sineLimit for all u (never
     // comes within asin(sineLimit) of straight up or down). Exact for Slerp; for Smooth a
-    // conservative bound from 16 samples and the control polygon's turn rate.
+    // conservative bound from 16 samples and the control polygon's turn rate; for LookAt 33
+    // samples with a margin of twice the largest turn between neighbouring samples.
     bool staysAwayFromVertical(double sineLimit) const;
 
 private:
@@ -89,6 +110,8 @@ private:
     // Smooth only (empty for Slerp, which keeps a baked segment small): D_i -> X_i, X_i -> Y_i,
     // Y_i -> D_{i+1}.
     std::vector<GreatCircleArc> legs_;
+    // LookAt only: the position curve C and the look-at curve L.
+    std::vector<HermiteSegment> curves_;
     glm::dvec3 start_{0.0, 0.0, -1.0};
 };
 
