@@ -30,6 +30,7 @@ add_library(editor_model STATIC
   model/keyframe_capture.cpp
   model/keyframe_field.cpp
   model/key_selection.cpp
+  model/orbit_edits.cpp
   model/key_markers.cpp
   model/path_insertion.cpp
   model/path_revision.cpp

@@ -188,6 +188,15 @@ void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
     noteChange(s, before);
 }
 
+void replaceKeyframes(EditorState& s, std::vector<campath::Keyframe> keys, const campath::PathSettings& settings,
+                      const std::string& label) {
+    applyEdit(s, label, [&](campath::Document& d) {
+        d.keyframes = campath::KeyframeList(std::move(keys));
+        d.settings = settings;
+    });
+    selectCurrentOnly(s);
+}
+
 void insertEmptyKeyframe(EditorState& s) {
     const std::size_t index = s.document.keyframes.empty() ? 0 : s.document.keyframes.current() + 1;
     applyEdit(s, "insert empty " + keyName(index), [](campath::Document& d) { d.keyframes.insertEmpty(); });

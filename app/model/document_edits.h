@@ -48,6 +48,11 @@ void setPathSettings(EditorState& state, const campath::PathSettings& settings);
 // Each edit below is one undo step named for the status bar and undo ("delete key 4"), and
 // leaves its result in state.statusMessage ("deleted key 4").
 
+// Replace every key and the path settings at once (Path > New orbit...): one undo step named
+// `label`, full re-bake; the first key becomes current and the only one selected. No change, no step.
+void replaceKeyframes(EditorState& state, std::vector<campath::Keyframe> keys, const campath::PathSettings& settings,
+                      const std::string& label);
+
 // Insert: a key on the path halfway in time along the segment after the current one (see
 // path_insertion.h); it becomes current. False (and a status message) with fewer than 2 keys.
 bool insertKeyframeOnPath(EditorState& state);
