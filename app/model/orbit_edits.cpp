@@ -46,6 +46,8 @@ std::optional<Diagnostic> checkOrbit(const OrbitSpec& o) {
         return invalid("keyCount", std::string("must be in [") + (o.closed ? "3" : "2") + ", 10000] for " +
                                        (o.closed ? "a closed" : "an open") + " orbit, got " + std::to_string(o.keyCount));
     if (!(o.turns > 0.0 && o.turns <= kMaxOrbitTurns)) return invalid("turns", "must be in (0, 1000], got " + number(o.turns));
+    if (o.closed && o.turns != std::round(o.turns))
+        return invalid("turns", "must be a whole number for a closed orbit (a loop ends where it starts), got " + number(o.turns));
     if (!(std::abs(o.rise) <= kMaxOrbitLength)) return invalid("rise", "must be finite, within +-1e6, got " + number(o.rise));
     if (o.closed && o.rise != 0.0) return invalid("rise", "must be 0 for a closed orbit (a loop ends where it starts)");
     if (!(o.duration > 0.0 && o.duration <= campath::kMaxDuration))

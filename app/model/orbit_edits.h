@@ -29,8 +29,8 @@ struct OrbitSpec {
     double height = 2.0;
     // Number of keys: >= 3 for a closed orbit, >= 2 for an open one, <= kMaxOrbitKeys.
     std::size_t keyCount = 8;
-    // Turns about the axis, in (0, kMaxOrbitTurns]. Closed orbits end where they start, so the
-    // keys of a closed orbit with 2 turns go round twice.
+    // Turns about the axis, in (0, kMaxOrbitTurns]; a whole number for a closed orbit (it ends
+    // where it starts: the keys of a closed orbit with 2 turns go round twice).
     double turns = 1.0;
     // Height gained from the first key to the last (a helix), finite, |rise| <= 1e6; must be 0
     // for a closed orbit (a loop ends at its start).
