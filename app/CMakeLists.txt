@@ -99,6 +99,7 @@ add_library(editor_ui STATIC
   ui/dialogs/file_actions.cpp
   ui/dialogs/file_browser.cpp
   ui/dialogs/file_change_prompt.cpp
+  ui/dialogs/orbit_dialog.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
   ui/panels/keyframe_list_panel.cpp

@@ -3,6 +3,7 @@
 #include "model/scene_loader.h"
 #include "ui/dialogs/export_dialog.h"
 #include "ui/dialogs/file_actions.h"
+#include "ui/dialogs/orbit_dialog.h"
 #include "ui/dialogs/render_dialog.h"
 
 namespace app {
@@ -13,6 +14,7 @@ struct EditorUi {
     FileUi files;               // the file browser, the unsaved-changes prompt, load / save errors
     ExportDialog exportDialog;  // File > Export
     RenderDialog renderDialog;  // File > Render
+    OrbitDialog orbitDialog;    // Edit > New orbit..., Edit > Look at one point...
     Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
     bool showShortcuts = false; // the F1 window is open
     bool resetLayout = false;   // Window > Reset layout: rebuild the default docking next frame

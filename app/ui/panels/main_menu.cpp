@@ -39,7 +39,7 @@ void fileMenu(EditorState& s, EditorUi& ui) {
     ImGui::EndMenu();
 }
 
-void editMenu(EditorState& s) {
+void editMenu(EditorState& s, EditorUi& ui) {
     if (!ImGui::BeginMenu("Edit")) return;
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.history.canUndo())) undoEdit(s);
     if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, s.history.canRedo())) redoEdit(s);
@@ -54,6 +54,12 @@ void editMenu(EditorState& s) {
     if (ImGui::MenuItem("Insert empty keyframe")) insertEmptyKeyframe(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The thesis' Insert: an all-zero key at the origin (flagged until set)");
     if (ImGui::MenuItem("Delete keyframe", "Delete", false, has)) deleteCurrentKeyframe(s);
+    ImGui::Separator();
+    if (ImGui::MenuItem("New orbit...")) openOrbitDialog(s, ui.orbitDialog);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Replace the keys by an orbit around a point, all looking at it");
+    if (ImGui::MenuItem("Look at one point...", nullptr, false, has)) openLookAtDialog(s, ui.orbitDialog);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Set the look-at of every selected key to one point");
     ImGui::EndMenu();
 }
 
@@ -104,7 +110,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
     float height = 0.0f;
     if (ImGui::BeginMainMenuBar()) {
         fileMenu(s, ui);
-        editMenu(s);
+        editMenu(s, ui);
         viewMenu(s);
         playbackMenu(s);
         drawSceneMenu(s, ui);
@@ -117,6 +123,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
         ImGui::EndMainMenuBar();
     }
     drawSceneDialogs(s, ui);
+    drawOrbitDialogs(s, ui.orbitDialog);
     return height;
 }
 

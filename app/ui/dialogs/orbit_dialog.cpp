@@ -1,0 +1,109 @@
+#include "ui/dialogs/orbit_dialog.h"
+
+#include <imgui.h>
+
+#include "model/editor_state.h"
+
+namespace app {
+namespace {
+
+glm::dvec3 defaultPoint(const EditorState& s) {
+    if (const auto hit = pointUnderViewCentre(s)) return *hit;
+    if (!s.document.keyframes.empty()) return s.document.keyframes[s.document.keyframes.current()].lookAt;
+    return glm::dvec3(0.0);
+}
+
+// Three doubles in one row; true when edited.
+bool pointField(const char* label, glm::dvec3& p) {
+    double v[3] = {p.x, p.y, p.z};
+    const bool changed = ImGui::InputScalarN(label, ImGuiDataType_Double, v, 3, nullptr, nullptr, "%.3f");
+    if (changed) p = glm::dvec3(v[0], v[1], v[2]);
+    return changed;
+}
+
+bool enterPressed() { return ImGui::IsKeyPressed(ImGuiKey_Enter) || ImGui::IsKeyPressed(ImGuiKey_KeypadEnter); }
+
+void drawOrbit(EditorState& s, OrbitDialog& d) {
+    ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::Begin("New orbit", &d.orbitOpen, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoDocking)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::IsWindowAppearing()) ImGui::SetWindowFocus();
+    OrbitSpec& o = d.spec;
+    pointField("centre", o.centre);
+    if (ImGui::Button("Use the point under the view centre")) {
+        if (const auto hit = pointUnderViewCentre(s)) o.centre = *hit;
+        else d.error = "the view centre hits nothing";
+    }
+    ImGui::InputDouble("radius", &o.radius, 0.5, 5.0, "%.3f");
+    ImGui::InputDouble("height", &o.height, 0.5, 5.0, "%.3f");
+    int keys = static_cast<int>(o.keyCount);
+    if (ImGui::InputInt("keys", &keys)) o.keyCount = keys < 0 ? 0 : static_cast<std::size_t>(keys);
+    ImGui::InputDouble("turns", &o.turns, 1.0, 1.0, "%.3f");
+    ImGui::BeginDisabled(o.closed);
+    ImGui::InputDouble("rise", &o.rise, 0.5, 5.0, "%.3f");
+    ImGui::EndDisabled();
+    ImGui::InputDouble("duration (s)", &o.duration, 1.0, 10.0, "%.3f");
+    if (ImGui::Checkbox("closed", &o.closed) && o.closed) o.rise = 0.0;
+    ImGui::TextDisabled("Replaces the keys (Ctrl+Z brings them back).");
+    if (!d.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", d.error.c_str());
+    const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+    if (ImGui::Button("Create (Enter)") || (focused && enterPressed() && !ImGui::IsAnyItemActive())) {
+        if (const auto error = applyOrbit(s, o)) d.error = error->text();
+        else d.orbitOpen = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || (focused && ImGui::IsKeyPressed(ImGuiKey_Escape))) d.orbitOpen = false;
+    ImGui::End();
+}
+
+void drawLookAt(EditorState& s, OrbitDialog& d) {
+    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::Begin("Look at one point", &d.lookAtOpen, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoDocking)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::IsWindowAppearing()) ImGui::SetWindowFocus();
+    pointField("point", d.point);
+    if (ImGui::Button("Use the point under the view centre")) {
+        if (const auto hit = pointUnderViewCentre(s)) d.point = *hit;
+        else d.error = "the view centre hits nothing";
+    }
+    const std::size_t count = selectionTargets(s).size();
+    ImGui::Text("Sets the look-at of %zu key%s (the selection).", count, count == 1 ? "" : "s");
+    if (!d.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", d.error.c_str());
+    const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+    if (ImGui::Button("Apply (Enter)") || (focused && enterPressed() && !ImGui::IsAnyItemActive())) {
+        if (const auto error = lookAtOnePoint(s, d.point)) d.error = error->text();
+        else d.lookAtOpen = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || (focused && ImGui::IsKeyPressed(ImGuiKey_Escape))) d.lookAtOpen = false;
+    ImGui::End();
+}
+
+}  // namespace
+
+void openOrbitDialog(const EditorState& s, OrbitDialog& d) {
+    d.spec.centre = defaultPoint(s);
+    d.error.clear();
+    d.lookAtOpen = false;
+    d.orbitOpen = true;
+}
+
+void openLookAtDialog(const EditorState& s, OrbitDialog& d) {
+    d.point = defaultPoint(s);
+    d.error.clear();
+    d.orbitOpen = false;
+    d.lookAtOpen = true;
+}
+
+void drawOrbitDialogs(EditorState& s, OrbitDialog& d) {
+    if (d.orbitOpen) drawOrbit(s, d);
+    if (d.lookAtOpen) drawLookAt(s, d);
+}
+
+}  // namespace app
