@@ -85,6 +85,10 @@ if(XVFB_RUN)
     add_test(NAME "gui: File > Render, progress modal, Escape cancels"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: File > Render, progress modal, Escape cancels" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    add_test(NAME "gui: Edit > New orbit..., Enter, Ctrl+S: 8 keys on the circle, every frame looking at the centre"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/orbit_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE} ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties("gui: Edit > New orbit..., Enter, Ctrl+S: 8 keys on the circle, every frame looking at the centre"
+      PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
     add_test(NAME "gui: File > Import into a new document, Ctrl+Z undoes it in one step"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_test.sh $<TARGET_FILE:camera-editor> ${PROJECT_SOURCE_DIR}/assets/demo.json)
     set_tests_properties("gui: File > Import into a new document, Ctrl+Z undoes it in one step" PROPERTIES TIMEOUT 300 LABELS gui)
