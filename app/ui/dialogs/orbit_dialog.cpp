@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "model/document_edits.h"
 #include "model/editor_state.h"
 
 namespace app {
