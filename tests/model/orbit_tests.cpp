@@ -126,7 +126,7 @@ TEST_CASE("orbit: constant speed over the whole duration") {
     }
 }
 
-TEST_CASE("orbit: an unusable spec is an error naming the field; nothing changes") {
+TEST_CASE("orbit: an unusable spec is an error naming the field, and nothing changes") {
     const auto with = [](auto change) {
         OrbitSpec s;
         change(s);
@@ -188,7 +188,7 @@ TEST_CASE("orbit: applying it replaces the keys and settings in one undo step") 
     CHECK(s.path.keyframeCount() == 2);
 }
 
-TEST_CASE("look at one point: every selected key, one undo step; bad input refused") {
+TEST_CASE("look at one point: every selected key, one undo step, bad input refused") {
     app::EditorState s;
     s.automated = true;
     std::vector<campath::Keyframe> keys(6);
