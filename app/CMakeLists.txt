@@ -33,6 +33,7 @@ add_library(editor_model STATIC
   model/motion_detail.cpp
   model/keyframe_field.cpp
   model/key_selection.cpp
+  model/orbit_edits.cpp
   model/key_markers.cpp
   model/label_thinning.cpp
   model/screen_cells.cpp
@@ -105,6 +106,7 @@ add_library(editor_ui STATIC
   ui/dialogs/file_actions.cpp
   ui/dialogs/file_browser.cpp
   ui/dialogs/file_change_prompt.cpp
+  ui/dialogs/orbit_dialog.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
   ui/panels/keyframe_list_panel.cpp
