@@ -39,6 +39,8 @@ add_library(editor_model STATIC
   model/undo_history.cpp
   model/velocity_drag.cpp
   model/velocity_samples.cpp
+  model/selection_edits.cpp
+  model/timeline_view.cpp
   model/bench_edit.cpp
   model/user_scene.cpp
   model/view_framing.cpp
@@ -94,6 +96,7 @@ add_library(editor_ui STATIC
   ui/editor_window.cpp
   ui/gui_renderer.cpp
   ui/shortcuts.cpp
+  ui/system_clipboard.cpp
   ui/dialogs/export_dialog.cpp
   ui/dialogs/file_actions.cpp
   ui/dialogs/file_browser.cpp
@@ -108,6 +111,7 @@ add_library(editor_ui STATIC
   ui/panels/scene_panel.cpp
   ui/panels/status_bar.cpp
   ui/panels/toolbar_panel.cpp
+  ui/panels/timeline_panel.cpp
   ui/panels/velocity_curves_panel.cpp
   ui/panels/viewport_panel.cpp
   ui/panels/widget_edit.cpp

@@ -316,6 +316,17 @@ void PathRenderer::selectGlyphs(const glm::mat4& viewProjection, float width, fl
     }
 }
 
+void PathRenderer::setSelectedKeys(const std::vector<std::size_t>& keys, std::uint64_t revision) {
+    if (revision == selectedRevision_) return;
+    selectedRevision_ = revision;
+    selectedFirst_.clear();
+    selectedCount_.clear();
+    for (const std::size_t k : keys) {  // ascending, so the runs are too (draw relies on it)
+        selectedFirst_.push_back(static_cast<GLint>(k * kGlyphVertices));
+        selectedCount_.push_back(static_cast<GLsizei>(kGlyphVertices));
+    }
+}
+
 void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight,
                         const glm::dvec3& eye, const ViewToggles& toggles, const campath::CameraPath& path,
                         const campath::Document& document, const std::optional<campath::CameraPose>& pathCamera) {
@@ -362,6 +373,18 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
             glLineWidth(1.0f);
             glBindVertexArray(glyphVao_);
             glMultiDrawArrays(GL_LINES, rangeFirst_.data(), rangeCount_.data(), static_cast<GLsizei>(rangeFirst_.size()));
+        }
+        // The selected keys in the selection colour (over the plain glyphs; the current key's
+        // highlight on top).
+        if (!selectedFirst_.empty()) {
+            std::size_t n = 0;
+            while (n < selectedFirst_.size() && static_cast<std::size_t>(selectedFirst_[n]) < keys * kGlyphVertices) ++n;
+            if (n > 0) {
+                glUniform3fv(colourLoc_, 1, kSelectedKeyColour);
+                glLineWidth(std::min(2.0f, maxLineWidth_));
+                glBindVertexArray(glyphVao_);
+                glMultiDrawArrays(GL_LINES, selectedFirst_.data(), selectedCount_.data(), static_cast<GLsizei>(n));
+            }
         }
         // The current key: highlighted, visible behind walls, unless the eye sits in it.
         if (current < keys && glm::length(document.keyframes[current].position - eye) > kGlyphDepth * 1.5) {

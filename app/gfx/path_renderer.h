@@ -21,6 +21,8 @@ namespace app {
 inline constexpr float kPathColour[3] = {1.0f, 0.55f, 0.0f};
 inline constexpr float kKeyColour[3] = {0.55f, 0.85f, 1.0f};
 inline constexpr float kCurrentKeyColour[3] = {1.0f, 0.92f, 0.1f};
+// Glyphs of the selected keys (the timeline's selection blue).
+inline constexpr float kSelectedKeyColour[3] = {0.31f, 0.67f, 1.0f};
 inline constexpr float kLookAtColour[3] = {0.80f, 0.80f, 0.88f};
 inline constexpr float kTangentColour[3] = {0.2f, 1.0f, 0.45f};
 inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};
@@ -61,6 +63,12 @@ public:
               const campath::CameraPath& path,
               const campath::Document& document, const std::optional<campath::CameraPose>& pathCamera);
 
+    // The selected keys (a colour override list: their glyphs are drawn again in the selection
+    // colour after the others, the current key's highlight on top). Kept until set again; pass
+    // the selection's revision so an unchanged selection costs nothing. Indices >= the key count
+    // are skipped when drawing.
+    void setSelectedKeys(const std::vector<std::size_t>& keys, std::uint64_t revision);
+
     // Size of a keyframe glyph (depth of its frustum, scene units).
     static constexpr double kGlyphDepth = 0.8;
 
@@ -87,6 +95,9 @@ private:
     std::vector<glm::vec3> pathPoints_;    // copy of the path buffer, for per-frame level of detail
     std::vector<GLuint> pathIndices_;      // this frame's polyline (line strips with restarts)
     std::vector<glm::vec3> keyPositions_;  // for per-frame glyph culling
+    std::uint64_t selectedRevision_ = 0;
+    std::vector<GLint> selectedFirst_;     // glyph-buffer runs of the selected keys
+    std::vector<GLsizei> selectedCount_;
     std::vector<GLint> rangeFirst_;        // this frame's glyphs, as runs of glyph-buffer vertices
     std::vector<GLsizei> rangeCount_;
     std::vector<GLuint> dotIndices_;       // this frame's dots (keys too small for a glyph)

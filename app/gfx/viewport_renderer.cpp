@@ -81,6 +81,7 @@ bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     std::optional<campath::CameraPose> pathCamera;
     if (shown.pathCamera && !shown.lookThroughPathCamera && s.path.keyframeCount() >= 2)
         pathCamera = s.path.evaluate(s.playback.time);
+    path_.setSelectedKeys(s.selection.indices(), s.selection.revision());
     path_.draw(v.viewProjection, static_cast<float>(w), static_cast<float>(h), v.eye, shown, s.path, s.document, pathCamera);
     glDisable(GL_DEPTH_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -188,6 +188,17 @@ void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
     noteChange(s, before);
 }
 
+bool replaceKeyframeList(EditorState& s, campath::KeyframeList keys, const std::string& label,
+                         std::vector<std::size_t> selected) {
+    if (s.editBefore) endWidgetEdit(s);
+    const bool changed = applyEdit(s, label, [&](campath::Document& d) { d.keyframes = std::move(keys); });
+    const std::size_t n = s.document.keyframes.size();
+    std::erase_if(selected, [n](std::size_t i) { return i >= n; });
+    s.selection.assign(std::move(selected));
+    if (s.selection.empty()) selectCurrentOnly(s);
+    return changed;
+}
+
 void insertEmptyKeyframe(EditorState& s) {
     const std::size_t index = s.document.keyframes.empty() ? 0 : s.document.keyframes.current() + 1;
     applyEdit(s, "insert empty " + keyName(index), [](campath::Document& d) { d.keyframes.insertEmpty(); });

@@ -48,6 +48,13 @@ void setPathSettings(EditorState& state, const campath::PathSettings& settings);
 // Each edit below is one undo step named for the status bar and undo ("delete key 4"), and
 // leaves its result in state.statusMessage ("deleted key 4").
 
+// A structural edit of the key list as a whole (delete, duplicate, paste, reverse of a selection;
+// model/selection_edits.h): `keys` replaces the document's keyframe list (its current key
+// included) in one undo step named `label`; then exactly `selected` (indices into the new list) is
+// the selection. No change, no step: returns whether the document changed.
+bool replaceKeyframeList(EditorState& state, campath::KeyframeList keys, const std::string& label,
+                         std::vector<std::size_t> selected);
+
 // Insert: a key on the path halfway in time along the segment after the current one (see
 // path_insertion.h); it becomes current. False (and a status message) with fewer than 2 keys.
 bool insertKeyframeOnPath(EditorState& state);

@@ -27,6 +27,7 @@ struct PanelKey {
 constexpr PanelKey kPanelKeys[] = {
     {"panel.viewport", &PanelVisibility::viewport}, {"panel.sheet", &PanelVisibility::sheet},
     {"panel.keyframes", &PanelVisibility::keyframes}, {"panel.velocity", &PanelVisibility::velocity},
+    {"panel.timeline", &PanelVisibility::timeline},
     {"panel.settings", &PanelVisibility::settings},
 };
 

@@ -11,6 +11,7 @@ struct PanelVisibility {
     bool keyframes = true;  // "Keyframes": the list of all keys
     bool velocity = true;   // "Velocity"
     bool settings = true;   // "Path settings"
+    bool timeline = true;   // "Timeline"
 };
 
 // What the editor remembers between runs: window size, open panels, recent files. (Where the

@@ -12,6 +12,7 @@
 #include "model/key_selection.h"
 #include "model/path_revision.h"
 #include "model/playback.h"
+#include "model/timeline_view.h"
 #include "model/demo_scene.h"
 #include "model/disk_watch.h"
 #include "model/undo_history.h"
@@ -73,6 +74,14 @@ struct KeyframeListView {
     std::size_t shownCurrent = static_cast<std::size_t>(-1);  // current key when last drawn
 };
 
+// A box selection being dragged in the viewport (left drag on empty space; Shift adds), in screen
+// pixels from where the drag began to the mouse.
+struct ViewportBox {
+    bool active = false;
+    float x0 = 0.0f, y0 = 0.0f;
+    bool add = false;
+};
+
 // Orbit of the free camera around a pivot (middle drag or Alt+left drag).
 struct OrbitDrag {
     bool active = false;
@@ -117,6 +126,8 @@ struct EditorState {
     HandleDrag handleDrag;
     VelocityView velocityView;
     KeyframeListView keyframeList;
+    TimelineView timeline;
+    ViewportBox viewportBox;
 
     // --- shell
     EditorConfig config;

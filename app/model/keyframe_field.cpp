@@ -60,6 +60,11 @@ void readKeyField(const campath::Keyframe& key, KeyField field, double* values) 
     for (int i = 0; i < keyFieldSize(field); ++i) values[i] = v[i];
 }
 
+double clampKeyFieldValue(KeyField field, double value) {
+    const FieldRange range = rangeOf(field);
+    return std::clamp(value, range.lo, range.hi);
+}
+
 std::string applyKeyField(EditorState& s, std::size_t key, KeyField field, const double* values) {
     if (key >= s.document.keyframes.size()) return "";
     const int n = keyFieldSize(field);

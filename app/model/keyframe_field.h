@@ -18,6 +18,9 @@ const char* keyFieldName(KeyField field);
 // Copy the field's values out of `key` into values[0 .. keyFieldSize).
 void readKeyField(const campath::Keyframe& key, KeyField field, double* values);
 
+// `value` clamped into the field's range (the ranges applyKeyField uses; see below).
+double clampKeyFieldValue(KeyField field, double value);
+
 // Set field `field` of key `key` to values[0 .. keyFieldSize), each clamped to the field's range
 // (coordinates +-1e5, velocity and tangent length [0, 1e4], fov [1, 179] degrees, roll +-3600
 // degrees, the keyframe sheet's ranges): one undo step through setKeyframe (none when nothing

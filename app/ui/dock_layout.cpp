@@ -18,6 +18,7 @@ const char* kLayoutFile = "layout.ini";
 constexpr float kSheetWidth = 340.0f;
 constexpr float kVelocityHeight = 210.0f;
 constexpr float kSettingsShare = 0.42f;
+constexpr float kTimelineHeight = 110.0f;  // pixels, under the viewport
 
 }  // namespace
 
@@ -32,7 +33,9 @@ void buildDefaultLayout(ImGuiID dock, ImVec2 size) {
     bottom = ImGui::DockBuilderSplitNode(dock, ImGuiDir_Down, std::min(0.5f, kVelocityHeight / size.y), nullptr, &top);
     column = ImGui::DockBuilderSplitNode(top, ImGuiDir_Right, std::min(0.5f, kSheetWidth / size.x), nullptr, &view);
     settings = ImGui::DockBuilderSplitNode(column, ImGuiDir_Down, kSettingsShare, nullptr, &sheet);
+    ImGuiID timeline = ImGui::DockBuilderSplitNode(view, ImGuiDir_Down, std::min(0.4f, kTimelineHeight / size.y), nullptr, &view);
     ImGui::DockBuilderDockWindow(kViewportWindow, view);
+    ImGui::DockBuilderDockWindow(kTimelineWindow, timeline);
     ImGui::DockBuilderDockWindow(kSheetWindow, sheet);
     ImGui::DockBuilderDockWindow(kKeyframeListWindow, sheet);  // a tab behind the sheet
     ImGui::DockBuilderDockWindow(kPathSettingsWindow, settings);

@@ -13,13 +13,14 @@ inline constexpr const char* kSheetWindow = "Keyframe sheet";
 inline constexpr const char* kKeyframeListWindow = "Keyframes";
 inline constexpr const char* kVelocityWindow = "Velocity";
 inline constexpr const char* kPathSettingsWindow = "Path settings";
+inline constexpr const char* kTimelineWindow = "Timeline";
 
 // ID of the dock space over the main window (below the menu bar, toolbar; above the status bar).
 ImGuiID dockSpaceId();
 
 // The default arrangement over a dock space of `size` pixels, as the fixed layout had it: the
 // viewport at the left and top, the keyframe sheet at the right with the keyframe list as a tab
-// behind it, the path settings under them, the velocity panel across the bottom. Replaces any
+// behind it, the path settings under them, the velocity panel across the bottom, the timeline between the viewport and it. Replaces any
 // arrangement the dock space had (Window > Reset layout); call before the dock space is
 // submitted in the frame.
 void buildDefaultLayout(ImGuiID dockSpace, ImVec2 size);

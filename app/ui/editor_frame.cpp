@@ -15,6 +15,7 @@
 #include "ui/panels/path_settings_panel.h"
 #include "ui/panels/status_bar.h"
 #include "ui/panels/toolbar_panel.h"
+#include "ui/panels/timeline_panel.h"
 #include "ui/panels/velocity_curves_panel.h"
 #include "ui/panels/viewport_panel.h"
 #include "ui/shortcuts.h"
@@ -119,6 +120,11 @@ void buildEditorFrame(EditorState& s, EditorUi& ui, double seconds) {
     panel(kKeyframeListWindow, open.keyframes, s, drawKeyframeListContent);
     panel(kPathSettingsWindow, open.settings, s, drawPathSettingsContent);
     panel(kVelocityWindow, open.velocity, s, drawVelocityCurvesContent);
+    if (open.timeline) {
+        if (beginPanel(kTimelineWindow, open.timeline, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
+            drawTimelineContent(s, ui.exportDialog.fps);
+        ImGui::End();
+    }
     drawShortcutsWindow(ui);
     drawFileDialogs(s, ui.files);
     drawRecoveryPrompt(s, ui.autosave, ui.files);

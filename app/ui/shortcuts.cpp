@@ -9,6 +9,8 @@
 #include <imgui_internal.h>  // GetTopMostPopupModal, ClosePopupsExceptModals: menus vs. modals
 
 #include "model/document_edits.h"
+#include "model/selection_edits.h"
+#include "ui/system_clipboard.h"
 #include "model/view_framing.h"
 
 namespace app {
@@ -32,7 +34,12 @@ constexpr ShortcutLine kShortcuts[] = {
     {"Ctrl+N", "insert a keyframe from the view after the current one"},
     {"Ctrl+U", "update the current keyframe from the view"},
     {"Insert", "insert a keyframe on the path, halfway (in time) to the next key"},
-    {"Delete", "delete the current keyframe"},
+    {"Delete", "delete the selected keyframes (the current one when none is selected)"},
+    {"Click / Shift+click / Ctrl+click", "select a key / extend to it / toggle it (viewport, list, timeline, curve)"},
+    {"Left drag on empty space", "box select in the viewport and the timeline (Shift adds)"},
+    {"Ctrl+A, Esc / Alt+A", "select all keys, select none"},
+    {"Ctrl+C / Ctrl+X / Ctrl+V", "copy / cut / paste the selected keys (scene file JSON on the clipboard)"},
+    {"Ctrl+D", "duplicate the selected keys (after the last of them)"},
     {"Home / Page Up / Page Down / End", "first / previous / next / last keyframe"},
     {"Space", "play / pause"},
     {"Backspace", "stop (back to t = 0)"},
@@ -73,6 +80,21 @@ void handleCtrl(EditorState& s, EditorUi& ui, const KeyPress& k, bool typing) {
             break;
         case GLFW_KEY_Y:
             if (!typing) redoEdit(s);
+            break;
+        case GLFW_KEY_A:
+            if (!typing) selectAllKeyframes(s);
+            break;
+        case GLFW_KEY_C:
+            if (!typing) copySelection(s, systemClipboard());
+            break;
+        case GLFW_KEY_X:
+            if (!typing) cutSelection(s, systemClipboard());
+            break;
+        case GLFW_KEY_V:
+            if (!typing) pasteKeyframes(s, systemClipboard());
+            break;
+        case GLFW_KEY_D:
+            if (!typing) duplicateSelection(s);
             break;
         default: break;
     }
@@ -121,7 +143,7 @@ void handlePlain(EditorState& s, const KeyPress& k) {
         case GLFW_KEY_PAGE_UP: stepSelection(s, KeyStep::Previous); break;
         case GLFW_KEY_PAGE_DOWN: stepSelection(s, KeyStep::Next); break;
         case GLFW_KEY_INSERT: insertKeyframeOnPath(s); break;
-        case GLFW_KEY_DELETE: deleteCurrentKeyframe(s); break;
+        case GLFW_KEY_DELETE: deleteSelection(s); break;
         default: break;
     }
 }
@@ -147,6 +169,8 @@ void handleShortcuts(EditorState& s, EditorUi& ui) {
                 menuOpen = false;
             } else if (ui.showShortcuts) {
                 ui.showShortcuts = false;
+            } else if (!typing) {
+                selectNoKeyframes(s);
             }
             continue;
         }
@@ -156,6 +180,10 @@ void handleShortcuts(EditorState& s, EditorUi& ui) {
                 menuOpen = false;
             }
             handleCtrl(s, ui, k, typing);
+            continue;
+        }
+        if (!typing && !menuOpen && k.key == GLFW_KEY_A && (k.mods & GLFW_MOD_ALT)) {
+            selectNoKeyframes(s);
             continue;
         }
         if (typing || menuOpen || (k.mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) continue;

@@ -61,12 +61,13 @@ void row(EditorState& s, std::size_t i, bool scrollHere) {
     std::snprintf(label, sizeof label, "%zu", i + 1);
     const bool current = i == keys.current();
     if (current) ImGui::PushStyleColor(ImGuiCol_Header, kCurrentRowColour);  // the sheet's current-key amber
-    const bool clicked = ImGui::Selectable(label, current,
+    const bool clicked = ImGui::Selectable(label, current || s.selection.contains(i),
                                            ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick |
                                                ImGuiSelectableFlags_AllowOverlap);
     if (current) ImGui::PopStyleColor();
     if (clicked) {
-        if (i != keys.current()) selectKeyframe(s, i);
+        const ImGuiIO& io = ImGui::GetIO();
+        clickKeyframe(s, i, io.KeyCtrl ? SelectClick::Toggle : io.KeyShift ? SelectClick::Extend : SelectClick::Replace);
         kl.shownCurrent = keys.current();  // chosen here: no scrolling
         const int column = ImGui::TableGetHoveredColumn();
         if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && isFieldColumn(column)) {

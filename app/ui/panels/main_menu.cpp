@@ -6,9 +6,12 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
+#include "model/keyframe_field.h"
+#include "model/selection_edits.h"
 #include "model/view_framing.h"
 #include "ui/dock_layout.h"
 #include "ui/panels/scene_panel.h"
+#include "ui/system_clipboard.h"
 
 namespace app {
 namespace {
@@ -39,6 +42,28 @@ void fileMenu(EditorState& s, EditorUi& ui) {
     ImGui::EndMenu();
 }
 
+// Edit > Set for selection: velocity, tangent length, fov and roll for all target keys; a field
+// shows the common value, or "mixed" when the keys differ. Enter sets it (one undo step).
+void setForSelectionMenu(EditorState& s) {
+    static double values[4] = {0, 0, 0, 0};
+    const KeyField fields[4] = {KeyField::Velocity, KeyField::TangentLength, KeyField::Fov, KeyField::Roll};
+    ImGui::Text("%zu keys", selectionTargets(s).size());
+    for (int i = 0; i < 4; ++i) {
+        const std::optional<double> common = commonFieldValue(s, fields[i]);
+        ImGui::PushID(i);
+        ImGui::SetNextItemWidth(120.0f);
+        if (!ImGui::IsItemActive() && common && !ImGui::IsAnyItemActive()) values[i] = *common;
+        const bool entered = ImGui::InputDouble("##v", &values[i], 0.0, 0.0, common ? "%.4g" : "mixed",
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::SameLine();
+        const bool set = ImGui::SmallButton("Set");
+        ImGui::SameLine();
+        ImGui::TextUnformatted(keyFieldName(fields[i]));
+        if (entered || set) setFieldForSelection(s, fields[i], values[i]);
+        ImGui::PopID();
+    }
+}
+
 void editMenu(EditorState& s) {
     if (!ImGui::BeginMenu("Edit")) return;
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.history.canUndo())) undoEdit(s);
@@ -53,7 +78,23 @@ void editMenu(EditorState& s) {
         ImGui::SetTooltip("A key halfway (in time) along the segment after the current one, on the path");
     if (ImGui::MenuItem("Insert empty keyframe")) insertEmptyKeyframe(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The thesis' Insert: an all-zero key at the origin (flagged until set)");
-    if (ImGui::MenuItem("Delete keyframe", "Delete", false, has)) deleteCurrentKeyframe(s);
+    ImGui::Separator();
+    const std::size_t targets = selectionTargets(s).size();
+    if (ImGui::MenuItem("Select all", "Ctrl+A", false, has)) selectAllKeyframes(s);
+    if (ImGui::MenuItem("Select none", "Esc / Alt+A", false, !s.selection.empty())) selectNoKeyframes(s);
+    if (ImGui::MenuItem("Copy", "Ctrl+C", false, targets > 0)) copySelection(s, systemClipboard());
+    if (ImGui::MenuItem("Cut", "Ctrl+X", false, targets > 0)) cutSelection(s, systemClipboard());
+    if (ImGui::MenuItem("Paste", "Ctrl+V")) pasteKeyframes(s, systemClipboard());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keys copied here or in another editor (scene file JSON), after the current key");
+    if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, targets > 0)) duplicateSelection(s);
+    if (ImGui::MenuItem(targets > 1 ? "Delete selected keyframes" : "Delete keyframe", "Delete", false, has)) deleteSelection(s);
+    if (ImGui::MenuItem("Reverse order of the selection", nullptr, false, targets > 1)) reverseSelection(s);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("The selected keys swap places (first with last...); each keeps its look-at, velocity, fov and roll");
+    if (ImGui::BeginMenu("Set for selection", targets > 0)) {
+        setForSelectionMenu(s);
+        ImGui::EndMenu();
+    }
     ImGui::EndMenu();
 }
 
@@ -82,6 +123,7 @@ void windowMenu(EditorState& s, EditorUi& ui) {
     ImGui::MenuItem(kKeyframeListWindow, nullptr, &p.keyframes);
     ImGui::MenuItem(kVelocityWindow, nullptr, &p.velocity);
     ImGui::MenuItem(kPathSettingsWindow, nullptr, &p.settings);
+    ImGui::MenuItem(kTimelineWindow, nullptr, &p.timeline);
     ImGui::Separator();
     if (ImGui::MenuItem("Reset layout")) {
         p = PanelVisibility{};

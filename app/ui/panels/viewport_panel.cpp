@@ -114,8 +114,9 @@ void dragTangentHandle(EditorState& s, ImVec2 mouse) {
     setKeyframe(s, k, key);
 }
 
-// Select the glyph nearest to the mouse, within kPickRadius pixels.
-void pickKeyframe(EditorState& s, ImVec2 mouse) {
+// Select the glyph nearest to the mouse, within kPickRadius pixels (Shift extends, Ctrl toggles).
+// False when there is none.
+bool pickKeyframe(EditorState& s, ImVec2 mouse) {
     const campath::KeyframeList& keys = s.document.keyframes;
     std::size_t best = campath::KeyframeList::npos;
     float bestDistance = kPickRadius * kPickRadius;
@@ -128,7 +129,28 @@ void pickKeyframe(EditorState& s, ImVec2 mouse) {
             bestDistance = d;
         }
     }
-    if (best != campath::KeyframeList::npos) selectKeyframe(s, best);
+    if (best == campath::KeyframeList::npos) return false;
+    const ImGuiIO& io = ImGui::GetIO();
+    clickKeyframe(s, best, io.KeyCtrl ? SelectClick::Toggle : io.KeyShift ? SelectClick::Extend : SelectClick::Replace);
+    return true;
+}
+
+// Box select: the keys whose glyphs project into the rectangle between the drag's start and `mouse`.
+void finishViewportBox(EditorState& s, ImVec2 mouse) {
+    ViewportBox& box = s.viewportBox;
+    box.active = false;
+    const float x0 = std::min(box.x0, mouse.x), x1 = std::max(box.x0, mouse.x);
+    const float y0 = std::min(box.y0, mouse.y), y1 = std::max(box.y0, mouse.y);
+    if (x1 - x0 < 3.0f && y1 - y0 < 3.0f) return;  // a click on empty space
+    const campath::KeyframeList& keys = s.document.keyframes;
+    std::vector<std::size_t> inside;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        ImVec2 sp;
+        if (project(s.viewport, keys[i].position, sp) && sp.x >= x0 && sp.x <= x1 && sp.y >= y0 && sp.y <= y1)
+            inside.push_back(i);
+    }
+    selectKeyframes(s, std::move(inside), box.add);
+    s.statusMessage = std::to_string(s.selection.size()) + " keys selected";
 }
 
 void handleMouse(EditorState& s) {
@@ -181,7 +203,19 @@ void handleMouse(EditorState& s) {
 
     // Left: drag a tangent handle end, else pick a glyph.
     if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyAlt) {
-        if (!pickTangentHandle(s, mouse) && s.view.keyframes) pickKeyframe(s, mouse);
+        if (!pickTangentHandle(s, mouse) && !(s.view.keyframes && pickKeyframe(s, mouse)))
+            s.viewportBox = {true, mouse.x, mouse.y, io.KeyShift};
+    }
+    if (s.viewportBox.active) {
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            ImDrawList* dl = ImGui::GetWindowDrawList();
+            const ImVec2 a(std::min(s.viewportBox.x0, mouse.x), std::min(s.viewportBox.y0, mouse.y));
+            const ImVec2 b(std::max(s.viewportBox.x0, mouse.x), std::max(s.viewportBox.y0, mouse.y));
+            dl->AddRectFilled(a, b, IM_COL32(80, 170, 255, 50));
+            dl->AddRect(a, b, IM_COL32(80, 170, 255, 220));
+        } else {
+            finishViewportBox(s, mouse);
+        }
     }
     if (s.handleDrag.active) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
