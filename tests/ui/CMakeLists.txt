@@ -81,6 +81,18 @@ if(XVFB_RUN)
                 ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties("gui: mouse: dragging a key's point on the velocity curve sets its velocity, one undo step"
         PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+      # Multi-key selection, the clipboard and the timeline (markers and glyphs found by colour).
+      foreach(mode_name IN ITEMS
+          "box-delete|box-select three keys in the viewport and delete them: the saved file has n-3 keys"
+          "copy-paste|copy two keys in the timeline selection, paste: the saved file has them twice"
+          "timeline-drag|drag a timeline marker: the saved pinned durations are the new times, one undo step")
+        string(REPLACE "|" ";" parts "${mode_name}")
+        list(GET parts 0 mode)
+        list(GET parts 1 name)
+        add_test(NAME "gui: selection: ${name}"
+          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selection_test.sh $<TARGET_FILE:camera-editor> ${mode} ${CMAKE_CURRENT_BINARY_DIR})
+        set_tests_properties("gui: selection: ${name}" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+      endforeach()
     endif()
     add_test(NAME "gui: File > Render, progress modal, Escape cancels"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_dialog_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})

@@ -134,7 +134,9 @@ void drawTimelineContent(EditorState& s, double fps) {
             if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) v.drag = TimelineView::Drag::None;
             break;
         case TimelineView::Drag::Keys:
-            if (io.MouseDelta.x != 0.0f || ImGui::IsKeyPressed(ImGuiKey_LeftAlt) || ImGui::IsKeyReleased(ImGuiKey_LeftAlt))
+            // A click without a move (under the drag threshold) changes nothing.
+            if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f) &&
+                (io.MouseDelta.x != 0.0f || ImGui::IsKeyPressed(ImGuiKey_LeftAlt) || ImGui::IsKeyReleased(ImGuiKey_LeftAlt)))
                 dragKeys(s, mouseTime, io.KeyAlt);
             if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
                 v.drag = TimelineView::Drag::None;

@@ -16,6 +16,6 @@ void drawTimelineContent(EditorState& state, double fps);
 
 // Colours of markers (tests find them in screen captures).
 inline constexpr unsigned char kTimelineSelectedRgb[3] = {80, 170, 255};
-inline constexpr unsigned char kTimelineCurrentRgb[3] = {255, 196, 0};
+inline constexpr unsigned char kTimelineCurrentRgb[3] = {255, 150, 20};
 
 }  // namespace app
