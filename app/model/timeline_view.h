@@ -17,7 +17,7 @@ struct TimelineView {
 
     enum class Drag { None, Keys, Playhead, Box, Pan };
     Drag drag = Drag::None;
-    bool keepRest = false;                  // Alt-drag: only the dragged keys move (see retimeKeys)
+    bool keepRest = false;                  // Alt held in the last drag step: only the dragged keys move (retimeKeys)
     double grabTime = 0.0;                  // time under the mouse when the drag began (seconds)
     bool boxAdd = false;                    // Shift-box: add to the selection
     std::vector<std::size_t> dragKeys;      // the keys being dragged, ascending

@@ -80,7 +80,7 @@ TEST_CASE("timeline: hit test the nearest marker within the radius, box select b
     CHECK(app::keysInTimeRange(times, 6.0, 8.0).empty());
 }
 
-TEST_CASE("timeline: dragging keys pins durations so the baked times are the dragged ones") {
+TEST_CASE("timeline: a drag pins both segments of each moved key to the new times, and the bake holds them") {
     struct Case {
         int n;
         bool closed;

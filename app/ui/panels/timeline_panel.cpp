@@ -69,6 +69,7 @@ void beginKeyDrag(EditorState& s, double grabTime) {
 void dragKeys(EditorState& s, double mouseTime, bool keepRest) {
     TimelineView& v = s.timeline;
     if (v.baseKeys.size() != s.document.keyframes.size()) return;  // the document changed under the drag
+    v.keepRest = keepRest;
     const Retime r = retimeKeys(v.baseKeys, v.baseArrival, v.basePeriod, s.document.settings.closed, v.dragKeys,
                                 mouseTime - v.grabTime, keepRest);
     if (!r.indices.empty()) setKeyframes(s, r.indices, r.keys);

@@ -78,13 +78,14 @@ std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const 
     ImDrawList* dl = ImPlot::GetPlotDrawList();
     const ImU32 plain = ImGui::ColorConvertFloat4ToU32(kMarkerColour);
     const ImU32 locked = ImGui::ColorConvertFloat4ToU32(kLockedColour);
+    const ImU32 selected = IM_COL32(80, 170, 255, 255);  // the timeline's selection colour
     for (const Marker& m : markers) {
         const bool dragged = vv.dragging && vv.pointerDrag && vv.dragKey == m.key;
         if (m.locked || (m.key != current && m.key != hovered && !dragged)) {
             const ImVec2 q = ImPlot::PlotToPixels(keyTimes[m.key], m.velocity);
             ImPlot::PushPlotClipRect();
             if (m.locked) dl->AddCircle(q, kMarkerRadius + 1.0f, locked, 8, 2.0f);
-            else dl->AddRectFilled(ImVec2(q.x - 3, q.y - 3), ImVec2(q.x + 3, q.y + 3), plain);
+            else dl->AddRectFilled(ImVec2(q.x - 3, q.y - 3), ImVec2(q.x + 3, q.y + 3), s.selection.contains(m.key) ? selected : plain);
             ImPlot::PopPlotClipRect();
             continue;
         }
@@ -214,6 +215,11 @@ void drawVelocityCurvesContent(EditorState& s) {
     if (ImPlot::DragLineX(kPlayheadId, &playhead, kPlayheadColour, 2.0f, ImPlotDragToolFlags_NoFit))
         s.playback.time = std::clamp(playhead, 0.0, duration);
     const std::size_t hovered = keyPoints(s, markers, limits);
+    // A click on a key's point selects it as in every view (Shift extends, Ctrl toggles).
+    if (hovered < keys.size() && ImPlot::IsPlotHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const ImGuiIO& io = ImGui::GetIO();
+        clickKeyframe(s, hovered, io.KeyCtrl ? SelectClick::Toggle : io.KeyShift ? SelectClick::Extend : SelectClick::Replace);
+    }
     readout(s, hovered);
     ImPlot::EndPlot();
 }
