@@ -21,8 +21,8 @@ namespace app {
 inline constexpr float kPathColour[3] = {1.0f, 0.55f, 0.0f};
 inline constexpr float kKeyColour[3] = {0.55f, 0.85f, 1.0f};
 inline constexpr float kCurrentKeyColour[3] = {1.0f, 0.92f, 0.1f};
-// Glyphs of the selected keys (the timeline's selection blue).
-inline constexpr float kSelectedKeyColour[3] = {0.31f, 0.67f, 1.0f};
+// Glyphs of the selected keys (violet: apart from the plain glyphs' light blue and the current yellow).
+inline constexpr float kSelectedKeyColour[3] = {0.6f, 0.4f, 1.0f};
 inline constexpr float kLookAtColour[3] = {0.80f, 0.80f, 0.88f};
 inline constexpr float kTangentColour[3] = {0.2f, 1.0f, 0.45f};
 inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};

@@ -18,7 +18,7 @@ const char* kLayoutFile = "layout.ini";
 constexpr float kSheetWidth = 340.0f;
 constexpr float kVelocityHeight = 210.0f;
 constexpr float kSettingsShare = 0.42f;
-constexpr float kTimelineHeight = 110.0f;  // pixels, under the viewport
+constexpr float kTimelineHeight = 140.0f;  // pixels, under the viewport
 
 }  // namespace
 

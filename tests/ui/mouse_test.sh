@@ -40,7 +40,7 @@ log() { echo "mouse_test($case): $*"; }
 # y 73..483: `--screenshot --look-through` prints it), the sheet column at its right (x 940..1280,
 # the sheet's node y 52..300), the Velocity window across the bottom (its tab at x 22..100,
 # y 486..506), the status bar at y 695..720.
-cx=469 cy=278
+cx=469 cy=230
 capture() {  # the window as it is now, into $1 (PNG), no mouse cursor
   xdotool mousemove --window "$wid" 1270 712; sleep 1
   ffmpeg -loglevel error -y -f x11grab -draw_mouse 0 -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"
@@ -134,7 +134,7 @@ case $case in
     quit ;;
   window-menu)
     # The Window menu's items (menu bar y 0..21): Viewport y 37, Keyframe sheet 57, Keyframes 77,
-    # Velocity 97, Path settings 117, Reset layout 142.
+    # Velocity 97, Path settings 117, Timeline 137, Reset layout 162.
     menu() { xdotool mousemove --window "$wid" 273 10; sleep 0.5; xdotool click 1; sleep 0.8
              xdotool mousemove --window "$wid" 282 "$1"; sleep 0.5; xdotool click 1; sleep 1; }
     start "$work/scene.json"
@@ -146,7 +146,7 @@ case $case in
     cp "$work/config/camera-editor/editor.ini" "$work/hidden.ini"
     start "$work/scene.json"
     capture "$work/restarted.png"
-    menu 142
+    menu 162
     log "Window > Reset layout"
     capture "$work/reset.png"
     quit ;;
@@ -200,8 +200,9 @@ if case == "window-menu":
     shares = {n: share_background(pixels(n)) for n in ("before", "hidden", "restarted", "reset")}
     say("background share of the bottom band: " + ", ".join(f"{n} {v:.2f}" for n, v in shares.items()))
     assert shares["before"] > 0.3 and shares["reset"] > 0.3, "the Velocity panel is not at the bottom by default"
-    assert shares["hidden"] < 0.05, "the bottom does not show the 3D view with Velocity hidden"
-    assert shares["restarted"] < 0.05, "Velocity is back after a restart"
+    # (< 0.1: the Timeline under the view reaches into the band; its padding is panel background)
+    assert shares["hidden"] < 0.1, "the bottom does not show the 3D view with Velocity hidden"
+    assert shares["restarted"] < 0.1, "Velocity is back after a restart"
     say("ok")
     sys.exit(0)
 
@@ -235,7 +236,8 @@ if case == "dock":
     say(f"background share of the bottom band: before {shares[0]:.2f}, after the drag {shares[1]:.2f}, "
         f"restarted {shares[2]:.2f}")
     assert shares[0] > 0.3, "the Velocity panel was not at the bottom before the drag"
-    assert shares[1] < 0.05 and shares[2] < 0.05, "the bottom does not show the 3D view after the drag / restart"
+    # (< 0.1: the Timeline under the view reaches into the band; its padding is panel background)
+    assert shares[1] < 0.1 and shares[2] < 0.1, "the bottom does not show the 3D view after the drag / restart"
     same, changed = mean_difference(after, restarted), mean_difference(before, restarted)
     say(f"mean difference restarted vs after the drag {same:.2f}, vs before the drag {changed:.2f}")
     assert same < 1.0, "the restarted editor does not look as the first did after the drag"

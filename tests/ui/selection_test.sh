@@ -45,7 +45,7 @@ case "$mode" in
     xdotool mousemove --window "$wid" 1270 5; sleep 0.5
     gui_capture "$out/viewport_all_selected.png"
     cp "$out/viewport_all_selected.png" "$work/all.png"
-    mapfile -t glyphs < <(python3 "$here/find_colour.py" "$work/all.png" 79 171 255 0 0 1280 720 4)
+    mapfile -t glyphs < <(python3 "$here/find_colour.py" "$work/all.png" 153 102 255 0 0 1280 720 4)
     gui_log "${#glyphs[@]} selected glyphs: ${glyphs[*]}"
     # (the current key is drawn in its own colour; a key may hide behind a building)
     [ "${#glyphs[@]}" -ge 5 ] || { gui_log "expected at least 5 glyphs in the selection colour"; exit 1; }
