@@ -119,12 +119,13 @@ void buildEditorFrame(EditorState& s, EditorUi& ui, double seconds) {
     panel(kSheetWindow, open.sheet, s, drawKeyframeSheetContent);
     panel(kKeyframeListWindow, open.keyframes, s, drawKeyframeListContent);
     panel(kPathSettingsWindow, open.settings, s, drawPathSettingsContent);
-    panel(kVelocityWindow, open.velocity, s, drawVelocityCurvesContent);
+    // (the timeline before the velocity panel: the last one begun takes the focus at the start)
     if (open.timeline) {
         if (beginPanel(kTimelineWindow, open.timeline, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
             drawTimelineContent(s, ui.exportDialog.fps);
         ImGui::End();
     }
+    panel(kVelocityWindow, open.velocity, s, drawVelocityCurvesContent);
     drawShortcutsWindow(ui);
     drawFileDialogs(s, ui.files);
     drawRecoveryPrompt(s, ui.autosave, ui.files);
