@@ -59,6 +59,12 @@ void setPathSettings(EditorState& state, const campath::PathSettings& settings);
 // `label`, full re-bake; the first key becomes current and the only one selected. No change, no step.
 void replaceKeyframes(EditorState& state, std::vector<campath::Keyframe> keys, const campath::PathSettings& settings,
                       const std::string& label);
+// A structural edit of the key list as a whole (delete, duplicate, paste, reverse of a selection;
+// model/selection_edits.h): `keys` replaces the document's keyframe list (its current key
+// included) in one undo step named `label`; then exactly `selected` (indices into the new list) is
+// the selection. No change, no step: returns whether the document changed.
+bool replaceKeyframeList(EditorState& state, campath::KeyframeList keys, const std::string& label,
+                         std::vector<std::size_t> selected);
 
 // Insert: a key on the path halfway in time along the segment after the current one (see
 // path_insertion.h); it becomes current. False (and a status message) with fewer than 2 keys.

@@ -15,6 +15,7 @@
 #include "ui/panels/path_settings_panel.h"
 #include "ui/panels/status_bar.h"
 #include "ui/panels/toolbar_panel.h"
+#include "ui/panels/timeline_panel.h"
 #include "ui/panels/velocity_curves_panel.h"
 #include "ui/panels/viewport_panel.h"
 #include "ui/shortcuts.h"
@@ -118,6 +119,12 @@ void buildEditorFrame(EditorState& s, EditorUi& ui, double seconds) {
     panel(kSheetWindow, open.sheet, s, drawKeyframeSheetContent);
     panel(kKeyframeListWindow, open.keyframes, s, drawKeyframeListContent);
     panel(kPathSettingsWindow, open.settings, s, drawPathSettingsContent);
+    // (the timeline before the velocity panel: the last one begun takes the focus at the start)
+    if (open.timeline) {
+        if (beginPanel(kTimelineWindow, open.timeline, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
+            drawTimelineContent(s, ui.exportDialog.fps);
+        ImGui::End();
+    }
     panel(kVelocityWindow, open.velocity, s, drawVelocityCurvesContent);
     drawShortcutsWindow(ui);
     drawFileDialogs(s, ui.files);
