@@ -36,6 +36,7 @@ add_library(editor_model STATIC
   model/playback.cpp
   model/recovery.cpp
   model/scene_loader.cpp
+  model/transform_edits.cpp
   model/undo_history.cpp
   model/velocity_drag.cpp
   model/velocity_samples.cpp
@@ -112,7 +113,7 @@ add_library(editor_ui STATIC
   ui/panels/viewport_panel.cpp
   ui/panels/widget_edit.cpp
 )
-target_link_libraries(editor_ui PUBLIC editor_model editor_gfx editor_render campath::export imgui::imgui implot::implot)
+target_link_libraries(editor_ui PUBLIC editor_model editor_gfx editor_render campath::export imgui::imgui implot::implot imguizmo::imguizmo)
 target_compile_options(editor_ui PRIVATE ${CAMERA_EDITOR_WARNINGS})
 
 add_library(editor_cli STATIC

@@ -12,6 +12,7 @@
 #include "model/key_selection.h"
 #include "model/path_revision.h"
 #include "model/playback.h"
+#include "model/transform_tool.h"
 #include "model/demo_scene.h"
 #include "model/disk_watch.h"
 #include "model/undo_history.h"
@@ -115,6 +116,7 @@ struct EditorState {
     ViewportFrame viewport;
     OrbitDrag orbit;
     HandleDrag handleDrag;
+    TransformTool transform;  // the gizmo and glyph drags, Edit > Transform selection (transform_edits.h)
     VelocityView velocityView;
     KeyframeListView keyframeList;
 
