@@ -17,7 +17,7 @@ using campath::Diagnostic;
 
 Diagnostic invalid(Diagnostic::Code code, std::string field, std::string message) {
     return Diagnostic::atField(Diagnostic::Severity::Error, code, "transform." + field,
-                               "transform " + field + ": " + message);
+                               "transform." + field + ": " + message);
 }
 
 bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
