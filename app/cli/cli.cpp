@@ -142,7 +142,7 @@ std::string usage() {
            "                                            start at time T seconds, looking through the path\n"
            "                                            camera without the overlay (what render draws)\n"
            "       camera-editor --bench-frames N FILE  render N frames, print median and p95 frame time\n"
-           "       camera-editor --bench-frames N --bench-edit velocity FILE\n"
+           "       camera-editor --bench-frames N --bench-edit velocity|gizmo FILE\n"
            "                                            the same, dragging a key's velocity every frame\n"
            "       camera-editor --autosave-seconds S [FILE]  editor with a recovery copy every S s (default 30)\n"
            "       camera-editor COMMAND --help         help for one command\n";

@@ -2,16 +2,40 @@
 
 #include <cmath>
 
+#include <vector>
+
+#include "model/document_edits.h"
+#include "model/transform_edits.h"
 #include "model/velocity_drag.h"
 
 namespace app {
 
 std::optional<BenchEdit> parseBenchEdit(const std::string& name) {
     if (name == "velocity") return BenchEdit::Velocity;
+    if (name == "gizmo") return BenchEdit::Gizmo;
     return std::nullopt;
 }
 
+namespace {
+
+void gizmoFrame(EditorState& s, int frame) {
+    if (!s.transform.dragging) {
+        if (frame != 0 || s.document.keyframes.empty()) return;
+        std::vector<std::size_t> all(s.document.keyframes.size());
+        for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+        selectKeyframes(s, std::move(all));
+        s.transform.mode = GizmoMode::Translate;
+        if (!beginTransformDrag(s)) return;
+    }
+    KeyTransform t;
+    t.offset = glm::dvec3(std::sin(0.05 * (frame + 1)), 0.25 * std::cos(0.03 * (frame + 1)), 0.0);
+    dragTransform(s, t);
+}
+
+}  // namespace
+
 void benchEditFrame(EditorState& s, BenchEdit edit, int frame) {
+    if (edit == BenchEdit::Gizmo) return gizmoFrame(s, frame);
     if (edit != BenchEdit::Velocity) return;
     const std::size_t keys = s.document.keyframes.size();
     if (!s.velocityView.dragging) {
@@ -26,6 +50,9 @@ void benchEditFrame(EditorState& s, BenchEdit edit, int frame) {
     }
 }
 
-void endBenchEdit(EditorState& s) { endVelocityDrag(s); }
+void endBenchEdit(EditorState& s) {
+    endVelocityDrag(s);
+    endTransformDrag(s);
+}
 
 }  // namespace app

@@ -31,7 +31,7 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
                 return error = "--bench-frames needs a count >= 1", std::nullopt;
         } else if (a == "--bench-edit") {
             const std::optional<BenchEdit> edit = hasValue ? parseBenchEdit(args[++i]) : std::nullopt;
-            if (!edit) return error = "--bench-edit needs what to edit: velocity", std::nullopt;
+            if (!edit) return error = "--bench-edit needs what to edit: velocity or gizmo", std::nullopt;
             o.benchEdit = *edit;
         } else if (a == "--scene") {
             if (!hasValue || args[i + 1].empty()) return error = "--scene needs a model file", std::nullopt;

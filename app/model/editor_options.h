@@ -8,7 +8,7 @@
 namespace app {
 
 // How the editor was started: camera-editor [--scene MODEL] [--screenshot OUT.png] [--frames N]
-// [--bench-frames N [--bench-edit velocity]] [--overview] [--look-through [--time T]] [FILE].
+// [--bench-frames N [--bench-edit velocity|gizmo]] [--overview] [--look-through [--time T]] [FILE].
 struct EditorOptions {
     // Scene to open; empty starts with a new, untitled document.
     std::string file;

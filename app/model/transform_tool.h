@@ -2,6 +2,7 @@
 #include <cstddef>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace app {
@@ -41,6 +42,8 @@ struct SnapSteps {
 
 // The transform tool's settings and the gizmo or glyph drag in progress (model/transform_edits.h).
 struct TransformTool {
+    // The viewport shows the gizmo (View > Gizmo).
+    bool visible = true;
     GizmoMode mode = GizmoMode::Translate;
     TransformPivot pivot = TransformPivot::SelectionCentre;
     // Pivot for TransformPivot::Point (scene units).
@@ -58,6 +61,8 @@ struct TransformTool {
     bool dragLookAt = false;
     // Viewport: the gizmo was hovered or in use in the last frame (clicks do not select or orbit).
     bool gizmoHot = false;
+    // Viewport: the gizmo's matrix (ImGuizmo's), at the pivot between drags, moved by the drag.
+    glm::mat4 gizmoMatrix{1.0f};
     // Viewport: the glyph drag's start (the grabbed point, scene units) and its view plane normal.
     glm::dvec3 grabPoint{0.0};
     glm::dvec3 grabNormal{0.0, 0.0, 1.0};

@@ -8,6 +8,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <ImGuizmo.h>
 #include <implot.h>
 
 #include "model/editor_state.h"
@@ -147,6 +148,7 @@ void EditorWindow::beginFrame() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    ImGuizmo::BeginFrame();
 }
 
 void EditorWindow::renderGui() {

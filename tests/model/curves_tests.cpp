@@ -283,7 +283,7 @@ TEST_CASE("bench edit: --bench-edit velocity drags a key's velocity every frame,
     REQUIRE(o);
     CHECK(o->benchEdit == app::BenchEdit::Velocity);
     CHECK_FALSE(app::parseEditorOptions({"--bench-frames", "5", "--bench-edit", "fov"}, error));
-    CHECK(error == "--bench-edit needs what to edit: velocity");
+    CHECK(error == "--bench-edit needs what to edit: velocity or gizmo");
     CHECK_FALSE(app::parseEditorOptions({"--bench-edit", "velocity"}, error));
     CHECK(error == "--bench-edit needs --bench-frames N");
 

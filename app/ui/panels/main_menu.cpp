@@ -66,6 +66,21 @@ void viewMenu(EditorState& s) {
     ImGui::MenuItem("Path camera", "C", &s.view.pathCamera);
     ImGui::MenuItem("Look through path camera", "V", &s.view.lookThroughPathCamera);
     ImGui::MenuItem("Overlays while looking through", "O", &s.view.overlaysInLookThrough);
+    if (ImGui::BeginMenu("Gizmo")) {
+        TransformTool& t = s.transform;
+        ImGui::MenuItem("Show gizmo", nullptr, &t.visible);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Move", "Alt+W / Alt+G", t.mode == GizmoMode::Translate)) t.mode = GizmoMode::Translate;
+        if (ImGui::MenuItem("Rotate", "Alt+E / Alt+R", t.mode == GizmoMode::Rotate)) t.mode = GizmoMode::Rotate;
+        if (ImGui::MenuItem("Scale", "Alt+S", t.mode == GizmoMode::Scale)) t.mode = GizmoMode::Scale;
+        ImGui::Separator();
+        if (ImGui::MenuItem("Pivot: selection centre", nullptr, t.pivot == TransformPivot::SelectionCentre))
+            t.pivot = TransformPivot::SelectionCentre;
+        if (ImGui::MenuItem("Pivot: current key", nullptr, t.pivot == TransformPivot::CurrentKey))
+            t.pivot = TransformPivot::CurrentKey;
+        ImGui::MenuItem("Keep look-at points", nullptr, &t.keepLookAt);
+        ImGui::EndMenu();
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Frame whole path", "F")) frameWholePath(s);
     if (ImGui::MenuItem("View from current keyframe", nullptr, false, !s.document.keyframes.empty()))

@@ -12,9 +12,14 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
+#include <ImGuizmo.h>
 
 #include "model/document_edits.h"
+#include "model/transform_edits.h"
 #include "model/view_navigation.h"
 #include "gfx/path_renderer.h"
 
@@ -63,7 +68,7 @@ void handleKeyboardFlight(EditorState& s, double seconds) {
     const ImGuiIO& io = ImGui::GetIO();
     // Letters fly only when the viewport has the mouse or the focus, never while a text field or
     // a menu has the keyboard.
-    if (!s.viewport.hasKeyboard || io.WantTextInput || io.KeyCtrl || io.KeySuper ||
+    if (!s.viewport.hasKeyboard || io.WantTextInput || io.KeyCtrl || io.KeySuper || io.KeyAlt ||
         ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
         return;
     glm::dvec3 move(0.0);
@@ -153,7 +158,9 @@ void handleMouse(EditorState& s) {
 
     // Orbit: middle drag or Alt + left drag, around the scene point under the cursor at the press
     // (nothing near under it: the current key's look-at point).
-    const bool orbitPress = hovered && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) ||
+    // The gizmo (hovered or dragged in the last frame) takes the clicks: no orbit, no pick.
+    const bool gizmo = s.transform.gizmoHot || s.transform.dragging;
+    const bool orbitPress = hovered && !gizmo && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) ||
                                         (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)));
     if (orbitPress) {
         const glm::dvec3 ray = pixelRay(s.viewport, mouse);
@@ -180,7 +187,7 @@ void handleMouse(EditorState& s) {
         turnCamera(s.camera, io.MouseDelta.x * kLookDegreesPerPixel, -io.MouseDelta.y * kLookDegreesPerPixel);
 
     // Left: drag a tangent handle end, else pick a glyph.
-    if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyAlt) {
+    if (hovered && !gizmo && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyAlt) {
         if (!pickTangentHandle(s, mouse) && s.view.keyframes) pickKeyframe(s, mouse);
     }
     if (s.handleDrag.active) {
@@ -191,6 +198,91 @@ void handleMouse(EditorState& s) {
             endWidgetEdit(s);
         }
     }
+}
+
+// Alt+W / Alt+E / Alt+R (Blender: Alt+G / Alt+R / Alt+S) switch the gizmo's mode while the viewport
+// has the keyboard. Plain W/E/S are flight and G toggles the keyframes (ui/shortcuts.cpp), so the
+// letters need Alt here.
+void handleGizmoKeys(EditorState& s) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!s.viewport.hasKeyboard || io.WantTextInput || !io.KeyAlt || io.KeyCtrl) return;
+    GizmoMode& mode = s.transform.mode;
+    if (ImGui::IsKeyPressed(ImGuiKey_W, false) || ImGui::IsKeyPressed(ImGuiKey_G, false)) mode = GizmoMode::Translate;
+    else if (ImGui::IsKeyPressed(ImGuiKey_E, false) || ImGui::IsKeyPressed(ImGuiKey_R, false)) mode = GizmoMode::Rotate;
+    else if (ImGui::IsKeyPressed(ImGuiKey_S, false)) mode = GizmoMode::Scale;
+    else return;
+    s.statusMessage = mode == GizmoMode::Translate ? "gizmo: move" : mode == GizmoMode::Rotate ? "gizmo: rotate" : "gizmo: scale";
+}
+
+// The whole transform since the drag began, read from the gizmo's matrix `m` (it was a pure
+// translation to `pivot` at the start).
+KeyTransform gizmoTransform(const glm::mat4& m, const glm::dvec3& pivot, GizmoMode mode) {
+    KeyTransform t;
+    const glm::dvec3 c0(m[0]), c1(m[1]), c2(m[2]);
+    switch (mode) {
+        case GizmoMode::Translate: t.offset = glm::dvec3(m[3]) - pivot; break;
+        case GizmoMode::Scale: t.scale = std::max(1e-6, (glm::length(c0) + glm::length(c1) + glm::length(c2)) / 3.0); break;
+        case GizmoMode::Rotate: {
+            const glm::dmat3 r(glm::normalize(c0), glm::normalize(c1), glm::normalize(c2));
+            const glm::dquat q = glm::quat_cast(r);
+            t.angleDegrees = glm::degrees(glm::angle(q));
+            t.axis = glm::axis(q);
+            if (!(glm::length(t.axis) > 1e-9) || !std::isfinite(t.angleDegrees)) t = KeyTransform{};
+            break;
+        }
+    }
+    return t;
+}
+
+// The transform gizmo (ImGuizmo) on the selection (or the current key) at the tool's pivot, drawn
+// over the 3D image; a drag moves the keys through beginTransformDrag / dragTransform /
+// endTransformDrag (one undo step). Ctrl snaps.
+void drawGizmo(EditorState& s, ImVec2 lo, ImVec2 size) {
+    TransformTool& tool = s.transform;
+    tool.gizmoHot = false;
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (keys.empty() || s.view.lookThroughPathCamera || !tool.visible) {
+        if (tool.dragging && !tool.dragLookAt) endTransformDrag(s);
+        return;
+    }
+    if (!tool.dragging) {
+        const std::vector<std::size_t> targets = selectionTargets(s);
+        if (targets.empty()) return;
+        const glm::dvec3 pivot = pivotPosition(keys, targets, tool.pivot, tool.pivotPoint);
+        tool.gizmoMatrix = glm::translate(glm::mat4(1.0f), glm::vec3(pivot));
+    } else if (tool.dragLookAt) {
+        return;  // the look-at handle is being dragged
+    }
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGuizmo::SetOrthographic(false);
+    ImGuizmo::SetDrawlist(ImGui::GetWindowDrawList());
+    ImGuizmo::SetRect(lo.x, lo.y, size.x, size.y);
+    const ImGuizmo::OPERATION op = tool.mode == GizmoMode::Translate ? ImGuizmo::TRANSLATE
+                                   : tool.mode == GizmoMode::Rotate  ? ImGuizmo::ROTATE
+                                                                     : ImGuizmo::SCALEU;
+    float snap[3];
+    const float step = tool.mode == GizmoMode::Translate ? static_cast<float>(tool.snap.translate)
+                       : tool.mode == GizmoMode::Rotate  ? static_cast<float>(tool.snap.rotateDegrees)
+                                                         : static_cast<float>(tool.snap.scale);
+    snap[0] = snap[1] = snap[2] = step;
+    const glm::mat4 view = s.viewport.view, projection = s.viewport.projection;
+    ImGuizmo::Manipulate(glm::value_ptr(view), glm::value_ptr(projection), op, ImGuizmo::WORLD,
+                         glm::value_ptr(tool.gizmoMatrix), nullptr, io.KeyCtrl ? snap : nullptr);
+    const bool using_ = ImGuizmo::IsUsing();
+    tool.gizmoHot = using_ || ImGuizmo::IsOver();
+    if (using_ && !tool.dragging) {
+        const glm::mat4 moved = tool.gizmoMatrix;
+        if (!beginTransformDrag(s)) return;
+        tool.gizmoMatrix = moved;
+    }
+    if (!tool.dragging) return;
+    if (!using_) {
+        endTransformDrag(s);
+        return;
+    }
+    KeyTransform t = gizmoTransform(tool.gizmoMatrix, tool.dragPivot, tool.mode);
+    if (io.KeyCtrl) t = snapTransform(t, tool.snap);
+    dragTransform(s, t);
 }
 
 // Draw callback (ImGui's OpenGL3 backend, default framebuffer bound): copy the 3D view's
@@ -323,6 +415,7 @@ void drawViewportContent(EditorState& s, double seconds) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const ImVec2 size(std::floor(std::max(0.0f, avail.x)), std::floor(std::max(0.0f, avail.y)));
     handleKeyboardFlight(s, seconds);
+    handleGizmoKeys(s);
     updateViewportCamera(s, pos, size);
     if (size.x < 1.0f || size.y < 1.0f) return;
     ImGui::InvisibleButton("##view", size,
@@ -334,6 +427,7 @@ void drawViewportContent(EditorState& s, double seconds) {
     // copied under the overlay by a draw callback: this frame's view.
     if (s.viewport.framebuffer != 0) ImGui::GetWindowDrawList()->AddCallback(blitViewport, &s.viewport);
     drawOverlay(s, pos, size);
+    drawGizmo(s, pos, size);
 }
 
 void hideViewport(EditorState& s) { s.viewport.visible = false; }
