@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -44,6 +45,8 @@ constexpr ShortcutLine kShortcuts[] = {
     {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"},
     {"Ctrl+E", "export (glTF, nerfstudio, CSV)"},
     {"Ctrl+R", "render the flythrough (PNG frames or a video)"},
+    {"Ctrl+A", "select all keys"},
+    {"Alt+W / Alt+E / Alt+R", "gizmo: move / rotate / scale (Blender: Alt+G / Alt+R / Alt+S); Ctrl while dragging snaps"},
     {"Ctrl+Q", "quit"},
     {"F1", "this window (Esc closes it, and open menus)"},
     {"", "letter keys act when the mouse is over the 3D view or it has focus"},
@@ -54,6 +57,13 @@ void handleCtrl(EditorState& s, EditorUi& ui, const KeyPress& k, bool typing) {
     switch (k.key) {
         case GLFW_KEY_N: insertKeyframeFromView(s); break;
         case GLFW_KEY_U: updateKeyframeFromView(s); break;
+        case GLFW_KEY_A: {  // select all keys (not while typing: there Ctrl+A selects the text)
+            if (typing) break;
+            std::vector<std::size_t> all(s.document.keyframes.size());
+            for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+            selectKeyframes(s, std::move(all));
+            break;
+        }
         case GLFW_KEY_S:
             if (shift) requestSaveAs(s, ui.files);
             else saveDocument(s, ui.files);

@@ -71,6 +71,9 @@ if(XVFB_RUN)
       add_test(NAME "gui: mouse: a panel's tab dragged to another dock node stays there after a restart"
         COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${GUI_SCENE} dock)
       set_tests_properties("gui: mouse: a panel's tab dragged to another dock node stays there after a restart" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+      add_test(NAME "gui: mouse: the gizmo's X arrow moves every selected key by the same offset"
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gizmo_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+      set_tests_properties("gui: mouse: the gizmo's X arrow moves every selected key by the same offset" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
       add_test(NAME "gui: mouse: Window menu hides a panel, kept after a restart; Reset layout"
         COMMAND ${MOUSE_TEST} $<TARGET_FILE:camera-editor> ${GUI_SCENE} window-menu)
       set_tests_properties("gui: mouse: Window menu hides a panel, kept after a restart; Reset layout" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
