@@ -101,6 +101,7 @@ add_library(editor_ui STATIC
   ui/dialogs/file_change_prompt.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
+  ui/dialogs/transform_dialog.cpp
   ui/panels/keyframe_list_panel.cpp
   ui/panels/keyframe_sheet_panel.cpp
   ui/panels/main_menu.cpp

@@ -63,6 +63,8 @@ struct TransformTool {
     bool gizmoHot = false;
     // Viewport: the gizmo's matrix (ImGuizmo's), at the pivot between drags, moved by the drag.
     glm::mat4 gizmoMatrix{1.0f};
+    // Viewport: the drag is of a key's glyph or look-at handle (in the view plane), not the gizmo.
+    bool glyphDrag = false;
     // Viewport: the glyph drag's start (the grabbed point, scene units) and its view plane normal.
     glm::dvec3 grabPoint{0.0};
     glm::dvec3 grabNormal{0.0, 0.0, 1.0};

@@ -124,6 +124,7 @@ void buildEditorFrame(EditorState& s, EditorUi& ui, double seconds) {
     drawRecoveryPrompt(s, ui.autosave, ui.files);
     drawExportDialog(s, ui.exportDialog);
     drawRenderDialog(s, ui.renderDialog);
+    drawTransformDialog(s, ui.transformDialog);
 }
 
 }  // namespace app

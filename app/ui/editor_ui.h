@@ -4,6 +4,7 @@
 #include "ui/dialogs/export_dialog.h"
 #include "ui/dialogs/file_actions.h"
 #include "ui/dialogs/render_dialog.h"
+#include "ui/dialogs/transform_dialog.h"
 
 namespace app {
 
@@ -13,6 +14,7 @@ struct EditorUi {
     FileUi files;               // the file browser, the unsaved-changes prompt, load / save errors
     ExportDialog exportDialog;  // File > Export
     RenderDialog renderDialog;  // File > Render
+    TransformDialog transformDialog;  // Edit > Transform selection...
     Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
     bool showShortcuts = false; // the F1 window is open
     bool resetLayout = false;   // Window > Reset layout: rebuild the default docking next frame

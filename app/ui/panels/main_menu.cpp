@@ -39,7 +39,7 @@ void fileMenu(EditorState& s, EditorUi& ui) {
     ImGui::EndMenu();
 }
 
-void editMenu(EditorState& s) {
+void editMenu(EditorState& s, EditorUi& ui) {
     if (!ImGui::BeginMenu("Edit")) return;
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.history.canUndo())) undoEdit(s);
     if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, s.history.canRedo())) redoEdit(s);
@@ -54,6 +54,7 @@ void editMenu(EditorState& s) {
     if (ImGui::MenuItem("Insert empty keyframe")) insertEmptyKeyframe(s);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The thesis' Insert: an all-zero key at the origin (flagged until set)");
     if (ImGui::MenuItem("Delete keyframe", "Delete", false, has)) deleteCurrentKeyframe(s);
+    if (ImGui::MenuItem("Transform selection...", nullptr, false, has)) requestTransformDialog(s, ui.transformDialog);
     ImGui::EndMenu();
 }
 
@@ -119,7 +120,7 @@ float drawMainMenu(EditorState& s, EditorUi& ui) {
     float height = 0.0f;
     if (ImGui::BeginMainMenuBar()) {
         fileMenu(s, ui);
-        editMenu(s);
+        editMenu(s, ui);
         viewMenu(s);
         playbackMenu(s);
         drawSceneMenu(s, ui);

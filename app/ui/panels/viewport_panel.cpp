@@ -119,8 +119,8 @@ void dragTangentHandle(EditorState& s, ImVec2 mouse) {
     setKeyframe(s, k, key);
 }
 
-// Select the glyph nearest to the mouse, within kPickRadius pixels.
-void pickKeyframe(EditorState& s, ImVec2 mouse) {
+// Select the glyph nearest to the mouse, within kPickRadius pixels; true when one was hit.
+bool pickKeyframe(EditorState& s, ImVec2 mouse) {
     const campath::KeyframeList& keys = s.document.keyframes;
     std::size_t best = campath::KeyframeList::npos;
     float bestDistance = kPickRadius * kPickRadius;
@@ -133,7 +133,46 @@ void pickKeyframe(EditorState& s, ImVec2 mouse) {
             bestDistance = d;
         }
     }
-    if (best != campath::KeyframeList::npos) selectKeyframe(s, best);
+    if (best == campath::KeyframeList::npos) return false;
+    selectKeyframe(s, best);
+    return true;
+}
+
+// Begin dragging the current key (its glyph) or its look-at point (`lookAt`) in the view plane
+// through the grabbed point (transform_edits.h: one undo step per drag).
+void beginGlyphDrag(EditorState& s, bool lookAt) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (keys.current() >= keys.size() || !beginTransformDrag(s, lookAt)) return;
+    TransformTool& tool = s.transform;
+    tool.glyphDrag = true;
+    tool.grabPoint = lookAt ? keys[keys.current()].lookAt : keys[keys.current()].position;
+    tool.grabNormal = s.viewport.forward;
+}
+
+// The look-at handle of the current key under the mouse: start dragging it; true when hit.
+bool pickLookAtHandle(EditorState& s, ImVec2 mouse) {
+    const campath::KeyframeList& keys = s.document.keyframes;
+    if (keys.current() >= keys.size()) return false;
+    ImVec2 sp;
+    if (!project(s.viewport, keys[keys.current()].lookAt, sp) || distance2(sp, mouse) > 4.0f * kHandleRadius * kHandleRadius)
+        return false;
+    beginGlyphDrag(s, true);
+    return true;
+}
+
+// The glyph drag follows the mouse: the grabbed point moves to where the mouse ray meets the view
+// plane through it (once the mouse has moved 3 px: a click alone changes nothing).
+void dragGlyph(EditorState& s, ImVec2 mouse) {
+    TransformTool& tool = s.transform;
+    if (!ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3.0f)) return;
+    const glm::dvec3 ray = pixelRay(s.viewport, mouse);
+    const double facing = glm::dot(ray, tool.grabNormal);
+    if (std::abs(facing) < 1e-6) return;
+    const double along = glm::dot(tool.grabPoint - s.viewport.eye, tool.grabNormal) / facing;
+    if (!(along > 0.0)) return;
+    KeyTransform t;
+    t.offset = s.viewport.eye + ray * along - tool.grabPoint;
+    dragTransform(s, t);
 }
 
 void handleMouse(EditorState& s) {
@@ -188,7 +227,17 @@ void handleMouse(EditorState& s) {
 
     // Left: drag a tangent handle end, else pick a glyph.
     if (hovered && !gizmo && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyAlt) {
-        if (!pickTangentHandle(s, mouse) && s.view.keyframes) pickKeyframe(s, mouse);
+        if (!pickTangentHandle(s, mouse) && !(s.view.lookAtLines && pickLookAtHandle(s, mouse)) && s.view.keyframes &&
+            pickKeyframe(s, mouse))
+            beginGlyphDrag(s, false);
+    }
+    if (s.transform.dragging && s.transform.glyphDrag) {
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) dragGlyph(s, mouse);
+        } else {
+            s.transform.glyphDrag = false;
+            endTransformDrag(s);
+        }
     }
     if (s.handleDrag.active) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -241,8 +290,9 @@ void drawGizmo(EditorState& s, ImVec2 lo, ImVec2 size) {
     TransformTool& tool = s.transform;
     tool.gizmoHot = false;
     const campath::KeyframeList& keys = s.document.keyframes;
+    if (tool.glyphDrag) return;  // a glyph or look-at handle is being dragged (handleMouse)
     if (keys.empty() || s.view.lookThroughPathCamera || !tool.visible) {
-        if (tool.dragging && !tool.dragLookAt) endTransformDrag(s);
+        if (tool.dragging) endTransformDrag(s);
         return;
     }
     if (!tool.dragging) {
@@ -250,8 +300,6 @@ void drawGizmo(EditorState& s, ImVec2 lo, ImVec2 size) {
         if (targets.empty()) return;
         const glm::dvec3 pivot = pivotPosition(keys, targets, tool.pivot, tool.pivotPoint);
         tool.gizmoMatrix = glm::translate(glm::mat4(1.0f), glm::vec3(pivot));
-    } else if (tool.dragLookAt) {
-        return;  // the look-at handle is being dragged
     }
     const ImGuiIO& io = ImGui::GetIO();
     ImGuizmo::SetOrthographic(false);
@@ -360,6 +408,16 @@ void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
                 dl->AddCircleFilled(sp, kHandleRadius, dragged ? IM_COL32(255, 255, 255, 255) : colourU32(kTangentColour));
                 dl->AddCircle(sp, kHandleRadius, IM_COL32(0, 0, 0, 200));
             }
+        }
+    }
+    // The current key's look-at point: a second handle (drag it to move only the look-at point).
+    if (shown.lookAtLines && keys.current() < keys.size()) {
+        ImVec2 sp;
+        if (project(v, keys[keys.current()].lookAt, sp)) {
+            const bool dragged = s.transform.glyphDrag && s.transform.dragLookAt;
+            const ImVec2 a(sp.x - kHandleRadius * 0.8f, sp.y - kHandleRadius * 0.8f), b(sp.x + kHandleRadius * 0.8f, sp.y + kHandleRadius * 0.8f);
+            dl->AddRectFilled(a, b, dragged ? IM_COL32(255, 255, 255, 255) : colourU32(kCurrentKeyColour));
+            dl->AddRect(a, b, IM_COL32(0, 0, 0, 200));
         }
     }
     // HUD.
