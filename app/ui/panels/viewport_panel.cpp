@@ -476,9 +476,14 @@ void drawViewportContent(EditorState& s, double seconds) {
     handleGizmoKeys(s);
     updateViewportCamera(s, pos, size);
     if (size.x < 1.0f || size.y < 1.0f) return;
-    ImGui::InvisibleButton("##view", size,
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                               ImGuiButtonFlags_MouseButtonMiddle);
+    // While the gizmo is hovered or dragged (last frame) the view is no button: ImGuizmo takes a
+    // click only when no item is hovered or active, and the click must not select or orbit.
+    if (s.transform.gizmoHot || (s.transform.dragging && !s.transform.glyphDrag))
+        ImGui::Dummy(size);
+    else
+        ImGui::InvisibleButton("##view", size,
+                               ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                   ImGuiButtonFlags_MouseButtonMiddle);
     handleMouse(s);
     updateViewportCamera(s, pos, size);  // the mouse may have moved the camera
     // The 3D view is drawn into its framebuffer after the GUI is built (gfx/viewport_renderer) and
