@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "model/bench_edit.h"
 #include "model/document_edits.h"
+#include "model/editor_options.h"
 #include "model/editor_state.h"
 #include "model/transform_edits.h"
 
@@ -274,4 +277,29 @@ TEST_CASE("applyTransform (the dialog): one undo step, refuses bad input, acts o
     CHECK(s.document.keyframes[3].tangentLength == doctest::Approx(2.0 * before.keyframes[3].tangentLength));
     CHECK(app::undoEdit(s));
     CHECK(s.document.keyframes.keys() == before.keyframes.keys());
+}
+
+TEST_CASE("bench edit gizmo: selects every key, moves them all by one offset per frame, one undo step") {
+    std::string error;
+    const auto o = app::parseEditorOptions({"--bench-frames", "5", "--bench-edit", "gizmo", "f.json"}, error);
+    REQUIRE(o.has_value());
+    CHECK(o->benchEdit == app::BenchEdit::Gizmo);
+    app::EditorState s = stateWith(8);
+    const Document before = s.document;
+    glm::dvec3 previous(0.0);
+    for (int frame = 0; frame < 5; ++frame) {
+        app::benchEditFrame(s, app::BenchEdit::Gizmo, frame);
+        REQUIRE(s.transform.dragging);
+        CHECK(s.selection.size() == 8);
+        const glm::dvec3 offset = s.document.keyframes[0].position - before.keyframes[0].position;
+        CHECK(glm::length(offset - previous) > 1e-6);  // a new offset every frame
+        previous = offset;
+        for (std::size_t i = 0; i < 8; ++i)
+            CHECK(near(s.document.keyframes[i].position - before.keyframes[i].position, offset, 1e-12));
+    }
+    app::endBenchEdit(s);
+    CHECK_FALSE(s.transform.dragging);
+    CHECK(app::undoEdit(s));
+    CHECK(s.document.keyframes.keys() == before.keyframes.keys());
+    CHECK_FALSE(app::undoEdit(s));
 }
