@@ -13,6 +13,7 @@
 #include "model/path_revision.h"
 #include "model/playback.h"
 #include "model/timeline_view.h"
+#include "model/transform_tool.h"
 #include "model/demo_scene.h"
 #include "model/disk_watch.h"
 #include "model/undo_history.h"
@@ -127,6 +128,7 @@ struct EditorState {
     ViewportFrame viewport;
     OrbitDrag orbit;
     HandleDrag handleDrag;
+    TransformTool transform;  // the gizmo and glyph drags, Edit > Transform selection (transform_edits.h)
     VelocityView velocityView;
     KeyframeListView keyframeList;
     TimelineView timeline;

@@ -5,6 +5,7 @@
 #include "ui/dialogs/file_actions.h"
 #include "ui/dialogs/orbit_dialog.h"
 #include "ui/dialogs/render_dialog.h"
+#include "ui/dialogs/transform_dialog.h"
 
 namespace app {
 
@@ -15,6 +16,7 @@ struct EditorUi {
     ExportDialog exportDialog;  // File > Export
     RenderDialog renderDialog;  // File > Render
     OrbitDialog orbitDialog;    // Edit > New orbit..., Edit > Look at one point...
+    TransformDialog transformDialog;  // Edit > Transform selection...
     Autosave autosave;          // recovery copies of unsaved changes, and those offered at start
     bool showShortcuts = false; // the F1 window is open
     bool resetLayout = false;   // Window > Reset layout: rebuild the default docking next frame

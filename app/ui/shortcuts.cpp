@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -51,6 +52,7 @@ constexpr ShortcutLine kShortcuts[] = {
     {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"},
     {"Ctrl+E", "export (glTF, nerfstudio, CSV)"},
     {"Ctrl+R", "render the flythrough (PNG frames or a video)"},
+    {"Alt+W / Alt+E / Alt+R", "gizmo: move / rotate / scale (Blender: Alt+G / Alt+R / Alt+S); Ctrl while dragging snaps"},
     {"Ctrl+Q", "quit"},
     {"F1", "this window (Esc closes it, and open menus)"},
     {"", "letter keys act when the mouse is over the 3D view or it has focus"},
