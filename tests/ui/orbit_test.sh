@@ -32,9 +32,10 @@ wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
 sleep 2
 # The Edit menu (menu bar y 0..21, "Edit" at x ~45); its items 20 px apart from y 37, a separator
 # adds 5: Undo 37, Redo 57, Insert from view 82, Update 102, Insert on the path 122, Insert empty
-# 142, Delete 162, New orbit... 187, Look at one point... 207.
+# 142, Select all 167 ... Set for selection 327, Transform selection... 347, New orbit... 372,
+# Look at one point... 392.
 xdotool mousemove --window "$wid" 45 10; sleep 0.5; xdotool click 1; sleep 0.8
-xdotool mousemove --window "$wid" 80 187; sleep 0.5; xdotool click 1; sleep 1
+xdotool mousemove --window "$wid" 80 372; sleep 0.5; xdotool click 1; sleep 1
 capture "$work/dialog.png"
 log "Edit > New orbit..."
 xdotool mousemove --window "$wid" 640 360; sleep 0.3
