@@ -4,12 +4,14 @@
 
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "campath/scene_file.h"
 #include "model/document_edits.h"
 #include "model/editor_state.h"
 #include "model/selection_edits.h"
+#include "model_fixtures.h"
 
 using campath::Document;
 using campath::Keyframe;
@@ -28,17 +30,10 @@ Document numberedPath(int n) {
         k.tangentLength = 3.0;
         keys.push_back(k);
     }
-    Document d;
-    d.keyframes = campath::KeyframeList(keys);
-    return d;
+    return model_test::documentOf(std::move(keys));
 }
 
-app::EditorState stateWith(int n) {
-    app::EditorState s;
-    s.automated = true;
-    app::replaceDocument(s, numberedPath(n), "");
-    return s;
-}
+app::EditorState stateWith(int n) { return model_test::editorWith(numberedPath(n)); }
 
 // Each key's number in numberedPath (its x / 4).
 std::vector<int> order(const app::EditorState& s) {

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "model/document_edits.h"
 #include "model/editor_state.h"
 #include "model/key_selection.h"
+#include "model_fixtures.h"
 
 using campath::Document;
 using campath::Keyframe;
@@ -29,17 +31,10 @@ Document straightPath(int n) {
         k.tangentLength = 3.0;
         keys.push_back(k);
     }
-    Document d;
-    d.keyframes = campath::KeyframeList(keys);
-    return d;
+    return model_test::documentOf(std::move(keys));
 }
 
-app::EditorState stateWith(int n) {
-    app::EditorState s;
-    s.automated = true;
-    app::replaceDocument(s, straightPath(n), "");
-    return s;
-}
+app::EditorState stateWith(int n) { return model_test::editorWith(straightPath(n)); }
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -14,6 +15,7 @@
 #include "model/editor_options.h"
 #include "model/editor_state.h"
 #include "model/transform_edits.h"
+#include "model_fixtures.h"
 
 using app::KeyTransform;
 using campath::Document;
@@ -38,17 +40,10 @@ Document wavyPath(int n) {
         k.roll = 3.0 * i;
         keys.push_back(k);
     }
-    Document d;
-    d.keyframes = campath::KeyframeList(keys);
-    return d;
+    return model_test::documentOf(std::move(keys));
 }
 
-app::EditorState stateWith(int n) {
-    app::EditorState s;
-    s.automated = true;
-    app::replaceDocument(s, wavyPath(n), "");
-    return s;
-}
+app::EditorState stateWith(int n) { return model_test::editorWith(wavyPath(n)); }
 
 KeyTransform randomTransform(std::mt19937& rng) {
     std::uniform_real_distribution<double> u(-10.0, 10.0), scale(0.1, 5.0);
