@@ -111,6 +111,7 @@ add_library(editor_ui STATIC
   ui/dialogs/file_browser.cpp
   ui/dialogs/file_change_prompt.cpp
   ui/dialogs/orbit_dialog.cpp
+  ui/dialogs/output_settings_rows.cpp
   ui/dialogs/recovery_prompt.cpp
   ui/dialogs/render_dialog.cpp
   ui/dialogs/transform_dialog.cpp

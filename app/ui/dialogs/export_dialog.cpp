@@ -15,6 +15,7 @@
 #include "campath/frame_sampling.h"
 #include "model/editor_state.h"
 #include "campath/export/export_path.h"
+#include "ui/dialogs/output_settings_rows.h"
 
 namespace app {
 namespace fs = std::filesystem;
@@ -105,30 +106,9 @@ void drawSettings(const EditorState& s, ExportDialog& d) {
         ImGui::EndCombo();
     }
 
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Frame rate");
-    ImGui::SameLine(labelWidth);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    ImGui::InputDouble("fps##fps", &d.fps, 1.0, 10.0, "%.3f");
-    d.fps = std::clamp(d.fps, 0.001, 1000.0);
-
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Image size");
-    ImGui::SameLine(labelWidth);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
-    int size[2] = {d.width, d.height};
-    if (ImGui::InputInt2("pixels##size", size)) {
-        d.width = std::clamp(size[0], 1, 65536);
-        d.height = std::clamp(size[1], 1, 65536);
-    }
-
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Output file");
-    ImGui::SameLine(labelWidth);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 22.0f);
-    ImGui::InputText("##out", &d.outPath);
-    ImGui::SameLine();
-    if (ImGui::Button("Browse...")) openFileBrowser(d.browser, FileBrowser::Purpose::Output, d.outPath);
+    frameRateRow("export", d.fps, labelWidth);
+    imageSizeRow("export", d.width, d.height, 65536, labelWidth);
+    outputPathRow("export", "Output file", d.outPath, d.browser, labelWidth);
     ImGui::PopItemWidth();
 
     const std::size_t frames = campath::estimatedFrameCount(s.path, d.fps).value_or(0);

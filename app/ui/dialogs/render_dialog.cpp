@@ -16,6 +16,7 @@
 #include "campath/frame_sampling.h"
 #include "model/editor_state.h"
 #include "render/flythrough.h"
+#include "ui/dialogs/output_settings_rows.h"
 
 namespace app {
 namespace fs = std::filesystem;
@@ -60,30 +61,9 @@ void drawSettings(const EditorState& s, RenderDialog& d) {
     const float labelWidth = ImGui::GetFontSize() * 9.0f;
     ImGui::PushItemWidth(ImGui::GetFontSize() * 22.0f);
 
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Frame rate");
-    ImGui::SameLine(labelWidth);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    ImGui::InputDouble("fps##rfps", &d.fps, 1.0, 10.0, "%.3f");
-    d.fps = std::clamp(d.fps, 0.001, 1000.0);
-
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Image size");
-    ImGui::SameLine(labelWidth);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
-    int size[2] = {d.width, d.height};
-    if (ImGui::InputInt2("pixels##rsize", size)) {
-        d.width = std::clamp(size[0], 1, kMaxRenderSize);
-        d.height = std::clamp(size[1], 1, kMaxRenderSize);
-    }
-
-    ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Output");
-    ImGui::SameLine(labelWidth);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 22.0f);
-    ImGui::InputText("##rout", &d.outPath);
-    ImGui::SameLine();
-    if (ImGui::Button("Browse...")) openFileBrowser(d.browser, FileBrowser::Purpose::Output, d.outPath);
+    frameRateRow("render", d.fps, labelWidth);
+    imageSizeRow("render", d.width, d.height, kMaxRenderSize, labelWidth);
+    outputPathRow("render", "Output", d.outPath, d.browser, labelWidth);
     ImGui::PopItemWidth();
 
     const bool video = isVideoOutput(d.outPath);
