@@ -20,52 +20,36 @@ cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
 work=$1 editor=$2 here=$3 out=$4
-log() { echo "curve_drag_test: $*"; }
-capture() { ffmpeg -loglevel error -y -f x11grab -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"; }
-save() {
-  local before
-  before=$(stat -c %Y.%s.%i "$work/scene.json")
-  xdotool key ctrl+s
-  for i in $(seq 1 100); do
-    [ "$(stat -c %Y.%s.%i "$work/scene.json")" != "$before" ] && break
-    sleep 0.2
-  done
-  sleep 0.5
-}
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-trap 'kill "$pid" 2>/dev/null || true' EXIT
-wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
-sleep 2
+GUI_TEST_NAME=curve_drag_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+gui_start "$editor" "$work/scene.json"
 xdotool mousemove --window "$wid" 1270 5; sleep 0.3  # over the menu bar: no hover effects
 for i in 1 2 3 4; do xdotool key Next; sleep 0.3; done
 sleep 0.5
-capture "$work/before.png"
+gui_capture "$work/before.png"
 read -r x y < <(python3 "$here/find_marker.py" "$work/before.png")
 log "key 5's point at $x,$y"
 xdotool mousemove --window "$wid" "$x" "$y"; sleep 0.5
 xdotool mousedown 1; sleep 0.4
 for i in 1 2 3 4 5 6; do xdotool mousemove --window "$wid" "$x" $((y + 5 * i)); sleep 0.2; done
 sleep 0.5
-capture "$out/curve_drag.png"
+gui_capture "$out/curve_drag.png"
 xdotool mouseup 1; sleep 0.5
 xdotool mousemove --window "$wid" 1270 5; sleep 0.8
-capture "$work/after.png"
+gui_capture "$work/after.png"
 read -r x2 y2 < <(python3 "$here/find_marker.py" "$work/after.png")
 log "after the drag at $x2,$y2"
 # (x moves too: a slower key 5 is reached later)
 [ $((y2 - y)) -ge 28 ] && [ $((y2 - y)) -le 32 ] ||
   { log "the point did not move 30 px down"; exit 1; }
-save
+gui_save "$work/scene.json"
 cp "$work/scene.json" "$work/dragged.json"
 log "saved"
 xdotool key ctrl+z; sleep 0.5
-save
+gui_save "$work/scene.json"
 log "undid, saved"
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
-trap - EXIT
+gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
 timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here" "$out"

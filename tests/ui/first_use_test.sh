@@ -26,15 +26,12 @@ export XDG_CONFIG_HOME="$work/config"
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2 case=$3
-log() { echo "first_use_test: $*"; }
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-cleanup() { kill "$pid" 2>/dev/null || true; }
-trap cleanup EXIT
-timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
+work=$1 editor=$2 case=$3 here=$4
+GUI_TEST_NAME=first_use_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+gui_start "$editor" "$work/scene.json"
 log "window is up"
-sleep 2
 view() { xdotool mousemove 300 250; sleep 0.4; }
 fly() { view; xdotool keydown w; sleep "$1"; xdotool keyup w; sleep 0.6; }
 openFileMenu() { xdotool mousemove 21 10 click 1; sleep 0.8; }
@@ -93,20 +90,12 @@ for i in $(seq 1 100); do
   sleep 0.2
 done
 sleep 0.5
-xdotool key ctrl+q
-for i in $(seq 1 150); do
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.2
-done
-if kill -0 "$pid" 2>/dev/null; then
-  log "the editor did not quit on Ctrl+Q"; cat "$work/editor.log"; exit 1
-fi
-trap - EXIT
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+gui_quit
 [ -e "$work/scene.json.bak" ] || { log "Ctrl+S did not save"; cat "$work/editor.log"; exit 1; }
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$case"
+here=$(cd "$(dirname "$0")" && pwd)
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$case" "$here"
 
 if [ "$case" = save-errors ]; then
   if "$editor" info "$work/scene.json" > /dev/null 2> "$work/info.err"; then

@@ -14,22 +14,17 @@ export XDG_CONFIG_HOME="$work/config" XDG_STATE_HOME="$work/state"
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2
-log() { echo "import_test: $*"; }
-"$editor" > "$work/editor.log" 2>&1 &
-pid=$!
-cleanup() { kill "$pid" 2>/dev/null || true; }
-trap cleanup EXIT
-timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
-sleep 2
-# Type `path` into the file browser's focused path field (replacing what is there) and press Enter.
-browse() { xdotool key ctrl+a; sleep 0.3; xdotool type --delay 20 "$1"; sleep 0.3; xdotool key Return; sleep 1.5; }
-saveAs() { xdotool mousemove 640 400; sleep 0.3; xdotool key ctrl+s; sleep 1.5; browse "$1"; }
+work=$1 editor=$2 here=$3
+GUI_TEST_NAME=import_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+gui_start "$editor"
+saveAs() { xdotool mousemove 640 400; sleep 0.3; xdotool key ctrl+s; sleep 1.5; gui_browse "$1"; }
 xdotool mousemove 20 10 click 1     # File
 sleep 1
 xdotool mousemove 40 168 click 1    # Import... (under New, Open..., Open recent, Open scene..., Save, Save As...)
 sleep 1.5
-browse "$work/camera_path.json"
+gui_browse "$work/camera_path.json"
 saveAs "$work/imported.json"
 [ -f "$work/imported.json" ] || { log "Save As after the import wrote nothing"; cat "$work/editor.log"; exit 1; }
 cp "$work/imported.json" "$work/first.json"
@@ -37,14 +32,11 @@ xdotool key ctrl+z
 sleep 1
 xdotool key ctrl+s
 sleep 1.5
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-if kill -0 "$pid" 2>/dev/null; then log "the editor did not quit on Ctrl+Q"; cat "$work/editor.log"; exit 1; fi
-trap - EXIT
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
+here=$(cd "$(dirname "$0")" && pwd)
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here"
 keys() { python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["keyframes"]))' "$1"; }
 n=$(keys "$work/first.json") u=$(keys "$work/imported.json")
 [ "$n" = 10 ] || { echo "import_test: the import gave $n keys, not the demo's 10"; exit 1; }

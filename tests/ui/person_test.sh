@@ -15,19 +15,14 @@ export XDG_CONFIG_HOME="$work/config"
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2
-log() { echo "person_test: $*"; }
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-cleanup() { kill "$pid" 2>/dev/null || true; }
-trap cleanup EXIT
-# Wait for the window (generous: a loaded 2-core machine with software GL).
-timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
+work=$1 editor=$2 here=$3
+GUI_TEST_NAME=person_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+gui_start "$editor" "$work/scene.json"
 log "window is up"
-sleep 2
 xdotool mousemove 300 250
 sleep 0.5
-before=$(stat -c %Y.%s "$work/scene.json")
 xdotool keydown w
 sleep 1.5
 xdotool keyup w
@@ -36,30 +31,14 @@ log "flew forward"
 xdotool key ctrl+n
 sleep 1
 log "pressed Ctrl+N"
-xdotool key ctrl+s
-for i in $(seq 1 100); do
-  [ -e "$work/scene.json.bak" ] && [ "$(stat -c %Y.%s "$work/scene.json")" != "$before" ] && break
-  grep -q '"position"' "$work/scene.json" 2>/dev/null || true
-  sleep 0.2
-done
-sleep 0.5
+gui_save "$work/scene.json"
 log "pressed Ctrl+S"
-xdotool key ctrl+q
-for i in $(seq 1 150); do
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.2
-done
-if kill -0 "$pid" 2>/dev/null; then
-  log "the editor did not quit on Ctrl+Q"
-  cat "$work/editor.log"
-  exit 1
-fi
-trap - EXIT
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+gui_quit
 log "the editor quit"
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
+here=$(cd "$(dirname "$0")" && pwd)
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here"
 
 python3 - "$work/original.json" "$work/scene.json" <<'CHECK'
 import json, math, sys

@@ -15,16 +15,13 @@ export XDG_CONFIG_HOME="$work/config"
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2 shot=$3
-log() { echo "render_dialog_test: $*"; }
+work=$1 editor=$2 shot=$3 here=$4
+GUI_TEST_NAME=render_dialog_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
 count() { find "$work/scene_frames" -name 'frame_*.png' 2>/dev/null | wc -l; }
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-cleanup() { kill "$pid" 2>/dev/null || true; }
-trap cleanup EXIT
-timeout 60 xdotool search --sync --name 'camera-editor' > /dev/null
+gui_start "$editor" "$work/scene.json"
 log "window is up"
-sleep 2
 xdotool mousemove 640 360
 sleep 0.5
 xdotool key ctrl+r
@@ -34,7 +31,7 @@ for i in $(seq 1 300); do [ "$(count)" -ge 3 ] && break; sleep 0.2; done
 [ "$(count)" -ge 3 ] || { log "no frames were rendered"; cat "$work/editor.log"; exit 1; }
 log "rendering: $(count) frames so far"
 if [ -n "$shot" ]; then
-  ffmpeg -loglevel error -y -f x11grab -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$shot"
+  gui_capture "$shot"
   log "screenshot $shot"
 fi
 xdotool key Escape
@@ -47,16 +44,13 @@ log "after Cancel: $n1 frames, 2 s later $n2"
 kill -0 "$pid" 2>/dev/null || { log "the editor died"; cat "$work/editor.log"; exit 1; }
 xdotool key Escape  # close the dialog (shortcuts wait while a modal is open)
 sleep 1
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-if kill -0 "$pid" 2>/dev/null; then log "the editor did not quit on Ctrl+Q"; cat "$work/editor.log"; exit 1; fi
-trap - EXIT
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
+gui_quit
 echo "$n2" > "$work/frames_written"
 log "the editor quit"
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$shot"
+here=$(cd "$(dirname "$0")" && pwd)
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$shot" "$here"
 total=$(ls "$work"/scene_frames/frame_*.png | wc -l)
 [ "$total" -ge 3 ] || { echo "render_dialog_test: only $total frames"; exit 1; }
 echo "render_dialog_test: ok ($total frames kept after Cancel)"
