@@ -6,6 +6,10 @@ endif()
 
 # A test that cannot run here (a tool is missing) still shows up: it prints why and is reported
 # as skipped by ctest (exit code 77), instead of silently not existing.
+# Header-only helpers the tests share (tests/support/run_program.h: run the real binary).
+add_library(test_support INTERFACE)
+target_include_directories(test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 function(add_skipped_test name reason)
   add_test(NAME "${name}" COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${reason}")
   set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")

@@ -16,39 +16,17 @@
 
 #include "campath/camera_path.h"
 #include "campath/scene_file.h"
+#include "run_program.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-    int exitCode = -1;
-    std::string out, err;
-};
+using testsupport::readFile;
+using testsupport::Run;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Runs camera-editor with `args` (each single-quoted for the shell), capturing stdout and stderr.
-Run run(const std::vector<std::string>& args) {
-    static int counter = 0;
-    const fs::path dir = fs::temp_directory_path() / ("cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(dir);
-    std::string cmd = std::string("'") + CAMERA_EDITOR_BINARY + "'";
-    for (const std::string& a : args) cmd += " '" + a + "'";
-    cmd += " >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(dir / "out");
-    r.err = readFile(dir / "err");
-    fs::remove_all(dir);
-    return r;
-}
+// Runs camera-editor with `args`, capturing stdout and stderr.
+Run run(const std::vector<std::string>& args) { return testsupport::runProgram(CAMERA_EDITOR_BINARY, args); }
 
 fs::path writeTemp(const std::string& name, const std::string& text) {
     const fs::path p = fs::temp_directory_path() / ("cli-" + std::to_string(::getpid()) + "-" + name);

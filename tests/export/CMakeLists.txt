@@ -9,7 +9,7 @@ set(VALIDATOR_DIR ${PROJECT_SOURCE_DIR}/tests/validator)
 
 function(export_test_executable name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE campath::export doctest::doctest TinyGLTF::TinyGLTF)
+  target_link_libraries(${name} PRIVATE campath::export doctest::doctest TinyGLTF::TinyGLTF test_support)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     CAMERA_EDITOR_BINARY="$<TARGET_FILE:camera-editor>"

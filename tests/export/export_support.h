@@ -26,6 +26,7 @@
 
 #include "campath/camera_path.h"
 #include "campath/scene_file.h"
+#include "run_program.h"
 
 namespace exporttest {
 
@@ -34,40 +35,11 @@ namespace fs = std::filesystem;
 inline constexpr double kTol = 1e-6;
 inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-struct Run {
-    int exitCode = -1;
-    std::string out, err;
-};
+using testsupport::readFile;
+using testsupport::Run;
+using testsupport::runProgram;
 
-inline std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-inline fs::path tempDir() {
-    static int counter = 0;
-    const fs::path dir =
-        fs::temp_directory_path() / ("export-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(dir);
-    return dir;
-}
-
-// Runs `program` with `args`, each single-quoted for the shell, capturing stdout and stderr.
-inline Run runProgram(const std::string& program, const std::vector<std::string>& args) {
-    const fs::path dir = tempDir();
-    std::string cmd = "'" + program + "'";
-    for (const std::string& a : args) cmd += " '" + a + "'";
-    cmd += " >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(dir / "out");
-    r.err = readFile(dir / "err");
-    fs::remove_all(dir);
-    return r;
-}
+inline fs::path tempDir() { return testsupport::freshTempDir("export-test"); }
 
 inline Run run(const std::vector<std::string>& args) { return runProgram(CAMERA_EDITOR_BINARY, args); }
 

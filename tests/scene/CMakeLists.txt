@@ -18,7 +18,7 @@ target_link_libraries(scene_load_bench PRIVATE editor_scene)
 
 # camera-editor scene-info, through the real binary as a script would call it.
 add_executable(scene_cli_tests scene_cli_tests.cpp)
-target_link_libraries(scene_cli_tests PRIVATE scene_test_files doctest::doctest)
+target_link_libraries(scene_cli_tests PRIVATE scene_test_files doctest::doctest test_support)
 target_compile_definitions(scene_cli_tests PRIVATE CAMERA_EDITOR_BINARY="$<TARGET_FILE:camera-editor>")
 add_dependencies(scene_cli_tests camera-editor)
 doctest_discover_tests(scene_cli_tests TEST_PREFIX "scene cli: ")

@@ -15,36 +15,18 @@
 #include <nlohmann/json.hpp>
 
 #include "model_files.h"
+#include "run_program.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace scenetest;
 
-struct Run {
-    int exitCode = -1;
-    std::string out, err;
-};
+using testsupport::readFile;
+using testsupport::Run;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Runs camera-editor with `args` (each single-quoted for the shell), capturing stdout and stderr.
-Run run(const std::vector<std::string>& args, const fs::path& dir) {
-    std::string cmd = std::string("'") + CAMERA_EDITOR_BINARY + "'";
-    for (const std::string& a : args) cmd += " '" + a + "'";
-    cmd += " >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(dir / "out");
-    r.err = readFile(dir / "err");
-    return r;
-}
+// Runs camera-editor with `args`, capturing stdout and stderr.
+Run run(const std::vector<std::string>& args) { return testsupport::runProgram(CAMERA_EDITOR_BINARY, args); }
 
 struct TempDir {
     fs::path dir = fs::temp_directory_path() / ("scene-cli-test-" + std::to_string(::getpid()));
@@ -65,7 +47,7 @@ TEST_CASE("scene-info prints counts and bounds after node transforms as JSON") {
     s.scale = {2, 3, 4};
     s.embeddedPng = pngBytes(2, 2, {255, 0, 0, 255});
     writeGlb(t / "quad.glb", s);
-    const Run r = run({"scene-info", t / "quad.glb"}, t.dir);
+    const Run r = run({"scene-info", t / "quad.glb"});
     INFO(r.err);
     REQUIRE(r.exitCode == 0);
     CHECK(r.err.empty());
@@ -79,7 +61,7 @@ TEST_CASE("scene-info prints counts and bounds after node transforms as JSON") {
     CHECK(j["bounds"]["max"] == nlohmann::json({12.0, 3.0, -1.0}));
 
     writeSplatPly(t / "s.ply", {{{0, 0, 0}, {0, 0, 0}, 5.0f}, {{1, -2, 3}, {0, 0, 0}, 5.0f}});
-    const Run p = run({"scene-info", t / "s.ply"}, t.dir);
+    const Run p = run({"scene-info", t / "s.ply"});
     REQUIRE(p.exitCode == 0);
     const auto k = nlohmann::json::parse(p.out);
     CHECK(k["points"] == 2);
@@ -93,16 +75,16 @@ TEST_CASE("scene-info: bad files exit 1 with one line; bad usage exits 2; --help
     fs::create_directories(t / "folder.obj");
     for (const std::string& bad : {t / "empty.glb", t / "folder.obj", t / "missing.ply"}) {
         CAPTURE(bad);
-        const Run r = run({"scene-info", bad}, t.dir);
+        const Run r = run({"scene-info", bad});
         CHECK(r.exitCode == 1);
         CHECK(r.out.empty());
         CHECK(r.err.rfind("error: " + bad + ": ", 0) == 0);
         CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     }
-    CHECK(run({"scene-info"}, t.dir).exitCode == 2);
-    CHECK(run({"scene-info", "a.glb", "b.glb"}, t.dir).exitCode == 2);
-    const Run help = run({"scene-info", "--help"}, t.dir);
+    CHECK(run({"scene-info"}).exitCode == 2);
+    CHECK(run({"scene-info", "a.glb", "b.glb"}).exitCode == 2);
+    const Run help = run({"scene-info", "--help"});
     CHECK(help.exitCode == 0);
     CHECK(help.out.rfind("usage: camera-editor scene-info MODEL", 0) == 0);
-    CHECK(run({"--help"}, t.dir).out.find("scene-info MODEL") != std::string::npos);
+    CHECK(run({"--help"}).out.find("scene-info MODEL") != std::string::npos);
 }
