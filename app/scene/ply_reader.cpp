@@ -477,6 +477,20 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
 
     glm::vec3 position;
     glm::u8vec4 colour;
+    // One vertex record read through `value` (index -> the property's value): kept as a point (and
+    // its Gaussian), counted as dropped (below the opacity threshold), or false when its position
+    // is not finite.
+    const auto takeVertex = [&](const auto& value) {
+        bool bad = false;
+        if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad, &opacity)) {
+            out.points.positions.push_back(position);
+            out.points.colours.push_back(colour);
+            if (keep) appendGaussian(layout, value, opacity, out.gaussians);
+        } else if (!bad) {
+            ++out.dropped;
+        }
+        return !bad;
+    };
     if (header.format == PlyFormat::Ascii) {
         if (std::fseek(f.get(), static_cast<long>(header.headerBytes), SEEK_SET) != 0)
             return fail("cannot seek past the PLY header");
@@ -518,16 +532,7 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
                 if (needed[i] && !parseDouble(t, values[i]))
                     return fail("vertex " + std::to_string(k) + ": '" + std::string(t) + "' is not a number");
             }
-            bool bad = false;
-            if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad, &opacity)) {
-                out.points.positions.push_back(position);
-                out.points.colours.push_back(colour);
-                if (keep) appendGaussian(layout, value, opacity, out.gaussians);
-            } else if (bad) {
-                return finiteError(k);
-            } else {
-                ++out.dropped;
-            }
+            if (!takeVertex(value)) return finiteError(k);
             if ((k & 0xFFFF) == 0xFFFF) {
                 if (stopped()) {
                     if (cancelled) *cancelled = true;
@@ -555,16 +560,7 @@ std::optional<PlyPoints> readPlyPoints(const std::string& path, const PlyHeader&
                 return fail("PLY file ends in the vertices (truncated while reading)");
             for (std::size_t j = 0; j < n; ++j) {
                 record = block.data() + j * stride;
-                bool bad = false;
-                if (makePoint(layout, vertex, value, options.splatMinOpacity, position, colour, bad, &opacity)) {
-                    out.points.positions.push_back(position);
-                    out.points.colours.push_back(colour);
-                    if (keep) appendGaussian(layout, value, opacity, out.gaussians);
-                } else if (bad) {
-                    return finiteError(done + j);
-                } else {
-                    ++out.dropped;
-                }
+                if (!takeVertex(value)) return finiteError(done + j);
             }
             done += n;
             report(header.headerBytes + skipBefore + done * stride);
