@@ -36,6 +36,11 @@ if(XVFB_RUN)
     COMMAND ${WITH_XVFB} $<TARGET_FILE:gui_renderer_tests>)
   set_tests_properties("gui: kept panel pixels equal drawing them, frame by frame" PROPERTIES TIMEOUT 120 LABELS gui RUN_SERIAL TRUE)
   if(XDOTOOL AND PYTHON3)
+    # issue 21: the View menu's Splats as points / as splats, kept after a restart
+    add_test(NAME "gui: View > Splats as points, restart, View > Splats as splats: the viewport follows"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/splat_menu_test.sh $<TARGET_FILE:camera-editor> ${CMAKE_CURRENT_BINARY_DIR}/splat_menu)
+    set_tests_properties("gui: View > Splats as points, restart, View > Splats as splats: the viewport follows"
+      PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
     add_test(NAME "gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/person_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
     set_tests_properties("gui: as a person would (fly, Ctrl+N, Ctrl+S, Ctrl+Q)" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)

@@ -11,28 +11,7 @@ editor=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work"
 export XDG_CONFIG_HOME=$work/config
-python3 - "$work" <<'PY'
-import json, math, struct, sys
-work = sys.argv[1]
-C0 = 0.28209479177387814
-rows = []
-# File plane y = 0 (with up axis z it is the world's x-y plane, facing a camera on the world's +z):
-# x in [-0.5, 0.5], z in [-0.4, 0.4], 0.04 apart; sigma 0.03 file units (0.06 in the world).
-n = 0
-for i in range(26):
-    for k in range(21):
-        x, z = -0.5 + i * 0.04, -0.4 + k * 0.04
-        if abs(x) < 0.02: continue  # a gap between the halves
-        red = x < 0
-        dc = [(0.9 - 0.5) / C0, (0.1 - 0.5) / C0, (0.1 - 0.5) / C0] if red else [(0.1 - 0.5) / C0, (0.2 - 0.5) / C0, (0.9 - 0.5) / C0]
-        rows.append(struct.pack("<14f", x, 0.0, z, *dc, 6.0, math.log(0.03), math.log(0.03), math.log(0.03), 1.0, 0.0, 0.0, 0.0))
-props = ["x", "y", "z", "f_dc_0", "f_dc_1", "f_dc_2", "opacity", "scale_0", "scale_1", "scale_2", "rot_0", "rot_1", "rot_2", "rot_3"]
-head = "ply\nformat binary_little_endian 1.0\nelement vertex %d\n" % len(rows) + "".join("property float %s\n" % p for p in props) + "end_header\n"
-open(work + "/wall.ply", "wb").write(head.encode() + b"".join(rows))
-key = lambda x: {"position": [x, 0.0, 4.0], "lookAt": [x, 0.0, 0.0], "velocity": 0.1, "tangentLength": 0.03, "fov": 50, "roll": 0}
-doc = {"version": 1, "scene": {"file": "wall.ply", "upAxis": "z", "scale": 2.0}, "keyframes": [key(0.0), key(0.1)]}
-json.dump(doc, open(work + "/wall.json", "w"), indent=1)
-PY
+python3 "$here/splat_wall.py" "$work"
 
 shot() {  # shot OUT.png [extra options]: the path camera's view at t = 0; prints the viewport rectangle
     local out=$1; shift
@@ -51,24 +30,9 @@ cmp "$work/render1/frame_000001.png" "$work/render2/frame_000001.png"
 
 PYTHONPATH=$here python3 - "$work" $splats_rect <<'PY'
 import sys
-from png_rgb import load
+from splat_wall import fractions as counts
 work = sys.argv[1]
 vx, vy, vw, vh = (float(v) for v in sys.argv[3:7])
-
-def classify(p):
-    r, g, b = p[0], p[1], p[2]
-    if r > 150 and g < 90 and b < 90: return "red"
-    if b > 150 and r < 90 and g < 110: return "blue"
-    return "other"
-
-def counts(path, x0, y0, w, h, fx0, fx1, fy0, fy1):
-    width, height, bpp, rows = load(path)
-    got = {"red": 0, "blue": 0, "other": 0}
-    for y in range(int(y0 + fy0 * h), int(y0 + fy1 * h)):
-        for x in range(int(x0 + fx0 * w), int(x0 + fx1 * w)):
-            got[classify(rows[y][x * bpp:x * bpp + 3])] += 1
-    total = sum(got.values())
-    return {k: v / total for k, v in got.items()}
 
 failed = []
 def check(what, cond):
