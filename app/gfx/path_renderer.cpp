@@ -398,20 +398,34 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
             glBindVertexArray(glyphVao_);
             glMultiDrawArrays(GL_LINES, rangeFirst_.data(), rangeCount_.data(), static_cast<GLsizei>(rangeFirst_.size()));
         }
+        // The current key is highlighted unless the eye sits in it (its frustum would fill the view:
+        // the editor opens with the free camera at key 1).
+        const bool eyeInCurrent = current < keys && glm::length(document.keyframes[current].position - eye) <= kGlyphDepth * 1.5;
         // The selected keys in the selection colour (over the plain glyphs; the current key's
-        // highlight on top).
+        // highlight on top). The runs are ascending: those of keys that exist, split around the
+        // current key's run when the eye sits in it.
         if (!selectedFirst_.empty()) {
-            std::size_t n = 0;
-            while (n < selectedFirst_.size() && static_cast<std::size_t>(selectedFirst_[n]) < keys * kGlyphVertices) ++n;
-            if (n > 0) {
-                glUniform3fv(colourLoc_, 1, kSelectedKeyColour);
-                glLineWidth(std::min(2.0f, maxLineWidth_));
-                glBindVertexArray(glyphVao_);
-                glMultiDrawArrays(GL_LINES, selectedFirst_.data(), selectedCount_.data(), static_cast<GLsizei>(n));
+            const auto end = std::lower_bound(selectedFirst_.begin(), selectedFirst_.end(),
+                                              static_cast<GLint>(keys * kGlyphVertices));
+            auto skip = end;
+            if (eyeInCurrent) {
+                skip = std::lower_bound(selectedFirst_.begin(), end, static_cast<GLint>(current * kGlyphVertices));
+                if (skip != end && *skip != static_cast<GLint>(current * kGlyphVertices)) skip = end;
             }
+            glUniform3fv(colourLoc_, 1, kSelectedKeyColour);
+            glLineWidth(std::min(2.0f, maxLineWidth_));
+            glBindVertexArray(glyphVao_);
+            const auto drawRuns = [&](std::vector<GLint>::const_iterator from, std::vector<GLint>::const_iterator to) {
+                const std::size_t first = static_cast<std::size_t>(from - selectedFirst_.cbegin());
+                if (to > from)
+                    glMultiDrawArrays(GL_LINES, selectedFirst_.data() + first, selectedCount_.data() + first,
+                                      static_cast<GLsizei>(to - from));
+            };
+            drawRuns(selectedFirst_.cbegin(), skip);
+            drawRuns(skip == end ? end : skip + 1, end);
         }
         // The current key: highlighted, visible behind walls, unless the eye sits in it.
-        if (current < keys && glm::length(document.keyframes[current].position - eye) > kGlyphDepth * 1.5) {
+        if (current < keys && !eyeInCurrent) {
             glDisable(GL_DEPTH_TEST);
             drawLines(glyphVao_, GL_LINES, static_cast<GLint>(current * kGlyphVertices), kGlyphVertices,
                       kCurrentKeyColour, 2.5f);
