@@ -97,6 +97,7 @@ SpeedProfile = Literal["linear", "sine"]
 TangentMode = Literal["view", "catmullRom"]
 ViewInterpolation = Literal["slerp", "smooth", "lookAt"]
 ArcLengthMethod = Literal["accurate", "table", "tableLerp", "midpoint", "variance"]
+EndTangents = Literal["chord", "reflected"]
 
 class Settings:
     """Settings of a whole path (the "settings" object of a scene file). Document.settings
@@ -117,6 +118,7 @@ class Settings:
         tension: float = ...,
         duration: float | None = ...,
         closed: bool = ...,
+        end_tangents: EndTangents = ...,
     ) -> None:
         """Keyword-only: any of the properties by name; the others keep their defaults."""
     # Fraction of a segment's duration spent at constant speed at each end, in [0, 0.5].
@@ -143,6 +145,9 @@ class Settings:
     duration: float | None
     # A closed loop: one more segment from the last key back to the first.
     closed: bool
+    # Tangents at the ends of an open "catmullRom" path: "chord" (default) or "reflected" (the
+    # neighbour's tangent mirrored about the end chord: keys on a circle stay on it).
+    end_tangents: EndTangents
     def __eq__(self, other: object) -> bool: ...
     def __copy__(self) -> Settings: ...
     def __deepcopy__(self, memo: dict) -> Settings: ...

@@ -40,6 +40,7 @@ std::string settingsChange(const campath::PathSettings& a, const campath::PathSe
     if (a.arcLengthSamples != b.arcLengthSamples) names.push_back("table samples");
     if (a.tension != b.tension) names.push_back("tension");
     if (a.closed != b.closed) names.push_back("closed loop");
+    if (a.endTangents != b.endTangents) names.push_back("end tangents");
     if (a.duration != b.duration) names.push_back("total duration");
     if (names.empty() || names.size() > 3) return "path settings";
     return joinNames(names);

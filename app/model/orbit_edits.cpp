@@ -91,6 +91,10 @@ OrbitPath makeOrbit(const OrbitSpec& o, const campath::PathSettings& base) {
     out.settings.tension = 0.0;
     out.settings.viewInterpolation = campath::ViewInterpolation::LookAt;
     out.settings.closed = o.closed;
+    // An open orbit's end keys: the neighbour's tangent mirrored about the end chord is the
+    // circle's tangent there (the chord would be half a key angle off). Set for closed orbits
+    // too, so opening the loop later keeps the ends on the circle.
+    out.settings.endTangents = campath::EndTangents::Reflected;
     out.settings.duration = o.duration;
     return out;
 }

@@ -56,15 +56,15 @@ std::optional<campath::Diagnostic> checkOrbit(const OrbitSpec& spec);
 // The orbit of a checked spec (precondition: !checkOrbit(spec)). Key k sits at angle
 // a_k = 2 pi turns k / m (m = keyCount for closed, keyCount - 1 for open) from +Z towards +X, at
 // centre + (r sin a_k, height + rise k / m, r cos a_k), looking at the centre. Settings
-// (`base` otherwise kept): tangentMode catmullRom with tension 0, viewInterpolation lookAt (the
-// view hits the centre at every t), closed as asked, duration = spec.duration; every key has the
+// (`base` otherwise kept): tangentMode catmullRom with tension 0, endTangents reflected (an open
+// orbit's end keys get the circle's tangent), viewInterpolation lookAt (the view hits the centre
+// at every t), closed as asked, duration = spec.duration; every key has the
 // same velocity (the arc length over the duration: constant speed) and the tangent length
 // 4 r tan(theta / 4) (theta = 2 pi turns / m the angle between keys), the Hermite form of the
 // cubic Bezier circle handle 4/3 tan(theta / 4) r (a Hermite tangent is 3 times the handle).
 // Radius error of a closed orbit (relative to r, measured by tests/model/orbit_tests): 2.7e-4 at
-// theta = 90 degrees, 4.2e-6 at 45, 6.6e-8 at 22.5. An open orbit's first and last keys get the
-// catmullRom tangent along the chord to their only neighbour, half the angle theta off the
-// circle: those two segments deviate more (see the README table).
+// theta = 90 degrees, 4.2e-6 at 45, 6.6e-8 at 22.5; an open orbit's end segments are as good as
+// its inner ones (endTangents reflected; with chord ends they left the circle by up to 2% of r).
 OrbitPath makeOrbit(const OrbitSpec& spec, const campath::PathSettings& base = {});
 
 // Path > New orbit...: replace the document's keys and path settings by the orbit of `spec`, one

@@ -67,7 +67,10 @@ void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, s
     BakedKey& b = keys_[i];
     b.position = k.position;
     b.direction = viewDirection(keys, local, wrap);
-    b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension, wrap);
+    // `keys` is the whole list or a window of it (updateKeyframe): a window's first or last key
+    // is an end key only where the window reaches the list's end, and updateKeyframe bakes the
+    // whole path when a reflected end tangent would be re-baked.
+    b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension, wrap, settings_.endTangents);
     b.lookDistance = lookDistance(k);
     lookAts_[i] = k.lookAt;
     KeyTiming& timing = keyTiming_[i];
@@ -297,6 +300,12 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
     assert(document.keyframes.size() == n && k < n);
     // A closed path's keys near the seam read neighbours across it: bake it all.
     if (settings_.closed && (k < 3 || k + 3 >= n)) {
+        rebuild(document);
+        return;
+    }
+    // A reflected end tangent reads keys 0..2 (n-3..n-1): near an end, bake it all as well.
+    const bool reflectedEnds = settings_.endTangents == EndTangents::Reflected && settings_.tangentMode == TangentMode::CatmullRom;
+    if (reflectedEnds && (k < 3 || k + 3 >= n)) {
         rebuild(document);
         return;
     }

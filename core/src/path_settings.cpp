@@ -21,6 +21,8 @@ constexpr NameTable<ArcLengthMethod, 5> kArcMethods{{{ArcLengthMethod::Accurate,
                                                      {ArcLengthMethod::TableLerp, "tableLerp"},
                                                      {ArcLengthMethod::Midpoint, "midpoint"},
                                                      {ArcLengthMethod::Variance, "variance"}}};
+constexpr NameTable<EndTangents, 2> kEndTangents{{{EndTangents::Chord, "chord"},
+                                                 {EndTangents::Reflected, "reflected"}}};
 
 template <class E, std::size_t N>
 std::string_view nameOf(const NameTable<E, N>& table, E value) {
@@ -54,15 +56,18 @@ std::string_view settingName(TangentMode mode) { return nameOf(kTangentModes, mo
 std::string_view settingName(SpeedProfile profile) { return nameOf(kSpeedProfiles, profile); }
 std::string_view settingName(ViewInterpolation mode) { return nameOf(kViewModes, mode); }
 std::string_view settingName(ArcLengthMethod method) { return nameOf(kArcMethods, method); }
+std::string_view settingName(EndTangents ends) { return nameOf(kEndTangents, ends); }
 
 std::optional<TangentMode> parseTangentMode(std::string_view n) { return valueOf(kTangentModes, n); }
 std::optional<SpeedProfile> parseSpeedProfile(std::string_view n) { return valueOf(kSpeedProfiles, n); }
 std::optional<ViewInterpolation> parseViewInterpolation(std::string_view n) { return valueOf(kViewModes, n); }
 std::optional<ArcLengthMethod> parseArcLengthMethod(std::string_view n) { return valueOf(kArcMethods, n); }
+std::optional<EndTangents> parseEndTangents(std::string_view n) { return valueOf(kEndTangents, n); }
 
 std::string tangentModeNames() { return namesOf(kTangentModes); }
 std::string speedProfileNames() { return namesOf(kSpeedProfiles); }
 std::string viewInterpolationNames() { return namesOf(kViewModes); }
 std::string arcLengthMethodNames() { return namesOf(kArcMethods); }
+std::string endTangentsNames() { return namesOf(kEndTangents); }
 
 }  // namespace campath

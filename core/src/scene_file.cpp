@@ -178,7 +178,7 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
     }
     r.unknownKeys(j, settings, {"easeFraction", "speedProfile", "tangentMode", "viewInterpolation", "arcLength",
                                 "arcLengthSamples", "midpointTolerance", "varianceTolerance", "tension", "duration",
-                                "closed"});
+                                "closed", "endTangents"});
     if (const auto it = j.find("easeFraction"); it != j.end()) {
         double v = 0.0;
         if (r.number(*it, settings / "easeFraction", v)) {
@@ -191,6 +191,7 @@ void readSettings(Reader& r, const json& j, PathSettings& s) {
     r.enumeration(j, "viewInterpolation", settings / "viewInterpolation", &parseViewInterpolation,
                   viewInterpolationNames(), s.viewInterpolation);
     r.enumeration(j, "arcLength", settings / "arcLength", &parseArcLengthMethod, arcLengthMethodNames(), s.arcLength);
+    r.enumeration(j, "endTangents", settings / "endTangents", &parseEndTangents, endTangentsNames(), s.endTangents);
     if (const auto it = j.find("arcLengthSamples"); it != j.end()) {
         double v = 0.0;
         if (r.number(*it, settings / "arcLengthSamples", v)) {
@@ -820,6 +821,7 @@ json sceneToJson(const Document& document) {
     if (s.tension != 0.0) settings["tension"] = s.tension;
     if (s.duration) settings["duration"] = *s.duration;
     if (s.closed) settings["closed"] = true;
+    if (s.endTangents != EndTangents::Chord) settings["endTangents"] = std::string(settingName(s.endTangents));
     json keys = json::array();
     for (const Keyframe& k : document.keyframes.keys()) {
         keys.push_back({{"position", {k.position.x, k.position.y, k.position.z}},

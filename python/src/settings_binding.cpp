@@ -74,6 +74,11 @@ void bindSettings(pybind11::module_& m) {
               "segments' durations and holds. When set, the free velocities are scaled by one factor.");
     cls.field("closed", &PathSettings::closed,
               "A closed loop: one more segment from the last key back to the first (needs >= 2 keys).");
+    enumProperty(cls, "end_tangents", "endTangents", &PathSettings::endTangents, &campath::parseEndTangents,
+                 &campath::endTangentsNames,
+                 "Tangents at the first and last key of an open \"catmullRom\" path: \"chord\" (towards the\n"
+                 "neighbour, the default) or \"reflected\" (the neighbour's tangent mirrored about the end chord:\n"
+                 "keys on a circle stay on it).");
     cls.finish();
 }
 

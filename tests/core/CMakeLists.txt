@@ -4,6 +4,7 @@ add_executable(core_tests
   test_camera_frame.cpp
   test_camera_path.cpp
   test_crash_safe_save.cpp
+  test_end_tangents.cpp
   test_hostile_input.cpp
   test_keyframe_list.cpp
   test_parallel_for.cpp

@@ -194,6 +194,8 @@ TEST_CASE("scene file: every class of bad input is refused with a message that n
         {R"({"version": 1, "settings": {"duration": 0}, "keyframes": []})", "settings.duration: must be > 0"},
         {R"({"version": 1, "settings": {"duration": 1e13}, "keyframes": []})", "settings.duration: must be <= 1e12"},
         {R"({"version": 1, "settings": {"closed": 1}, "keyframes": []})", "settings.closed: must be a boolean, not a number"},
+        {R"({"version": 1, "settings": {"endTangents": "bessel"}, "keyframes": []})", "settings.endTangents: unknown value \"bessel\" (expected one of \"chord\", \"reflected\")"},
+        {R"({"version": 1, "settings": {"endTangents": true}, "keyframes": []})", "settings.endTangents: must be a string (one of \"chord\", \"reflected\"), not a boolean"},
         {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "duration": 0})"), "keyframes[1].duration: must be > 0"},
         {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "duration": -2})"), "keyframes[1].duration: must be > 0"},
         {scene(R"({"position": [0,0,0], "lookAt": [0,0,1], "velocity": 1, "tangentLength": 1, "duration": "2s"})"), "keyframes[1].duration: must be a number, not a string"},

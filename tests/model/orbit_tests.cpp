@@ -81,10 +81,9 @@ TEST_CASE("orbit: stays at the radius within 1e-3 and looks at the centre within
             CAPTURE(c.turns);
             CAPTURE(fps);
             CHECK(e.frames >= static_cast<std::size_t>(12.0 * fps));
-            // Open orbits: the first and last segments start along the chord (catmullRom at an
-            // open end), see orbit_edits.h; measured and reported, bounded by 3% of the radius.
+            // Open orbits' first and last segments too (endTangents reflected).
             CHECK(e.radius < 1e-3);
-            CHECK(e.endRadius < 0.03 * c.radius);
+            CHECK(e.endRadius < 1e-3);
             CHECK(e.height < 1e-9);
             CHECK(e.degrees < 0.01);
             if (fps == 30.0)
@@ -104,7 +103,7 @@ TEST_CASE("orbit: a helix (open, rising) keeps the radius and the view on the ce
     spec.closed = false;
     const OrbitError e = measure(spec, 30.0);
     CHECK(e.radius < 1e-3);
-    CHECK(e.endRadius < 0.03 * spec.radius);  // the open ends, see orbit_edits.h
+    CHECK(e.endRadius < 1e-3);
     CHECK(e.degrees < 0.01);
     MESSAGE("helix radius error " << e.radius << ", open end segments " << e.endRadius);
 }

@@ -9,7 +9,7 @@ import campath
 STUBS = pathlib.Path(__file__).resolve().parents[2] / "python" / "campath.pyi"
 # Names only the stubs have: type aliases for annotations.
 STUB_ONLY = {"Vec3", "Vec3Like", "StrPath", "ErrorCode", "SpeedProfile", "TangentMode", "ViewInterpolation",
-             "ArcLengthMethod", "Samples"}
+             "ArcLengthMethod", "EndTangents", "Samples"}
 
 
 def public(names):

@@ -38,7 +38,7 @@ void drawPathSettingsContent(EditorState& s) {
     campath::PathSettings settings = s.document.settings;
     ImGui::PushItemFlag(ImGuiItemFlags_LiveEditOnInputScalar, false);
     ImGui::PushItemWidth(-labelColumn({"ease fraction", "speed profile", "tangent mode", "view interpolation",
-                                       "arc length", "table samples", "tension"}));
+                                       "arc length", "table samples", "tension", "end tangents"}));
     const double lo = 0.0, hi = 0.5;
     const bool easeChanged = ImGui::DragScalar("ease fraction", ImGuiDataType_Double, &settings.easeFraction, 0.002f,
                                                &lo, &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp);
@@ -72,6 +72,14 @@ void drawPathSettingsContent(EditorState& s) {
                     [&] { setPathSetting(s, &campath::PathSettings::duration, settings.duration); });
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Total duration, holds included; set, the free velocities are scaled to reach it");
+    // Last, so the rows above keep their places (GUI tests click them).
+    ImGui::BeginDisabled(s.document.settings.tangentMode != campath::TangentMode::CatmullRom || s.document.settings.closed);
+    enumCombo(s, "end tangents", &campath::PathSettings::endTangents,
+              {campath::EndTangents::Chord, campath::EndTangents::Reflected});
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Tangents at the first and last key of an open catmullRom path: chord (towards the neighbour) "
+                          "or reflected (the neighbour's tangent mirrored about the end chord: stays on a circle)");
     ImGui::PopItemWidth();
     ImGui::PopItemFlag();
 }

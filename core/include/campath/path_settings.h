@@ -7,6 +7,16 @@ namespace campath {
 
 // How the tangent direction at a key is chosen.
 enum class TangentMode { View, CatmullRom };
+// The tangent direction at the first and last key of an open path in TangentMode::CatmullRom
+// (file names "chord", "reflected"; closed paths have no end keys and View tangents ignore it):
+//  Chord:     towards the one neighbour, normalize(P_1 - P_0) (Catmull-Rom's clamped end, what
+//             Blender's "Vector" handle does): the end segment bulges off a circle through the keys;
+//  Reflected: the neighbour's catmullRom direction mirrored about the end chord, so both ends of
+//             the chord make the same angle with it (the end of a circular arc does): keys on a
+//             circle at equal angles give the circle's own tangent at the ends too.
+// Needs >= 3 keys (with 2 the neighbour's direction is the chord itself); where the neighbour's
+// direction is undefined (P_0 == P_2) or the end chord has zero length it falls back to Chord.
+enum class EndTangents { Chord, Reflected };
 // Shape of the speed ramp between two keys: w(x) = x or (1 - cos(pi x)) / 2.
 enum class SpeedProfile { Linear, Sine };
 // How the view direction is interpolated along a segment (file names "slerp", "smooth", "lookAt"):
@@ -47,6 +57,8 @@ struct PathSettings {
     // A closed loop: one more segment from the last key back to the first, continuous across
     // the seam (position, tangent, speed, view); needs >= 2 keys to have any effect.
     bool closed = false;
+    // End tangents of an open catmullRom path (see EndTangents); Chord in files that do not say.
+    EndTangents endTangents = EndTangents::Chord;
 
     friend bool operator==(const PathSettings&, const PathSettings&) = default;
 };
@@ -61,17 +73,20 @@ std::string_view settingName(TangentMode mode);
 std::string_view settingName(SpeedProfile profile);
 std::string_view settingName(ViewInterpolation mode);
 std::string_view settingName(ArcLengthMethod method);
+std::string_view settingName(EndTangents ends);
 
 // Parse a file name back; std::nullopt for an unknown name (names are case-sensitive).
 std::optional<TangentMode> parseTangentMode(std::string_view name);
 std::optional<SpeedProfile> parseSpeedProfile(std::string_view name);
 std::optional<ViewInterpolation> parseViewInterpolation(std::string_view name);
 std::optional<ArcLengthMethod> parseArcLengthMethod(std::string_view name);
+std::optional<EndTangents> parseEndTangents(std::string_view name);
 
 // The accepted names of each enum, joined as "\"a\", \"b\"" for error messages.
 std::string tangentModeNames();
 std::string speedProfileNames();
 std::string viewInterpolationNames();
 std::string arcLengthMethodNames();
+std::string endTangentsNames();
 
 }  // namespace campath
