@@ -37,9 +37,11 @@ add_library(editor_model STATIC
   model/key_markers.cpp
   model/label_thinning.cpp
   model/screen_cells.cpp
+  model/screen_projection.cpp
   model/path_insertion.cpp
   model/path_revision.cpp
   model/playback.cpp
+  model/point_pick.cpp
   model/recovery.cpp
   model/scene_loader.cpp
   model/transform_edits.cpp

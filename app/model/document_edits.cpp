@@ -196,19 +196,29 @@ void setPathSettings(EditorState& s, const campath::PathSettings& settings) {
     noteChange(s, before);
 }
 
+void requestAxesFit(EditorState& s) {
+    s.timeline.fitRequested = true;
+    s.velocityView.fitRequested = true;
+}
+
 void replaceKeyframes(EditorState& s, std::vector<campath::Keyframe> keys, const campath::PathSettings& settings,
                       const std::string& label) {
-    applyEdit(s, label, [&](campath::Document& d) {
+    const bool changed = applyEdit(s, label, [&](campath::Document& d) {
         d.keyframes = campath::KeyframeList(std::move(keys));
         d.settings = settings;
     });
     selectCurrentOnly(s);
+    if (changed) requestAxesFit(s);
 }
 
 bool replaceKeyframeList(EditorState& s, campath::KeyframeList keys, const std::string& label,
                          std::vector<std::size_t> selected) {
     if (s.editBefore) endWidgetEdit(s);
+    const double before = s.path.duration();
     const bool changed = applyEdit(s, label, [&](campath::Document& d) { d.keyframes = std::move(keys); });
+    // The path's end was in view and now runs past it (a paste, a duplicate): fit the axes to show
+    // the new keys. A zoomed-in view (the end out of view already) is kept.
+    if (changed && before <= s.timeline.t1 && s.path.duration() > s.timeline.t1) requestAxesFit(s);
     const std::size_t n = s.document.keyframes.size();
     std::erase_if(selected, [n](std::size_t i) { return i >= n; });
     s.selection.assign(std::move(selected));

@@ -55,14 +55,20 @@ void setPathSettings(EditorState& state, const campath::PathSettings& settings);
 // Each edit below is one undo step named for the status bar and undo ("delete key 4"), and
 // leaves its result in state.statusMessage ("deleted key 4").
 
+// The timeline's range and the velocity plot's axes fit the path in the next frame (as for a new
+// document): their fitRequested flags.
+void requestAxesFit(EditorState& state);
+
 // Replace every key and the path settings at once (Path > New orbit...): one undo step named
-// `label`, full re-bake; the first key becomes current and the only one selected. No change, no step.
+// `label`, full re-bake; the first key becomes current and the only one selected, and the axes
+// refit (requestAxesFit). No change, no step (and no refit).
 void replaceKeyframes(EditorState& state, std::vector<campath::Keyframe> keys, const campath::PathSettings& settings,
                       const std::string& label);
 // A structural edit of the key list as a whole (delete, duplicate, paste, reverse of a selection;
 // model/selection_edits.h): `keys` replaces the document's keyframe list (its current key
 // included) in one undo step named `label`; then exactly `selected` (indices into the new list) is
-// the selection. No change, no step: returns whether the document changed.
+// the selection; when the path's end was in the timeline's view and now runs past it (new keys
+// out of view) the axes refit. No change, no step: returns whether the document changed.
 bool replaceKeyframeList(EditorState& state, campath::KeyframeList keys, const std::string& label,
                          std::vector<std::size_t> selected);
 

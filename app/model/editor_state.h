@@ -12,6 +12,7 @@
 #include "model/key_selection.h"
 #include "model/path_revision.h"
 #include "model/playback.h"
+#include "model/point_pick.h"
 #include "model/timeline_view.h"
 #include "model/transform_tool.h"
 #include "model/demo_scene.h"
@@ -133,6 +134,7 @@ struct EditorState {
     KeyframeListView keyframeList;
     TimelineView timeline;
     ViewportBox viewportBox;
+    PointPick pick;  // "Pick in scene": the next viewport click picks a point (point_pick.h)
 
     // --- shell
     EditorConfig config;

@@ -171,7 +171,7 @@ void handleShortcuts(EditorState& s, EditorUi& ui) {
                 menuOpen = false;
             } else if (ui.showShortcuts) {
                 ui.showShortcuts = false;
-            } else if (!typing) {
+            } else if (!typing && s.pick.waiting == PickTarget::None) {  // a pick takes Esc to cancel
                 selectNoKeyframes(s);
             }
             continue;

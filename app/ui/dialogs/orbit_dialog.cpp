@@ -4,6 +4,7 @@
 
 #include "model/document_edits.h"
 #include "model/editor_state.h"
+#include "model/point_pick.h"
 
 namespace app {
 namespace {
@@ -22,6 +23,30 @@ bool pointField(const char* label, glm::dvec3& p) {
     return changed;
 }
 
+// "Pick in scene" next to a point field: the next click in the 3D view picks `target`'s point;
+// while waiting the button says so (clicking it again cancels), and the picked point lands in `p`.
+void pickButton(EditorState& s, PickTarget target, glm::dvec3& p) {
+    if (const auto picked = takePickedPoint(s, target)) {
+        p = *picked;
+        ImGui::SetWindowFocus();  // back from the 3D view: Enter applies
+    }
+    const bool waiting = s.pick.waiting == target;
+    if (ImGui::Button(waiting ? "Click in the 3D view... (Esc)" : "Pick in scene")) {
+        if (waiting) cancelPointPick(s);
+        else beginPointPick(s, target);
+    }
+}
+
+// Escape closes the window unless it cancels a pick in progress.
+bool escapeCloses(EditorState& s, bool focused) {
+    if (!ImGui::IsKeyPressed(ImGuiKey_Escape)) return false;
+    if (s.pick.waiting != PickTarget::None) {
+        cancelPointPick(s);
+        return false;
+    }
+    return focused;
+}
+
 bool enterPressed() { return ImGui::IsKeyPressed(ImGuiKey_Enter) || ImGui::IsKeyPressed(ImGuiKey_KeypadEnter); }
 
 void drawOrbit(EditorState& s, OrbitDialog& d) {
@@ -38,6 +63,8 @@ void drawOrbit(EditorState& s, OrbitDialog& d) {
         if (const auto hit = pointUnderViewCentre(s)) o.centre = *hit;
         else d.error = "the view centre hits nothing";
     }
+    ImGui::SameLine();
+    pickButton(s, PickTarget::OrbitCentre, o.centre);
     ImGui::InputDouble("radius", &o.radius, 0.5, 5.0, "%.3f");
     ImGui::InputDouble("height", &o.height, 0.5, 5.0, "%.3f");
     int keys = static_cast<int>(o.keyCount);
@@ -56,7 +83,7 @@ void drawOrbit(EditorState& s, OrbitDialog& d) {
         else d.orbitOpen = false;
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || (focused && ImGui::IsKeyPressed(ImGuiKey_Escape))) d.orbitOpen = false;
+    if (ImGui::Button("Cancel") || escapeCloses(s, focused)) d.orbitOpen = false;
     ImGui::End();
 }
 
@@ -73,6 +100,8 @@ void drawLookAt(EditorState& s, OrbitDialog& d) {
         if (const auto hit = pointUnderViewCentre(s)) d.point = *hit;
         else d.error = "the view centre hits nothing";
     }
+    ImGui::SameLine();
+    pickButton(s, PickTarget::LookAtPoint, d.point);
     const std::size_t count = selectionTargets(s).size();
     ImGui::Text("Sets the look-at of %zu key%s (the selection).", count, count == 1 ? "" : "s");
     if (!d.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", d.error.c_str());
@@ -82,7 +111,7 @@ void drawLookAt(EditorState& s, OrbitDialog& d) {
         else d.lookAtOpen = false;
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || (focused && ImGui::IsKeyPressed(ImGuiKey_Escape))) d.lookAtOpen = false;
+    if (ImGui::Button("Cancel") || escapeCloses(s, focused)) d.lookAtOpen = false;
     ImGui::End();
 }
 
@@ -105,6 +134,9 @@ void openLookAtDialog(const EditorState& s, OrbitDialog& d) {
 void drawOrbitDialogs(EditorState& s, OrbitDialog& d) {
     if (d.orbitOpen) drawOrbit(s, d);
     if (d.lookAtOpen) drawLookAt(s, d);
+    // A pick for a window that closed (Cancel, the close button) is dropped.
+    const PickTarget w = s.pick.waiting;
+    if ((w == PickTarget::OrbitCentre && !d.orbitOpen) || (w == PickTarget::LookAtPoint && !d.lookAtOpen)) cancelPointPick(s);
 }
 
 }  // namespace app

@@ -7,6 +7,7 @@
 
 #include "model/document_edits.h"
 #include "model/keyframe_field.h"
+#include "model/point_pick.h"
 #include "model/selection_edits.h"
 #include "model/view_framing.h"
 #include "ui/dock_layout.h"
@@ -126,6 +127,8 @@ void viewMenu(EditorState& s) {
             t.pivot = TransformPivot::SelectionCentre;
         if (ImGui::MenuItem("Pivot: current key", nullptr, t.pivot == TransformPivot::CurrentKey))
             t.pivot = TransformPivot::CurrentKey;
+        if (ImGui::MenuItem("Pivot: a point picked in the scene...", nullptr, t.pivot == TransformPivot::Point))
+            beginPointPick(s, PickTarget::GizmoPivot);
         ImGui::MenuItem("Keep look-at points", nullptr, &t.keepLookAt);
         ImGui::EndMenu();
     }

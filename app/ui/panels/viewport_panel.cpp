@@ -21,6 +21,8 @@
 
 #include "model/document_edits.h"
 #include "model/label_thinning.h"
+#include "model/point_pick.h"
+#include "model/screen_projection.h"
 #include "model/user_scene.h"
 #include "model/transform_edits.h"
 #include "model/view_navigation.h"
@@ -47,15 +49,8 @@ bool project(const ViewportFrame& v, const glm::dvec3& p, ImVec2& out) {
     return true;
 }
 
-// World-space ray through window pixel `mouse`: unit direction from the eye.
-glm::dvec3 pixelRay(const ViewportFrame& v, ImVec2 mouse) {
-    const double x = (mouse.x - v.origin.x) / v.size.x * 2.0 - 1.0;
-    const double y = 1.0 - (mouse.y - v.origin.y) / v.size.y * 2.0;
-    const double tanHalf = std::tan(v.fovDegrees * 0.5 * 3.14159265358979323846 / 180.0);
-    const double aspect = v.size.x / std::max(1.0f, v.size.y);
-    const glm::dvec3 right = glm::normalize(glm::cross(v.forward, v.up));
-    return glm::normalize(v.forward + right * (x * tanHalf * aspect) + v.up * (y * tanHalf));
-}
+// World-space ray through window pixel `mouse` (model/screen_projection.h).
+glm::dvec3 pixelRay(const ViewportFrame& v, ImVec2 mouse) { return app::pixelRay(v, glm::dvec2(mouse.x, mouse.y)); }
 
 float distance2(ImVec2 a, ImVec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
 
@@ -211,6 +206,15 @@ void handleMouse(EditorState& s) {
         char text[64];
         std::snprintf(text, sizeof text, "fly speed %.2f units/s", s.camera.speed);
         s.statusMessage = text;
+    }
+    // "Pick in scene" (point_pick.h): the next left click picks a point, whatever is under it.
+    // Esc cancels: here for the gizmo's pivot, else in the dialog that asked (orbit_dialog).
+    if (s.pick.waiting != PickTarget::None) {
+        if (s.pick.waiting == PickTarget::GizmoPivot && ImGui::IsKeyPressed(ImGuiKey_Escape)) cancelPointPick(s);
+        else if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+            clickPointPick(s, glm::dvec2(mouse.x, mouse.y));
+            return;
+        }
     }
     if (s.view.lookThroughPathCamera) return;  // the path camera is not steered by hand
     // Wheel: dolly towards the point under the cursor (Blender's habit).
