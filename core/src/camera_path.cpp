@@ -68,8 +68,8 @@ void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, s
     b.position = k.position;
     b.direction = viewDirection(keys, local, wrap);
     // `keys` is the whole list or a window of it (updateKeyframe): a window's first or last key
-    // is an end key only where the window reaches the list's end, and updateKeyframe bakes the
-    // whole path when a reflected end tangent would be re-baked.
+    // is an end key only where the window reaches the list's end (updateKeyframe's windows hold
+    // the three end keys a reflected end tangent reads whenever they reach an end).
     b.tangent = tangent(keys, local, settings_.tangentMode, settings_.tension, wrap, settings_.endTangents);
     b.lookDistance = lookDistance(k);
     lookAts_[i] = k.lookAt;
@@ -303,20 +303,20 @@ void CameraPath::updateKeyframe(const Document& document, std::size_t k) {
         rebuild(document);
         return;
     }
-    // A reflected end tangent reads keys 0..2 (n-3..n-1): near an end, bake it all as well.
-    const bool reflectedEnds = settings_.endTangents == EndTangents::Reflected && settings_.tangentMode == TangentMode::CatmullRom;
-    if (reflectedEnds && (k < 3 || k + 3 >= n)) {
-        rebuild(document);
-        return;
-    }
     // Keys whose derived data (direction and tangent fall back to neighbours) may change.
-    const std::size_t keyBegin = k == 0 ? 0 : k - 1;
-    const std::size_t keyEnd = std::min(k + 2, n);
+    std::size_t keyBegin = k == 0 ? 0 : k - 1;
+    std::size_t keyEnd = std::min(k + 2, n);
     // The window of keys that data depends on: one more key either side. Direction and tangent
     // fallbacks read i - 1 and i + 1 clamped to the list, which the window holds (or clamps the
     // same way at the list ends).
-    const std::size_t winBegin = keyBegin == 0 ? 0 : keyBegin - 1;
-    const std::size_t winEnd = std::min(keyEnd + 1, n);
+    std::size_t winBegin = keyBegin == 0 ? 0 : keyBegin - 1;
+    std::size_t winEnd = std::min(keyEnd + 1, n);
+    // A reflected end tangent reads keys 0..2 (n-3..n-1): an edit there re-bakes the end key too,
+    // with those keys in the window (which then starts or ends where the list does).
+    if (settings_.endTangents == EndTangents::Reflected && settings_.tangentMode == TangentMode::CatmullRom) {
+        if (k < 3) keyBegin = winBegin = 0, winEnd = std::max(winEnd, std::min<std::size_t>(3, n));
+        if (k + 3 >= n) keyEnd = winEnd = n, winBegin = std::min(winBegin, n >= 3 ? n - 3 : 0);
+    }
     const std::vector<Keyframe> window = sanitizedKeys(document.keyframes.keys(), winBegin, winEnd);
     for (std::size_t i = keyBegin; i < keyEnd; ++i) bakeKey(window, i - winBegin, i);
     // Segments that read any changed key: j uses keys j, j+1 and (Smooth, LookAt) j-1, j+2.

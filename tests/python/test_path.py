@@ -2,6 +2,7 @@
 frames of the one sampler), update_keyframe against a full re-bake, export."""
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -77,6 +78,28 @@ def test_total_duration_and_closed_loop_from_python():
     doc.settings.duration = None
     assert campath.Settings(closed=True, duration=2.0, tension=-0.5) == \
         campath.Settings(tension=-0.5, duration=2.0, closed=True)
+
+
+def test_end_tangents_reflected_keeps_an_open_arc_on_its_circle():
+    doc = support.orbit(keys=8)  # an open arc of 8 keys, 360/7 degrees apart, on a circle of radius 10
+    for i in range(len(doc.keyframes)):
+        k = doc.keyframes[i]
+        k.tangent_length = 4.0 * 10.0 * math.tan(2.0 * math.pi / 7 / 4)  # the circle's Hermite tangent
+        doc.keyframes[i] = k
+    assert doc.settings.end_tangents == "chord"
+    def worst_radius_error(d):
+        p = campath.Path(d).sample(30.0)["position"]
+        return float(np.max(np.abs(np.hypot(p[:, 0], p[:, 2]) - 10.0)))
+    chord = worst_radius_error(doc)
+    doc.settings.end_tangents = "reflected"
+    assert doc.settings.end_tangents == "reflected"
+    reflected = worst_radius_error(doc)
+    assert reflected < chord / 10
+    with pytest.raises(campath.Error) as raised:
+        doc.settings.end_tangents = "bessel"
+    assert raised.value.field == "settings.endTangents" and raised.value.code == "unknown_value"
+    assert campath.Settings(end_tangents="reflected") == campath.Settings(end_tangents="reflected")
+    assert campath.Settings(end_tangents="reflected") != campath.Settings()
 
 
 def test_evaluate_gives_a_pose():

@@ -211,7 +211,9 @@ void handleMouse(EditorState& s) {
     // Esc cancels: here for the gizmo's pivot, else in the dialog that asked (orbit_dialog).
     if (s.pick.waiting != PickTarget::None) {
         if (s.pick.waiting == PickTarget::GizmoPivot && ImGui::IsKeyPressed(ImGuiKey_Escape)) cancelPointPick(s);
-        else if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        // (the view's own button is active from this very click: not a block)
+        else if (ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem) &&
+                 ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
             clickPointPick(s, glm::dvec2(mouse.x, mouse.y));
             return;
         }
