@@ -81,6 +81,7 @@ add_library(editor_gfx STATIC
   gfx/path_renderer.cpp
   gfx/scene_renderer.cpp
   gfx/screenshot.cpp
+  gfx/splat_detail.cpp
   gfx/splat_layer.cpp
   gfx/splat_renderer.cpp
   gfx/splat_sort.cpp

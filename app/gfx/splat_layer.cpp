@@ -31,7 +31,11 @@ void SplatLayer::draw(const glm::mat4& view, const glm::mat4& projection, int wi
     lastProjection_ = projection;
     lastWidth_ = width;
     lastHeight_ = height;
-    renderer_.draw(view, projection, width, height, mode, moving && !exactOrder ? movingResolution_ : 1.0f);
+    const bool reduced = moving && !exactOrder;
+    const float detail = reduced && movingBudget_ > 0 && count_ > movingBudget_
+                             ? static_cast<float>(static_cast<double>(movingBudget_) / static_cast<double>(count_))
+                             : 1.0f;
+    renderer_.draw(view, projection, width, height, mode, reduced ? movingResolution_ : 1.0f, detail);
 }
 
 }  // namespace app

@@ -33,6 +33,9 @@ public:
     // frame's (the camera moves; SplatRenderer::draw's `resolution`); frames of an unchanged view
     // and exactOrder frames (render, screenshots) are always full resolution. Default 1.
     void setMovingResolution(float resolution) { movingResolution_ = resolution; }
+    // At most this many splats in those same moving frames (the most important ones: SplatRenderer::draw's
+    // `detail` = budget / count); still and exactOrder frames draw all. 0 (the default): all.
+    void setMovingBudget(std::size_t splats) { movingBudget_ = splats; }
 
     // See SplatRenderer::setWriteDepth (the editor wants it on, so the path hides behind splats).
     void setWriteDepth(bool on) { renderer_.setWriteDepth(on); }
@@ -46,6 +49,7 @@ private:
     std::string file_;
     std::size_t count_ = 0;
     float movingResolution_ = 1.0f;
+    std::size_t movingBudget_ = 0;
     glm::mat4 lastView_{0.0f}, lastProjection_{0.0f};
     int lastWidth_ = 0, lastHeight_ = 0;
 };

@@ -413,6 +413,9 @@ void SplatRenderer::clear() {
     sorter_.reset();
     count_ = 0;
     order_.clear();
+    ranks_.clear();
+    subset_.clear();
+    bufferSize_ = bufferKeep_ = 0;
     haveOrder_ = haveRequest_ = false;
     stats_ = {};
 }
@@ -500,6 +503,9 @@ bool SplatRenderer::upload(const ScenePoints& points, const SceneSplats& gaussia
     glBindTexture(GL_TEXTURE_BUFFER, 0);
     orderCapacity_ = n;
     count_ = n;
+    ranks_ = splatDetailRanks(points, gaussians);
+    bufferKeep_ = n;
+    bufferSize_ = 0;
     stats_.splats = n;
     sorter_ = std::make_unique<SplatSorter>(points.positions, kSplatNearCull);
     return true;
@@ -550,11 +556,18 @@ SortView SplatRenderer::sortViewOf(const glm::mat4& modelView) {
     return v;
 }
 
-void SplatRenderer::uploadOrder() {
-    if (!orderDirty_) return;
+void SplatRenderer::uploadOrder(std::size_t keep) {
+    if (!orderDirty_ && keep == bufferKeep_) return;
+    const std::vector<std::uint32_t>* list = &order_;
+    if (keep < count_) {
+        splatDetailSubset(order_, ranks_, keep, subset_);
+        list = &subset_;
+    }
     glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
-    glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(order_.size() * sizeof(std::uint32_t)), order_.data());
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(list->size() * sizeof(std::uint32_t)), list->data());
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    bufferSize_ = list->size();
+    bufferKeep_ = keep;
     orderDirty_ = false;
 }
 
@@ -586,7 +599,7 @@ void SplatRenderer::waitForSort() {
 }
 
 void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
-                         float resolution) {
+                         float resolution, float detail) {
     if (count_ == 0 || width <= 0 || height <= 0) return;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, dataTexture_);
@@ -620,13 +633,13 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             haveRequest_ = true;
         }
         stats_.orderStale = !haveOrder_ || far(orderView_);
-        uploadOrder();
-        if (!haveOrder_ || order_.empty()) {
+        uploadOrder(splatDetailKeep(count_, detail));
+        if (!haveOrder_ || bufferSize_ == 0) {
             stats_.drawn = 0;
             glBindVertexArray(0);
             return;
         }
-        const GLsizei drawn = static_cast<GLsizei>(order_.size());
+        const GLsizei drawn = static_cast<GLsizei>(bufferSize_);
         // Reduced resolution: the splats go into lowFbo_ (cleared to transparent, the caller's
         // depth copied in), then over the caller's pixels as one premultiplied, linearly filtered
         // quad; with setWriteDepth the splats' depth is copied back.
@@ -749,7 +762,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         }
         glDepthMask(depthMask);
         if (!blend) glDisable(GL_BLEND);
-        stats_.drawn = order_.size();
+        stats_.drawn = bufferSize_;
     }
     glUseProgram(0);
     glBindVertexArray(0);

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "gfx/splat_detail.h"
 #include "gfx/splat_sort.h"
 #include "scene/scene_model.h"
 
@@ -31,7 +32,7 @@ enum class SplatMode {
 // What the last frames cost (for the bench mode and the status bar).
 struct SplatStats {
     std::size_t splats = 0;         // uploaded
-    std::size_t drawn = 0;          // in the order drawn last (in front of the camera when sorted)
+    std::size_t drawn = 0;          // in the order drawn last (in front of the camera when sorted; the subset with detail < 1)
     std::size_t sorts = 0;          // orders taken from the sorter so far
     double lastSortMs = 0.0;        // the worker's time for the newest order
     bool orderStale = false;        // the last frame drew with an order made for an older view
@@ -75,8 +76,11 @@ public:
     // resolution) pixels into a framebuffer of its own and blends that, linearly filtered, over the
     // viewport (while the camera moves: llvmpipe's cost is half per pixel); 1 (or out of range):
     // full resolution. The caller's depth buffer must be GL_DEPTH24_STENCIL8 for the reduced path.
+    // detail in (0, 1): Splats mode draws only that fraction of the splats, the most important
+    // ones (splat_detail.h: opacity x area, a fixed subset, so no flicker between frames), in the
+    // same back-to-front order (while the camera moves: llvmpipe pays per splat); 1 (or more): all.
     void draw(const glm::mat4& view, const glm::mat4& projection, int width, int height, SplatMode mode,
-              float resolution = 1.0f);
+              float resolution = 1.0f, float detail = 1.0f);
     // Sort for `view` (the model-view, as draw's) and wait for it, then use that order from now on (offscreen frames, tests).
     void sortNow(const glm::mat4& view);
     // Wait until the worker has no request left and take its order (bench, tests).
@@ -94,7 +98,7 @@ public:
 private:
     void takeOrder();
     bool ensureLowRes(int width, int height);  // lowFbo_ of width x height; false when incomplete
-    void uploadOrder();
+    void uploadOrder(std::size_t keep);  // order_, or its subset of the `keep` most important splats
     static SortView sortViewOf(const glm::mat4& modelView);
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
@@ -115,7 +119,11 @@ private:
     glm::mat3 shFrame_{1.0f};
     float sceneRadius_ = 1.0f;
     std::unique_ptr<SplatSorter> sorter_;
-    std::vector<std::uint32_t> order_;         // CPU copy of the order in orderBuffer_
+    std::vector<std::uint32_t> order_;         // the newest order from the sorter (all splats in front)
+    std::vector<std::uint32_t> ranks_;         // per splat, its rank by importance (splatDetailRanks)
+    std::vector<std::uint32_t> subset_;        // order_ thinned to the bufferKeep_ most important splats
+    std::size_t bufferKeep_ = 0;               // orderBuffer_ holds order_ thinned to this many (count_: all of it)
+    std::size_t bufferSize_ = 0;               // entries in orderBuffer_
     std::size_t orderCapacity_ = 0;
     bool orderDirty_ = false;
     SortView orderView_{}, requestedView_{};

@@ -11,6 +11,7 @@ bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
     if (!scene_.init(scene, error) || !model_.init(error) || !path_.init(error) || !splats_.init(error)) return false;
     splats_.setWriteDepth(true);      // the path hides behind solid splat surfaces
     splats_.setMovingResolution(0.5f);  // half width and height while the camera moves (docs/splats.md)
+    splats_.setMovingBudget(kMovingSplats);  // and the most important splats only
     glGenFramebuffers(1, &framebuffer_);
     glGenTextures(1, &colour_);
     glGenRenderbuffers(1, &depthStencil_);

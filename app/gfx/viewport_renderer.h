@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <string>
 
 #include "model/editor_state.h"
@@ -9,6 +10,11 @@
 #include "gfx/splat_layer.h"
 
 namespace app {
+
+// Splats the viewport draws while the camera moves (the most important ones, at half resolution;
+// all of them once it stops): llvmpipe keeps such a frame of a 200,000-splat file at 1280x720 near
+// 100 ms on a loaded 2-core machine (README "Gaussian splats"). > 0.
+inline constexpr std::size_t kMovingSplats = 20'000;
 
 // The GL side of the viewport: the scene (the user's model or point cloud when the document names
 // one, over the ground grid; else the test scene) and the path overlay, drawn into a framebuffer of

@@ -5,7 +5,7 @@ target_link_libraries(splat_test_support PUBLIC campath::campath)
 target_include_directories(splat_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(splat_test_support PRIVATE -Wall -Wextra)
 
-add_executable(splat_tests splat_tests.cpp)
+add_executable(splat_tests splat_tests.cpp splat_detail_tests.cpp)
 target_link_libraries(splat_tests PRIVATE editor_gfx editor_scene splat_test_support glfw stb::stb doctest::doctest)
 target_compile_options(splat_tests PRIVATE -Wall -Wextra)
 find_program(XVFB_FOR_SPLATS Xvfb)

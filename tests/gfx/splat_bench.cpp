@@ -1,6 +1,6 @@
 // splat_bench: measures the splat renderer (app/gfx/splat_renderer) offscreen.
 //   splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR]
-//               [--write PLY] [--points] [--resolution R]
+//               [--write PLY] [--points] [--resolution R] [--detail D]
 // Without --file it draws N synthetic splats (default 200,000, SH degree D = 3) spread over a
 // 20 x 3 x 20 unit block, seen by a camera that orbits it by 0.5 degree a frame (flying: the order
 // goes stale and the worker re-sorts while frames go on). Prints per-frame times (median, p95, max;
@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
     std::string file, shots, write;
     bool pointsMode = false;
     float resolution = 1.0f;  // --resolution R: SplatRenderer::draw's reduced resolution while flying
+    float detail = 1.0f;      // --detail D: SplatRenderer::draw's fraction of the splats while flying
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -107,8 +108,9 @@ int main(int argc, char** argv) {
         else if (a == "--write") write = next();
         else if (a == "--points") pointsMode = true;
         else if (a == "--resolution") resolution = std::stof(next());
+        else if (a == "--detail") detail = std::stof(next());
         else {
-            std::fprintf(stderr, "usage: splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR] [--write PLY] [--points] [--resolution R]\n");
+            std::fprintf(stderr, "usage: splat_bench [--splats N] [--size WxH] [--frames F] [--degree D] [--file PLY] [--shots DIR] [--write PLY] [--points] [--resolution R] [--detail D]\n");
             return 2;
         }
     }
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
         t = Clock::now();
         const double cpu0 = cpuMs();
         gl.clear(0.62f, 0.71f, 0.80f);
-        renderer.draw(viewAt(f), proj, width, height, mode, resolution);
+        renderer.draw(viewAt(f), proj, width, height, mode, resolution, detail);
         glFinish();
         frameMs.push_back(msSince(t));
         cpuFrameMs.push_back(cpuMs() - cpu0);
@@ -201,6 +203,23 @@ int main(int argc, char** argv) {
                 n, width, height, frames, pointsMode ? "points" : "splats", percentile(frameMs, 0.5), percentile(frameMs, 0.95),
                 percentile(frameMs, 1.0), percentile(cpuFrameMs, 0.5), sortMs.size(), percentile(sortMs, 0.5),
                 percentile(sortMs, 1.0), stale, renderer.stats().drawn);
+    if (mode == app::SplatMode::Splats && (resolution < 1.0f || detail < 1.0f)) {
+        // The flying frame's fidelity: the same view (exact order) drawn with the moving settings
+        // against all splats at full resolution.
+        renderer.sortNow(viewAt(0));
+        gl.clear(0.62f, 0.71f, 0.80f);
+        renderer.draw(viewAt(0), proj, width, height, mode);
+        const std::vector<unsigned char> full = gl.read();
+        gl.clear(0.62f, 0.71f, 0.80f);
+        renderer.draw(viewAt(0), proj, width, height, mode, resolution, detail);
+        const std::vector<unsigned char> moving = gl.read();
+        double se = 0.0;
+        for (std::size_t i = 0; i < full.size(); ++i) se += std::pow(double(full[i]) - double(moving[i]), 2.0);
+        const double mse = se / double(std::max<std::size_t>(full.size(), 1));
+        std::printf("flying frame (resolution %.2f, detail %.2f, %zu splats drawn) against the full frame: PSNR %.1f dB\n",
+                    resolution, detail, renderer.stats().drawn, mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0);
+        if (!shots.empty()) writePng(shots + "/flying.png", moving, width, height);
+    }
     renderer.destroy();
     return 0;
 }

@@ -399,6 +399,104 @@ TEST_CASE("reduced resolution (while flying): half-size splats blended over the 
     fs::remove_all(dir);
 }
 
+TEST_CASE("detail while flying: draw(..., detail) draws exactly the most important splats, in order") {
+    // detail 0.25 of the mixed scene must be the reference's picture of the 100 splats with the
+    // largest opacity x area (two largest axes): the subset is right and still sorted.
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    app::SplatRenderer renderer;
+    REQUIRE_MESSAGE(renderer.init(error), error);
+    const fs::path dir = workDir();
+    const glm::dvec3 bg(0.62, 0.71, 0.80);
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 4242);
+    const fs::path file = dir / "detail.ply";
+    splattest::writeSplatPly(file.string(), raw, 3);
+    const app::SceneModel m = loadSplats(file);
+    REQUIRE(renderer.upload(m.points, m.gaussians, error));
+    renderer.sortNow(view);
+    const auto importance = [](const splatref::RawSplat& s) {
+        glm::dvec3 e = glm::exp(s.logScale);
+        std::sort(&e[0], &e[0] + 3);
+        return e[1] * e[2] / (1.0 + std::exp(-s.opacityLogit));
+    };
+    std::vector<splatref::RawSplat> byImportance = raw;
+    std::stable_sort(byImportance.begin(), byImportance.end(),
+                     [&](const splatref::RawSplat& a, const splatref::RawSplat& b) { return importance(a) > importance(b); });
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(view, proj, W, H, app::SplatMode::Splats);
+    const std::vector<unsigned char> all = gl.read();
+    const std::size_t inFront = renderer.stats().drawn;
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f, 1.0f);
+    CHECK(gl.read() == all);  // detail 1 is the full frame
+    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, cam, bg));
+    double previous = 99.0;
+    for (const float detail : {0.5f, 0.25f}) {
+        CAPTURE(detail);
+        const std::size_t keep = app::splatDetailKeep(raw.size(), detail);
+        const std::vector<splatref::RawSplat> top(byImportance.begin(), byImportance.begin() + std::ptrdiff_t(keep));
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f, detail);
+        const std::vector<unsigned char> got = gl.read();
+        CHECK(renderer.stats().drawn <= keep);
+        CHECK(renderer.stats().drawn < inFront);
+        const double dbSubset = psnr(got, toBytes(splatref::render(top, 3, cam, bg)));
+        const double dbAll = psnr(got, want);
+        MESSAGE("detail " << detail << ": " << renderer.stats().drawn << " of " << inFront << " splats, " << dbSubset
+                          << " dB against the reference of those, " << dbAll << " dB against all");
+        CHECK(dbSubset >= 40.0);
+        CHECK(dbAll < previous);  // fewer splats, further from the full picture
+        previous = dbAll;
+        maybeWritePng("detail_" + std::to_string(int(detail * 100)), got, W, H);
+    }
+    // Back to all: the whole order again.
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(view, proj, W, H, app::SplatMode::Splats);
+    CHECK(gl.read() == all);
+    CHECK(renderer.stats().drawn == inFront);
+    renderer.destroy();
+    fs::remove_all(dir);
+}
+
+TEST_CASE("SplatLayer::setMovingBudget: moving frames draw at most the budget, a still frame all of them") {
+    constexpr int W = 320, H = 240;
+    std::string error;
+    splattest::GlOffscreen gl(W, H, error);
+    REQUIRE_MESSAGE(gl.ok(), error);
+    app::SplatLayer layer;
+    REQUIRE_MESSAGE(layer.init(error), error);
+    const fs::path dir = workDir();
+    const splatref::Camera cam = splattest::testCamera(W, H);
+    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
+    const glm::mat4 turned = glm::rotate(view, glm::radians(0.1f), glm::vec3(0, 1, 0));
+    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    const auto raw = splattest::makeScene(Kind::Isotropic, 400, 0, 5);
+    const fs::path file = dir / "budget.ply";
+    splattest::writeSplatPly(file.string(), raw, 0);
+    const app::SceneModel m = loadSplats(file);
+    REQUIRE(layer.sync(&m, error));
+    layer.setMovingBudget(50);
+    glViewport(0, 0, W, H);
+    layer.draw(view, proj, W, H, app::SplatMode::Splats, true);  // exact: all
+    const std::size_t all = layer.stats().drawn;
+    CHECK(all > 50);
+    layer.draw(turned, proj, W, H, app::SplatMode::Splats, false);  // the view moved
+    CHECK(layer.stats().drawn <= 50);
+    CHECK(layer.stats().drawn > 0);
+    layer.draw(turned, proj, W, H, app::SplatMode::Splats, false);  // still: all again
+    CHECK(layer.stats().drawn == all);
+    layer.setMovingBudget(0);  // 0: no budget
+    layer.draw(view, proj, W, H, app::SplatMode::Splats, false);
+    CHECK(layer.stats().drawn == all);
+    layer.destroy();
+    fs::remove_all(dir);
+}
+
 TEST_CASE("SplatLayer (the editor's hook) in a viewport that does not start at the window's corner") {
     constexpr int W = 320, H = 240;
     std::string error;
