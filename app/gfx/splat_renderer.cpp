@@ -324,7 +324,10 @@ constexpr float kResortMove = 0.002f;
 
 }  // namespace
 
-SplatRenderer::~SplatRenderer() { sorter_.reset(); }
+SplatRenderer::~SplatRenderer() {
+    detailSorter_.reset();
+    sorter_.reset();
+}
 
 bool SplatRenderer::init(std::string& error) {
     projectProgram_ = buildFeedbackProgram(kProjectVertex, error);
@@ -385,6 +388,7 @@ bool SplatRenderer::init(std::string& error) {
 }
 
 void SplatRenderer::destroy() {
+    detailSorter_.reset();
     sorter_.reset();
     if (compositeProgram_) glDeleteProgram(compositeProgram_);
     compositeProgram_ = 0;
@@ -415,6 +419,12 @@ void SplatRenderer::clear() {
     order_.clear();
     ranks_.clear();
     subset_.clear();
+    detailSorter_.reset();
+    detailIndex_.clear();
+    detailOrder_.clear();
+    detailKeep_ = 0;
+    haveDetailOrder_ = haveDetailRequest_ = detailDirty_ = fullOrderBehind_ = false;
+    bufferSource_ = OrderSource::All;
     bufferSize_ = bufferKeep_ = 0;
     haveOrder_ = haveRequest_ = false;
     stats_ = {};
@@ -556,19 +566,55 @@ SortView SplatRenderer::sortViewOf(const glm::mat4& modelView) {
     return v;
 }
 
-void SplatRenderer::uploadOrder(std::size_t keep) {
-    if (!orderDirty_ && keep == bufferKeep_) return;
+void SplatRenderer::uploadOrder(OrderSource source, std::size_t keep) {
+    const bool changed = source == OrderSource::Detail ? detailDirty_ : orderDirty_;
+    if (!changed && source == bufferSource_ && keep == bufferKeep_) return;
     const std::vector<std::uint32_t>* list = &order_;
-    if (keep < count_) {
+    if (source == OrderSource::Filtered) {
         splatDetailSubset(order_, ranks_, keep, subset_);
         list = &subset_;
+    } else if (source == OrderSource::Detail) {
+        list = &detailOrder_;
     }
     glBindBuffer(GL_TEXTURE_BUFFER, orderBuffer_);
     glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(list->size() * sizeof(std::uint32_t)), list->data());
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     bufferSize_ = list->size();
     bufferKeep_ = keep;
-    orderDirty_ = false;
+    bufferSource_ = source;
+    (source == OrderSource::Detail ? detailDirty_ : orderDirty_) = false;
+}
+
+void SplatRenderer::ensureDetailSorter(std::size_t keep) {
+    if (detailSorter_ && detailKeep_ == keep) return;
+    detailSorter_.reset();
+    const std::vector<glm::vec3>& all = sorter_->positions();
+    detailIndex_.clear();
+    std::vector<glm::vec3> positions;
+    positions.reserve(keep);
+    detailIndex_.reserve(keep);
+    for (std::size_t i = 0; i < count_; ++i)
+        if (ranks_[i] < keep) {
+            detailIndex_.push_back(static_cast<std::uint32_t>(i));
+            positions.push_back(all[i]);
+        }
+    detailSorter_ = std::make_unique<SplatSorter>(std::move(positions), kSplatNearCull);
+    detailKeep_ = keep;
+    detailOrder_.clear();
+    haveDetailOrder_ = haveDetailRequest_ = detailDirty_ = false;
+}
+
+void SplatRenderer::takeDetailOrder() {
+    SortView v;
+    double ms = 0.0;
+    if (!detailSorter_ || !detailSorter_->take(detailLocal_, v, ms)) return;
+    detailOrder_.resize(detailLocal_.size());
+    for (std::size_t j = 0; j < detailLocal_.size(); ++j) detailOrder_[j] = detailIndex_[detailLocal_[j]];
+    detailView_ = v;
+    haveDetailOrder_ = true;
+    detailDirty_ = true;
+    stats_.lastSortMs = ms;
+    ++stats_.sorts;
 }
 
 void SplatRenderer::takeOrder() {
@@ -593,6 +639,10 @@ void SplatRenderer::sortNow(const glm::mat4& view) {
 }
 
 void SplatRenderer::waitForSort() {
+    if (detailSorter_) {
+        while (detailSorter_->busy()) std::this_thread::yield();
+        takeDetailOrder();
+    }
     if (!sorter_) return;
     while (sorter_->busy()) std::this_thread::yield();
     takeOrder();
@@ -627,14 +677,37 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             const float turn = glm::dot(a.forward, now.forward) / (glm::length(a.forward) * glm::length(now.forward));
             return turn < kResortCos || glm::length(a.eye - now.eye) > kResortMove * sceneRadius_;
         };
-        if (!haveRequest_ || far(requestedView_)) {
-            sorter_->request(now);  // replaces a request the worker has not started
-            requestedView_ = now;
-            haveRequest_ = true;
+        const std::size_t keep = splatDetailKeep(count_, detail);
+        OrderSource source = OrderSource::All;
+        if (keep < count_) {
+            // A detail frame: its subset is sorted by a worker of its own (far fewer splats, so
+            // the order keeps up with the flight); until its first order, order_ thinned.
+            ensureDetailSorter(keep);
+            takeDetailOrder();
+            if (!haveDetailRequest_ || far(detailRequestedView_)) {
+                detailSorter_->request(now);
+                detailRequestedView_ = now;
+                haveDetailRequest_ = true;
+            }
+            fullOrderBehind_ = true;
+            source = haveDetailOrder_ ? OrderSource::Detail : OrderSource::Filtered;
+            stats_.orderStale = haveDetailOrder_ ? far(detailView_) : !haveOrder_ || far(orderView_);
+        } else {
+            if (fullOrderBehind_) {
+                // The first full frame after detail frames: nobody sorted all splats for this
+                // view; wait for that order instead of drawing one from before the flight.
+                if (haveOrder_ && far(orderView_)) sortNow(view);
+                fullOrderBehind_ = false;
+            }
+            if (!haveRequest_ || far(requestedView_)) {
+                sorter_->request(now);  // replaces a request the worker has not started
+                requestedView_ = now;
+                haveRequest_ = true;
+            }
+            stats_.orderStale = !haveOrder_ || far(orderView_);
         }
-        stats_.orderStale = !haveOrder_ || far(orderView_);
-        uploadOrder(splatDetailKeep(count_, detail));
-        if (!haveOrder_ || bufferSize_ == 0) {
+        uploadOrder(source, keep);
+        if (!(source == OrderSource::Detail ? haveDetailOrder_ : haveOrder_) || bufferSize_ == 0) {
             stats_.drawn = 0;
             glBindVertexArray(0);
             return;

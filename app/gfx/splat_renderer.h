@@ -98,7 +98,13 @@ public:
 private:
     void takeOrder();
     bool ensureLowRes(int width, int height);  // lowFbo_ of width x height; false when incomplete
-    void uploadOrder(std::size_t keep);  // order_, or its subset of the `keep` most important splats
+    // What orderBuffer_ holds: order_ (All), order_ thinned to the bufferKeep_ most important
+    // splats (Filtered), or the detail sorter's own order of those (Detail).
+    enum class OrderSource { All, Filtered, Detail };
+    void uploadOrder(OrderSource source, std::size_t keep);
+    // detailSorter_ for the `keep` most important splats (made again when keep changes).
+    void ensureDetailSorter(std::size_t keep);
+    void takeDetailOrder();
     static SortView sortViewOf(const glm::mat4& modelView);
 
     GLuint projectProgram_ = 0;                // pass 1: per splat conic, extent, colour (transform feedback)
@@ -123,6 +129,15 @@ private:
     std::vector<std::uint32_t> ranks_;         // per splat, its rank by importance (splatDetailRanks)
     std::vector<std::uint32_t> subset_;        // order_ thinned to the bufferKeep_ most important splats
     std::size_t bufferKeep_ = 0;               // orderBuffer_ holds order_ thinned to this many (count_: all of it)
+    OrderSource bufferSource_ = OrderSource::All;
+    // Detail frames sort only their subset, on a second worker: detailIndex_[j] is the splat index
+    // of the sorter's position j; detailOrder_ the newest order in splat indices.
+    std::unique_ptr<SplatSorter> detailSorter_;
+    std::size_t detailKeep_ = 0;
+    std::vector<std::uint32_t> detailIndex_, detailOrder_, detailLocal_;
+    SortView detailView_{}, detailRequestedView_{};
+    bool haveDetailOrder_ = false, haveDetailRequest_ = false, detailDirty_ = false;
+    bool fullOrderBehind_ = false;             // detail frames did not ask for full orders: a full frame waits for one
     std::size_t bufferSize_ = 0;               // entries in orderBuffer_
     std::size_t orderCapacity_ = 0;
     bool orderDirty_ = false;

@@ -42,6 +42,8 @@ public:
     bool take(std::vector<std::uint32_t>& order, SortView& view, double& milliseconds);
     // True while a request is waiting or being sorted.
     bool busy() const;
+    // The positions it sorts (the copy made at construction; never changed, safe to read from any thread).
+    const std::vector<glm::vec3>& positions() const { return positions_; }
 
 private:
     void run();

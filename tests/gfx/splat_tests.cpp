@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <stb/stb_image_write.h>
 
 #include "gl_offscreen.h"
@@ -452,6 +454,14 @@ TEST_CASE("detail while flying: draw(..., detail) draws exactly the most importa
         CHECK(dbSubset >= 40.0);
         CHECK(dbAll < previous);  // fewer splats, further from the full picture
         previous = dbAll;
+        // The first detail frame thinned the full order; once the subset's own worker has sorted
+        // it for this view, the same picture from that order.
+        const std::size_t sorts = renderer.stats().sorts;
+        renderer.waitForSort();
+        CHECK(renderer.stats().sorts == sorts + 1);
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f, detail);
+        CHECK(gl.read() == got);
         maybeWritePng("detail_" + std::to_string(int(detail * 100)), got, W, H);
     }
     // Back to all: the whole order again.
@@ -459,6 +469,26 @@ TEST_CASE("detail while flying: draw(..., detail) draws exactly the most importa
     renderer.draw(view, proj, W, H, app::SplatMode::Splats);
     CHECK(gl.read() == all);
     CHECK(renderer.stats().drawn == inFront);
+    // Fly 40 degrees around the target with detail frames (only the subset is sorted meanwhile),
+    // then stop: the full frame there is the exact one (it waits for a full order), not one drawn
+    // in the order from before the flight.
+    glm::mat4 moved = view;
+    for (int step = 1; step <= 8; ++step) {
+        const glm::vec3 target(cam.target);
+        moved = glm::lookAt(target + glm::angleAxis(glm::radians(5.0f * step), glm::vec3(cam.up)) * (glm::vec3(cam.eye) - target),
+                            target, glm::vec3(cam.up));
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        renderer.draw(moved, proj, W, H, app::SplatMode::Splats, 1.0f, 0.25f);
+        renderer.waitForSort();
+    }
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(moved, proj, W, H, app::SplatMode::Splats);
+    const std::vector<unsigned char> stopped = gl.read();
+    renderer.sortNow(moved);
+    gl.clear(float(bg.r), float(bg.g), float(bg.b));
+    renderer.draw(moved, proj, W, H, app::SplatMode::Splats);
+    CHECK(stopped == gl.read());
+    CHECK(stopped != all);  // the view did move
     renderer.destroy();
     fs::remove_all(dir);
 }
@@ -482,6 +512,16 @@ TEST_CASE("SplatLayer::setMovingBudget: moving frames draw at most the budget, a
     REQUIRE(layer.sync(&m, error));
     layer.setMovingBudget(50);
     glViewport(0, 0, W, H);
+    // Flying from the start (no exact frame, so no full order ever): the subset's own worker
+    // delivers, and the moving frames draw it.
+    std::size_t flying = 0;
+    for (int frame = 0; frame < 400 && flying == 0; ++frame) {
+        layer.draw(glm::rotate(view, glm::radians(0.5f * frame), glm::vec3(0, 1, 0)), proj, W, H, app::SplatMode::Splats, false);
+        flying = layer.stats().drawn;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    CHECK(flying > 0);
+    CHECK(flying <= 50);
     layer.draw(view, proj, W, H, app::SplatMode::Splats, true);  // exact: all
     const std::size_t all = layer.stats().drawn;
     CHECK(all > 50);
