@@ -35,6 +35,9 @@ add_library(editor_model STATIC
   model/key_selection.cpp
   model/orbit_edits.cpp
   model/key_markers.cpp
+  model/key_times.cpp
+  model/prefix_sums.cpp
+  model/timed_keys.cpp
   model/label_thinning.cpp
   model/screen_cells.cpp
   model/path_insertion.cpp

@@ -12,6 +12,7 @@
 #include "model/key_selection.h"
 #include "model/path_revision.h"
 #include "model/playback.h"
+#include "model/prefix_sums.h"
 #include "model/timeline_view.h"
 #include "model/transform_tool.h"
 #include "model/demo_scene.h"
@@ -42,9 +43,9 @@ struct HandleDrag {
 // Samples of the velocity curves, taken again only when the path, the visible time range or the
 // plot's width changes (model/velocity_samples.h fills them).
 struct VelocityPlotSamples {
-    std::uint64_t keysRevision = 0;    // EditorState::pathRevision.current() of keyTimes (0: none)
-    std::vector<double> keyTimes;      // arrival time at each key (seconds), non-decreasing
-    std::vector<double> keyDistances;  // distance travelled on arrival at each key (scene units)
+    std::uint64_t lengthsRevision = 0;  // EditorState::pathRevision.current() of segmentLengths (0: none)
+    PrefixSums segmentLengths;          // arc length of each segment (scene units): prefix(k) is the
+                                        // distance travelled on arrival at key k
     std::uint64_t curveRevision = 0;   // revision of the curve samples below (0: none)
     double t0 = 0.0, t1 = 0.0;         // their time range (seconds)
     std::vector<double> times;         // t0 + (t1 - t0) * j / (size - 1) (seconds)
@@ -59,6 +60,7 @@ struct VelocityView {
     std::size_t dragKey = 0;
     bool pointerDrag = false;   // the drag follows a held point of the curve (the panel ends it on release)
     double lockedMin = 0.0, lockedMax = 1.0;  // the velocity axis' range when the drag began (units/s)
+    bool initialLimitsSet = false;  // the plot's first v axis range (ImPlotCond_Once) was given
     bool showDistance = true;   // also sample and plot s(t) (right axis, scene units)
     bool fitRequested = true;   // fit both axes to the curves in the next frame (new document)
     std::string fittedFile;     // the document file the axes were last fitted for

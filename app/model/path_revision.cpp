@@ -1,25 +1,45 @@
 #include "model/path_revision.h"
 
+#include <algorithm>
+
 namespace app {
 
 void PathRevision::markAll(std::size_t keyCount) {
     ++current_;
     rebuilt_ = current_;
     keyRevisions_.assign(keyCount, current_);
+    recent_.clear();
+    recentFrom_ = current_;
 }
 
 void PathRevision::markKey(std::size_t key) {
     ++current_;
-    if (key < keyRevisions_.size()) keyRevisions_[key] = current_;
+    if (key >= keyRevisions_.size()) return;
+    keyRevisions_[key] = current_;
+    if (recent_.size() >= kRecentUpdates) {  // forget the older half
+        recent_.erase(recent_.begin(), recent_.begin() + static_cast<std::ptrdiff_t>(kRecentUpdates / 2));
+        recentFrom_ = recent_.front().revision;
+    }
+    recent_.push_back({current_, key});
 }
 
 std::optional<KeyRange> PathRevision::keysChangedSince(std::uint64_t seen) const {
     std::optional<KeyRange> range;
-    for (std::size_t k = 0; k < keyRevisions_.size(); ++k) {
-        if (keyRevisions_[k] <= seen) continue;
+    auto add = [&](std::size_t k) {
         if (!range) range = KeyRange{k, k};
-        range->last = k;
+        range->first = std::min(range->first, k);
+        range->last = std::max(range->last, k);
+    };
+    if (rebuilt_ > seen) {  // re-baked since: every key changed
+        if (!keyRevisions_.empty()) range = KeyRange{0, keyRevisions_.size() - 1};
+        return range;
     }
+    if (seen + 1 >= recentFrom_) {
+        for (auto it = recent_.rbegin(); it != recent_.rend() && it->revision > seen; ++it) add(it->key);
+        return range;
+    }
+    for (std::size_t k = 0; k < keyRevisions_.size(); ++k)
+        if (keyRevisions_[k] > seen) add(k);
     return range;
 }
 

@@ -28,13 +28,23 @@ public:
     // True when the whole path was re-baked after revision `seen`.
     bool rebuiltSince(std::uint64_t seen) const { return rebuilt_ > seen; }
     // The smallest range holding every key updated after revision `seen`; nullopt when none was.
-    // Use when !rebuiltSince(seen).
+    // Use when !rebuiltSince(seen). O(updates since `seen`) while those are among the last
+    // kRecentUpdates (a consumer that looks every frame), else O(keys).
     std::optional<KeyRange> keysChangedSince(std::uint64_t seen) const;
+
+    // Key updates remembered one by one (older ones are found by the per-key scan).
+    static constexpr std::size_t kRecentUpdates = 256;
 
 private:
     std::uint64_t current_ = 1;
     std::uint64_t rebuilt_ = 1;                // revision of the last markAll
     std::vector<std::uint64_t> keyRevisions_;  // per key: revision of its last change
+    struct Update {
+        std::uint64_t revision;
+        std::size_t key;
+    };
+    std::vector<Update> recent_;    // the latest markKey calls, oldest first
+    std::uint64_t recentFrom_ = 1;  // every markKey of a revision >= this one is in recent_
 };
 
 }  // namespace app

@@ -62,28 +62,35 @@ long long frameAt(double t, double fps) {
     return std::llround(t * fps);
 }
 
-std::size_t hitKey(const TimelineView& v, double width, const std::vector<double>& keyTimes, double x, double radius) {
+std::size_t hitKey(const TimelineView& v, double width, const KeyTimes& keyTimes, double x, double radius) {
     if (keyTimes.empty() || !(width > 0.0)) return campath::KeyframeList::npos;
     const double t = timelineTime(v, width, x);
     const double dt = radius / width * (v.t1 - v.t0);
+    if (!std::isfinite(t) || !(dt >= 0.0)) return campath::KeyframeList::npos;
     // Keys in [t - dt, t + dt]: the nearest wins, the later one on a tie (it is drawn on top).
-    auto lo = std::lower_bound(keyTimes.begin(), keyTimes.end(), t - dt);
-    auto hi = std::upper_bound(keyTimes.begin(), keyTimes.end(), t + dt);
+    // The nearest at or after t is the last key sharing the first such key's time; before t, the
+    // last key before it.
+    const std::size_t lo = keyTimes.lowerBound(t - dt);
+    const std::size_t hi = keyTimes.upperBound(t + dt);
+    if (lo >= hi) return campath::KeyframeList::npos;
+    const std::size_t atOrAfter = keyTimes.partition(lo, hi, [&](std::size_t i) { return keyTimes[i] < t; });
     std::size_t best = campath::KeyframeList::npos;
     double bestDistance = std::numeric_limits<double>::infinity();
-    for (auto it = lo; it != hi; ++it) {
-        const double d = std::abs(*it - t);
-        if (d <= bestDistance) best = static_cast<std::size_t>(it - keyTimes.begin()), bestDistance = d;
+    if (atOrAfter > lo) best = atOrAfter - 1, bestDistance = std::abs(keyTimes[best] - t);
+    if (atOrAfter < hi) {
+        const double tAfter = keyTimes[atOrAfter];
+        const std::size_t lastSame = keyTimes.partition(atOrAfter, hi, [&](std::size_t i) { return !(tAfter < keyTimes[i]); }) - 1;
+        if (std::abs(tAfter - t) <= bestDistance) best = lastSame;
     }
     return best;
 }
 
-std::vector<std::size_t> keysInTimeRange(const std::vector<double>& keyTimes, double ta, double tb) {
+std::vector<std::size_t> keysInTimeRange(const KeyTimes& keyTimes, double ta, double tb) {
     if (ta > tb) std::swap(ta, tb);
     std::vector<std::size_t> out;
-    auto lo = std::lower_bound(keyTimes.begin(), keyTimes.end(), ta);
-    auto hi = std::upper_bound(keyTimes.begin(), keyTimes.end(), tb);
-    for (auto it = lo; it < hi; ++it) out.push_back(static_cast<std::size_t>(it - keyTimes.begin()));
+    const std::size_t lo = keyTimes.lowerBound(ta);
+    const std::size_t hi = keyTimes.upperBound(tb);
+    for (std::size_t i = lo; i < hi; ++i) out.push_back(i);
     return out;
 }
 

@@ -5,6 +5,8 @@
 
 #include "campath/camera_path.h"
 #include "campath/keyframe.h"
+#include "model/key_times.h"
+#include "model/timed_keys.h"
 
 namespace app {
 
@@ -24,6 +26,8 @@ struct TimelineView {
     std::vector<campath::Keyframe> baseKeys;  // the document's keys when the drag began
     std::vector<double> baseArrival;        // their arrival times then (seconds)
     double basePeriod = 0.0;                // the path's duration then (seconds)
+    TimedKeyIndex timedKeys;                // keys with a hold or a pinned duration (drawn as bars, lines)
+    std::vector<std::size_t> scratchKeys;   // reused per frame
 };
 
 // Least duration a drag leaves to a segment's motion (seconds).
@@ -54,10 +58,10 @@ std::vector<RulerTick> rulerTicks(double t0, double t1, double width, double min
 long long frameAt(double t, double fps);
 
 // The key whose marker (at arrival time keyTimes[i], non-decreasing) is nearest to x within
-// `radius` pixels; npos when none.
-std::size_t hitKey(const TimelineView& view, double width, const std::vector<double>& keyTimes, double x, double radius);
+// `radius` pixels, the later one on a tie; npos when none. O(log n) reads of the times.
+std::size_t hitKey(const TimelineView& view, double width, const KeyTimes& keyTimes, double x, double radius);
 // The keys whose arrival times are in [ta, tb] (either order), ascending.
-std::vector<std::size_t> keysInTimeRange(const std::vector<double>& keyTimes, double ta, double tb);
+std::vector<std::size_t> keysInTimeRange(const KeyTimes& keyTimes, double ta, double tb);
 
 // A drag of keys in time, as new keys for setKeyframes.
 struct Retime {

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
+
+#include "model/key_times.h"
 
 namespace app {
 namespace {
@@ -9,32 +13,44 @@ namespace {
 // Trapezoid steps from a key to a time within its segment: v(t) is a smooth ramp there.
 constexpr int kDistanceSteps = 32;
 
-void refreshKeys(VelocityPlotSamples& p, const campath::CameraPath& path, std::uint64_t revision, bool withDistances) {
-    const std::size_t keys = path.keyframeCount();
-    const bool distancesMissing = withDistances && p.keyDistances.size() != keys;
-    if (p.keysRevision == revision && p.keyTimes.size() == keys && !distancesMissing) return;
-    p.keysRevision = revision;
-    p.keyTimes.resize(keys);
-    for (std::size_t i = 0; i < keys; ++i) p.keyTimes[i] = path.keyframeTime(i);
-    p.keyDistances.clear();
-    if (!withDistances) return;
-    p.keyDistances.resize(keys);
-    double travelled = 0.0;
-    for (std::size_t i = 0; i < keys; ++i) {
-        p.keyDistances[i] = travelled;
-        if (i < path.segmentCount()) travelled += path.segment(i).length;
+// Segments whose length may change with key k: CameraPath::updateKeyframe re-bakes k - 3 .. k + 2.
+constexpr std::size_t kSegmentsBefore = 3, kSegmentsAfter = 2;
+
+void refreshLengths(VelocityPlotSamples& p, const campath::CameraPath& path, const PathRevision& revision) {
+    const std::size_t segments = path.segmentCount();
+    if (p.lengthsRevision == revision.current() && p.segmentLengths.size() == segments) return;
+    const std::optional<KeyRange> changed =
+        p.lengthsRevision == 0 || p.segmentLengths.size() != segments ? std::nullopt
+                                                                       : revision.keysChangedSince(p.lengthsRevision);
+    const bool some = p.lengthsRevision != 0 && p.segmentLengths.size() == segments &&
+                      !revision.rebuiltSince(p.lengthsRevision);
+    // A closed path's keys near the seam re-bake segments at its other end: read all of them.
+    const bool nearSeam = changed && path.settings().closed &&
+                          (changed->first < kSegmentsBefore || changed->last + kSegmentsBefore >= segments);
+    p.lengthsRevision = revision.current();
+    if (some && !changed) return;  // nothing changed
+    if (some && !nearSeam) {
+        const std::size_t first = changed->first >= kSegmentsBefore ? changed->first - kSegmentsBefore : 0;
+        const std::size_t end = std::min(changed->last + kSegmentsAfter + 1, segments);
+        for (std::size_t i = first; i < end; ++i) p.segmentLengths.set(i, path.segment(i).length);
+        return;
     }
+    std::vector<double> lengths(segments);
+    for (std::size_t i = 0; i < segments; ++i) lengths[i] = path.segment(i).length;
+    p.segmentLengths.assign(lengths);
 }
 
 }  // namespace
 
 double distanceAt(const VelocityPlotSamples& p, const campath::CameraPath& path, double t) {
-    if (p.keyTimes.empty() || p.keyDistances.size() != p.keyTimes.size()) return 0.0;
+    const std::size_t keys = path.keyframeCount();
+    if (keys == 0 || p.lengthsRevision == 0 || p.segmentLengths.size() != path.segmentCount()) return 0.0;
     t = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, path.duration());
-    const auto after = std::upper_bound(p.keyTimes.begin(), p.keyTimes.end(), t);
-    const std::size_t k = after == p.keyTimes.begin() ? 0 : static_cast<std::size_t>(after - p.keyTimes.begin()) - 1;
-    const double from = p.keyTimes[k];
-    double s = p.keyDistances[k];
+    const KeyTimes times(path);
+    const std::size_t after = times.upperBound(t);
+    const std::size_t k = after == 0 ? 0 : after - 1;
+    const double from = times[k];
+    double s = p.segmentLengths.prefix(k);
     if (!(t > from)) return s;
     const double h = (t - from) / kDistanceSteps;
     double previous = path.speedAt(from);
@@ -46,11 +62,12 @@ double distanceAt(const VelocityPlotSamples& p, const campath::CameraPath& path,
     return s;
 }
 
-void refreshVelocitySamples(VelocityPlotSamples& p, const campath::CameraPath& path, std::uint64_t revision,
+void refreshVelocitySamples(VelocityPlotSamples& p, const campath::CameraPath& path, const PathRevision& pathRevision,
                             double t0, double t1, int count, bool withDistances) {
     count = std::max(count, 2);
     const double duration = path.duration();
-    refreshKeys(p, path, revision, withDistances);
+    const std::uint64_t revision = pathRevision.current();
+    if (withDistances) refreshLengths(p, path, pathRevision);
     if (path.keyframeCount() < 2 || !(duration > 0.0)) {
         p.curveRevision = revision;
         p.times.clear();

@@ -197,7 +197,7 @@ TEST_CASE("velocity samples: v(t) at evenly spaced times of the visible range, s
     app::replaceDocument(s, straightPath(6), "");
     app::VelocityPlotSamples& p = s.velocityView.samples;
     const double duration = s.path.duration();
-    app::refreshVelocitySamples(p, s.path, s.pathRevision.current(), -5.0, duration + 5.0, 400, true);
+    app::refreshVelocitySamples(p, s.path, s.pathRevision, -5.0, duration + 5.0, 400, true);
     REQUIRE(p.times.size() == 400);
     CHECK(p.times.front() == 0.0);  // clamped to the path
     CHECK(p.times.back() == duration);
@@ -206,33 +206,34 @@ TEST_CASE("velocity samples: v(t) at evenly spaced times of the visible range, s
     CHECK(p.distances.front() == 0.0);
     CHECK(p.distances.back() == doctest::Approx(length).epsilon(1e-3));
     for (std::size_t j = 0; j < p.times.size(); j += 37) CHECK(p.speeds[j] == s.path.speedAt(p.times[j]));
-    CHECK(p.keyTimes.size() == 6);
+    REQUIRE(p.segmentLengths.size() == 5);
+    double travelled = 0.0;
     for (std::size_t i = 0; i < 6; ++i) {
-        CHECK(p.keyTimes[i] == s.path.keyframeTime(i));
-        CHECK(app::distanceAt(p, s.path, p.keyTimes[i]) == doctest::Approx(p.keyDistances[i]));
+        CHECK(app::distanceAt(p, s.path, s.path.keyframeTime(i)) == doctest::Approx(travelled));
+        if (i < 5) travelled += s.path.segment(i).length;
     }
     // A zoomed range starts at s(t0), not at 0.
     const double t0 = duration * 0.4, t1 = duration * 0.6;
-    app::refreshVelocitySamples(p, s.path, s.pathRevision.current(), t0, t1, 50, true);
+    app::refreshVelocitySamples(p, s.path, s.pathRevision, t0, t1, 50, true);
     CHECK(p.times.front() == t0);
     CHECK(p.distances.front() == doctest::Approx(app::distanceAt(p, s.path, t0)));
     CHECK(p.distances.front() > 0.0);
     // Unchanged inputs keep the samples; an edit takes them again.
     const std::uint64_t taken = p.curveRevision;
-    app::refreshVelocitySamples(p, s.path, s.pathRevision.current(), t0, t1, 50, true);
+    app::refreshVelocitySamples(p, s.path, s.pathRevision, t0, t1, 50, true);
     CHECK(p.curveRevision == taken);
     Keyframe k = s.document.keyframes[3];
     k.velocity = 9.0;
     app::setKeyframe(s, 3, k);
-    app::refreshVelocitySamples(p, s.path, s.pathRevision.current(), t0, t1, 50, true);
+    app::refreshVelocitySamples(p, s.path, s.pathRevision, t0, t1, 50, true);
     CHECK(p.curveRevision != taken);
-    CHECK(p.keyTimes.back() == s.path.keyframeTime(5));
+    for (std::size_t i = 0; i < 5; ++i) CHECK(p.segmentLengths.value(i) == s.path.segment(i).length);
     for (std::size_t j = 0; j < p.times.size(); j += 7) CHECK(p.speeds[j] == s.path.speedAt(p.times[j]));
     // Without distances none are kept; too few keys: no samples.
-    app::refreshVelocitySamples(p, s.path, s.pathRevision.current(), t0, t1, 50, false);
+    app::refreshVelocitySamples(p, s.path, s.pathRevision, t0, t1, 50, false);
     CHECK(p.distances.empty());
     app::replaceDocument(s, straightPath(1), "");
-    app::refreshVelocitySamples(p, s.path, s.pathRevision.current(), 0, 1, 50, true);
+    app::refreshVelocitySamples(p, s.path, s.pathRevision, 0, 1, 50, true);
     CHECK(p.times.empty());
 }
 

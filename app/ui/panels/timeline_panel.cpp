@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "model/document_edits.h"
+#include "model/key_times.h"
 #include "model/timeline_view.h"
 
 namespace app {
@@ -97,7 +98,7 @@ void drawTimelineContent(EditorState& s, double fps) {
     ImGui::InvisibleButton("##timeline", ImVec2(width, height),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered();
-    const std::vector<double> times = keyTimes(s);
+    const KeyTimes times(s.path);  // read from the baked path: no copy of n times per frame
     const double mouseX = io.MousePos.x - p0.x;
     const double mouseTime = timelineTime(v, width, mouseX);
     const bool inRuler = io.MousePos.y < p0.y + kRulerHeight;
@@ -172,34 +173,48 @@ void drawTimelineContent(EditorState& s, double fps) {
     const float laneY = p0.y + kRulerHeight + (height - kRulerHeight) * 0.45f;
     const float pinY = p1.y - 6.0f;
     auto xOf = [&](double t) { return p0.x + static_cast<float>(timelineX(v, width, t)); };
-    // Visible keys only (times ascending).
-    const std::size_t first = static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), v.t0 - 1e-9) - times.begin());
-    const std::size_t last = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), v.t1) - times.begin());
+    // Visible keys only (times ascending), found by binary search.
+    const std::size_t first = times.lowerBound(v.t0 - 1e-9);
+    const std::size_t last = times.upperBound(v.t1);
     const std::size_t from = first > 0 ? first - 1 : 0;
-    // Segments: pinned ones as a line under the lane; holds as bars after the key.
-    for (std::size_t i = from; i < std::min(last + 1, s.path.segmentCount()); ++i) {
+    // Segments: pinned ones as a line under the lane; holds as bars after the key. Only the keys
+    // with a hold or a pinned duration are visited (v.timedKeys).
+    v.timedKeys.refresh(keys, s.pathRevision);
+    std::vector<std::size_t>& timed = v.scratchKeys;
+    v.timedKeys.keysIn(from, std::min(last + 1, s.path.segmentCount()), timed);
+    for (const std::size_t i : timed) {
         const campath::SegmentInfo seg = s.path.segment(i);
         const double end = i + 1 < times.size() ? times[i + 1] : duration;
         if (seg.hold > 0.0) dl->AddRectFilled(ImVec2(xOf(times[i]), laneY - 4.0f), ImVec2(xOf(times[i] + seg.hold), laneY + 4.0f), kHold);
         if (seg.pinned) dl->AddLine(ImVec2(xOf(seg.startTime) + 2.0f, pinY), ImVec2(xOf(end) - 2.0f, pinY), kPinned, 3.0f);
     }
-    if (!times.empty() && keys.size() == times.size() && times.back() < duration) {  // the last key's hold
-        const double h = s.path.keyframeHold(times.size() - 1);
-        if (h > 0.0) dl->AddRectFilled(ImVec2(xOf(times.back()), laneY - 4.0f), ImVec2(xOf(times.back() + h), laneY + 4.0f), kHold);
+    const std::size_t lastKey = times.empty() ? 0 : times.size() - 1;
+    if (!times.empty() && keys.size() == times.size() && times[lastKey] < duration) {  // the last key's hold
+        const double h = s.path.keyframeHold(lastKey);
+        if (h > 0.0) dl->AddRectFilled(ImVec2(xOf(times[lastKey]), laneY - 4.0f), ImVec2(xOf(times[lastKey] + h), laneY + 4.0f), kHold);
     }
-    // Markers: plain ones thinned to one per pixel column; selected and current ones always.
+    // Markers: plain ones thinned to one per pixel column (the next column's first key found by
+    // binary search, so a frame costs the columns, not the keys in view); selected and current
+    // ones always.
     float lastX = -1e9f;
     const std::size_t current = keys.current();
     auto diamond = [&](float x, ImU32 colour, float r) {
         dl->AddQuadFilled(ImVec2(x, laneY - r - 2), ImVec2(x + r, laneY), ImVec2(x, laneY + r + 2), ImVec2(x - r, laneY), colour);
     };
     if (keys.size() == times.size()) {
-        for (std::size_t i = first; i < last; ++i) {
+        for (std::size_t i = first; i < last;) {
             const float x = xOf(times[i]);
-            if (s.selection.contains(i) || i == current) continue;
-            if (x - lastX < 1.0f) continue;
+            if (s.selection.contains(i) || i == current) {
+                ++i;
+                continue;
+            }
+            if (x - lastX < 1.0f) {
+                i = times.partition(i + 1, last, [&](std::size_t j) { return xOf(times[j]) - lastX < 1.0f; });
+                continue;
+            }
             lastX = x;
             diamond(x, kMarker, kMarkerHalf - 1.0f);
+            ++i;
         }
         for (const std::size_t i : s.selection.indices())
             if (i < times.size() && i != current && times[i] >= v.t0 && times[i] <= v.t1) diamond(xOf(times[i]), rgb(kTimelineSelectedRgb), kMarkerHalf);

@@ -11,6 +11,7 @@
 
 #include "model/document_edits.h"
 #include "model/key_markers.h"
+#include "model/key_times.h"
 #include "model/velocity_drag.h"
 #include "model/velocity_samples.h"
 
@@ -63,7 +64,7 @@ struct Marker {
 std::size_t keyPoints(EditorState& s, const std::vector<Marker>& markers, const ImPlotRect& limits) {
     VelocityView& vv = s.velocityView;
     const std::size_t current = s.document.keyframes.current();
-    const std::vector<double>& keyTimes = vv.samples.keyTimes;
+    const KeyTimes keyTimes(s.path);
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     std::size_t hovered = campath::KeyframeList::npos;
     if (ImPlot::IsPlotHovered()) {
@@ -169,7 +170,9 @@ void drawVelocityCurvesContent(EditorState& s) {
     // The legend, one row at the top; a click on an entry hides or shows that curve.
     ImPlot::SetupLegend(ImPlotLocation_North, ImPlotLegendFlags_Horizontal);
     ImPlot::SetupAxisLimits(ImAxis_X1, 0.0, duration, ImPlotCond_Once);
-    ImPlot::SetupAxisLimits(ImAxis_Y1, 0.0, niceTop(largestVelocity(s)), ImPlotCond_Once);
+    // ImPlotCond_Once: only the plot's first frame uses it, so the O(n) maximum is taken once.
+    if (!vv.initialLimitsSet) ImPlot::SetupAxisLimits(ImAxis_Y1, 0.0, niceTop(largestVelocity(s)), ImPlotCond_Once);
+    vv.initialLimitsSet = true;
     if (vv.dragging && vv.pointerDrag) ImPlot::SetupAxisLimits(ImAxis_Y1, vv.lockedMin, vv.lockedMax, ImPlotCond_Always);
 
     const ImPlotRect limits = ImPlot::GetPlotLimits(ImAxis_X1, ImAxis_Y1);  // locks the setup
@@ -177,7 +180,7 @@ void drawVelocityCurvesContent(EditorState& s) {
     const ImVec2 plotSize = ImPlot::GetPlotSize();
     VelocityPlotSamples& samples = vv.samples;
     const int count = std::max(2, static_cast<int>(plotSize.x / kPixelsPerSample));
-    refreshVelocitySamples(samples, s.path, s.pathRevision.current(), limits.X.Min, limits.X.Max, count,
+    refreshVelocitySamples(samples, s.path, s.pathRevision, limits.X.Min, limits.X.Max, count,
                            vv.showDistance);
 
     // The keys in view, thinned to points kMinMarkerPixels apart (the current one always drawn).
@@ -185,12 +188,13 @@ void drawVelocityCurvesContent(EditorState& s) {
     std::vector<double> lineTimes;
     std::vector<Marker> markers;
     const double span = limits.X.Max - limits.X.Min;
-    thinKeyMarkers(samples.keyTimes, limits.X.Min, limits.X.Max, span > 0.0 ? plotSize.x / span : 0.0,
+    const KeyTimes keyTimes(s.path);
+    thinKeyMarkers(keyTimes, limits.X.Min, limits.X.Max, span > 0.0 ? plotSize.x / span : 0.0,
                    kMinMarkerPixels, vv.dragging ? vv.dragKey : keys.current(), shown);
     lineTimes.reserve(shown.size());
     markers.reserve(shown.size());
     for (const std::size_t i : shown) {
-        lineTimes.push_back(samples.keyTimes[i]);
+        lineTimes.push_back(keyTimes[i]);
         const bool locked = !velocityLockReason(s, i).empty();
         markers.push_back({i, locked ? s.path.solvedVelocity(i) : keys[i].velocity, locked});
     }
