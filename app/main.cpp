@@ -192,6 +192,7 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
     int exitCode = 0;
     bool quitAfterRender = false;  // the window was closed while rendering: quit once the render stopped
     auto previous = std::chrono::steady_clock::now();
+    const glm::dvec3 benchCentre = options.benchFrames > 0 ? app::keyframeCentre(state) : glm::dvec3(0.0);
     while (!state.quit) {
         const bool rendering = app::renderInProgress(render);
         e.window.pollEvents(!state.automated && !rendering && !isBusy(state, e.window, e.renderer));
@@ -214,7 +215,7 @@ int runLoop(Editor& e, const app::EditorOptions& options, FrameTimes& times) {
         if (app::syncUserScene(state, e.ui.sceneLoader) && state.userScene.model && state.document.keyframes.empty())
             app::frameWholePath(state);
         if (options.benchFrames > 0) {
-            app::orbitAroundPath(state, kBenchDegreesPerFrame);
+            app::orbitAroundPath(state, benchCentre, kBenchDegreesPerFrame);
             app::benchEditFrame(state, options.benchEdit, frame);
         }
         drawFrame(e, rendering ? 0.0 : seconds);  // the editor's clock stands still while rendering

@@ -119,8 +119,14 @@ void PathRenderer::uploadSegments(const campath::CameraPath& path, std::size_t f
             push(scratch_, path.curvePoint(i, static_cast<double>(j) / kPathSamplesPerSegment));
         if (i + 1 == segmentCount_) push(scratch_, path.curvePoint(i, 1.0));
     }
-    for (std::size_t v = 0; v * 3 < scratch_.size(); ++v)
-        pathPoints_[first * kPathSamplesPerSegment + v] = glm::vec3(scratch_[3 * v], scratch_[3 * v + 1], scratch_[3 * v + 2]);
+    // The level-of-detail probes: each segment's first and middle sample, and the path's end.
+    const std::size_t S = kPathSamplesPerSegment;
+    auto sample = [&](std::size_t v) { return glm::vec3(scratch_[3 * v], scratch_[3 * v + 1], scratch_[3 * v + 2]); };
+    for (std::size_t i = first; i <= last; ++i) {
+        probePoints_[2 * i] = sample((i - first) * S);
+        probePoints_[2 * i + 1] = sample((i - first) * S + S / 2);
+        if (i + 1 == segmentCount_) probePoints_[2 * i + 2] = sample((i - first) * S + S);
+    }
     const GLintptr offset = static_cast<GLintptr>(first * kPathSamplesPerSegment * 3 * sizeof(float));
     glBindBuffer(GL_ARRAY_BUFFER, pathVbo_);
     glBufferSubData(GL_ARRAY_BUFFER, offset, static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
@@ -160,7 +166,7 @@ void PathRenderer::update(const campath::CameraPath& path, const campath::Docume
     if (rebuilt || keys != keyCount_ || segments != segmentCount_) {
         keyCount_ = keys;
         segmentCount_ = segments;
-        pathPoints_.assign(segments * kPathSamplesPerSegment + 1, glm::vec3(0.0f));
+        probePoints_.assign(2 * segments + 1, glm::vec3(0.0f));
         glBindBuffer(GL_ARRAY_BUFFER, pathVbo_);
         glBufferData(GL_ARRAY_BUFFER,
                      static_cast<GLsizeiptr>((segments * kPathSamplesPerSegment + 1) * 3 * sizeof(float)), nullptr,
@@ -249,12 +255,13 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
     const float hx = 0.5f * width, hy = 0.5f * height;  // Projected::pixel is centred
     bool open = false;  // a strip is running
     Projected p[3];
-    if (segmentCount_ > 0) p[2] = projectPoint(viewProjection, pathPoints_[0], width, height);
+    const glm::vec3* probe = probePoints_.data();  // start, middle of each segment; the path's end
+    if (segmentCount_ > 0) p[2] = projectPoint(viewProjection, probe[0], width, height);
     for (std::size_t i = 0; i < segmentCount_; ++i) {
         const std::size_t base = i * S;
         p[0] = p[2];  // segment i starts where segment i - 1 ends (the same sample)
-        p[1] = projectPoint(viewProjection, pathPoints_[base + S / 2], width, height);
-        p[2] = projectPoint(viewProjection, pathPoints_[base + S], width, height);
+        p[1] = projectPoint(viewProjection, probe[2 * i + 1], width, height);
+        p[2] = projectPoint(viewProjection, probe[2 * i + 2], width, height);
         if (allOutside(p, 3)) {
             if (open) pathIndices_.push_back(kRestart);
             open = false;

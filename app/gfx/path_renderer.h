@@ -101,7 +101,9 @@ private:
     std::size_t keyCount_ = 0;
     std::uint64_t uploadedRevision_ = 0;  // PathRevision::current() of the geometry in the buffers (0: none)
     std::vector<float> scratch_;  // reused upload buffer
-    std::vector<glm::vec3> pathPoints_;    // copy of the path buffer, for per-frame level of detail
+    std::vector<glm::vec3> probePoints_;   // per segment its first and middle curve sample, then the
+                                           // path's last one (2 x segments + 1): the per-frame level
+                                           // of detail reads these, not a copy of the path buffer
     std::vector<GLuint> pathIndices_;      // this frame's polyline (line strips with restarts)
     std::vector<glm::vec3> keyPositions_;  // for per-frame glyph culling
     std::uint64_t selectedRevision_ = 0;

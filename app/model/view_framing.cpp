@@ -34,10 +34,14 @@ void frameWholePath(EditorState& s) {
     // The fly speed stays the user's (the toolbar and Shift+wheel set it).
 }
 
-void orbitAroundPath(EditorState& s, double degrees) {
+glm::dvec3 keyframeCentre(const EditorState& s) {
     glm::dvec3 centre(0.0);
     const auto& keys = s.document.keyframes.keys();
     for (const campath::Keyframe& k : keys) centre += k.position / static_cast<double>(keys.size());
+    return centre;
+}
+
+void orbitAroundPath(EditorState& s, const glm::dvec3& centre, double degrees) {
     // Pivot: the point of the view ray nearest to the centre, so the view keeps its aim.
     const glm::dvec3 forward = cameraForward(s.camera);
     const glm::dvec3 pivot = s.camera.position + forward * std::max(1.0, glm::dot(centre - s.camera.position, forward));

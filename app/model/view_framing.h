@@ -11,8 +11,10 @@ void frameWholePath(EditorState& state);
 // the list is empty).
 void viewFromCurrentKeyframe(EditorState& state);
 
-// Turn the free camera by `degrees` about the vertical axis through the centre of the keyframes
-// (the benchmark's moving view).
-void orbitAroundPath(EditorState& state, double degrees);
+// The mean position of the document's keys (the origin when there are none); O(n).
+glm::dvec3 keyframeCentre(const EditorState& state);
+// Turn the free camera by `degrees` about the vertical axis through `centre` (keyframeCentre, taken
+// once: the benchmark's moving view, which must not walk the keys every frame it measures).
+void orbitAroundPath(EditorState& state, const glm::dvec3& centre, double degrees);
 
 }  // namespace app
