@@ -267,13 +267,8 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
             open = false;
             continue;
         }
-        int lines = S;
         const bool front = p[0].front && p[1].front && p[2].front;
-        if (front) {
-            const float pixels = glm::length(p[1].pixel - p[0].pixel) + glm::length(p[2].pixel - p[1].pixel);
-            lines = std::clamp(static_cast<int>(std::ceil(pixels / kPathPixelsPerLine)), 1, S);
-            while (S % lines) ++lines;  // a divisor of S: the samples are evenly spaced
-        }
+        // The density test first: most segments of a dense path end there, before their line count.
         if (thin && front) {
             const bool near = (current >= i ? current - i : i - current) <= kLookAtWindow;
             const float ax = p[0].pixel.x + hx, ay = p[0].pixel.y + hy, mx = p[1].pixel.x + hx,
@@ -290,6 +285,12 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
             }
             pathCells_.takeLine(ax, ay, mx, my);
             pathCells_.takeLine(mx, my, bx, by);
+        }
+        int lines = S;
+        if (front) {
+            const float pixels = glm::length(p[1].pixel - p[0].pixel) + glm::length(p[2].pixel - p[1].pixel);
+            lines = std::clamp(static_cast<int>(std::ceil(pixels / kPathPixelsPerLine)), 1, S);
+            while (S % lines) ++lines;  // a divisor of S: the samples are evenly spaced
         }
         if (!open) pathIndices_.push_back(static_cast<GLuint>(base));
         for (int j = 1; j <= lines; ++j) pathIndices_.push_back(static_cast<GLuint>(base + j * (S / lines)));

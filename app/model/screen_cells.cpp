@@ -19,18 +19,6 @@ void ScreenCells::reset(float width, float height, float cellWidth, float cellHe
     cells_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), 0);
 }
 
-long ScreenCells::cellOf(float x, float y) const {
-    if (!(x >= 0.0f) || !(y >= 0.0f) || !(x < width_) || !(y < height_)) return -1;  // NaN fails all
-    const int c = std::min(columns_ - 1, static_cast<int>(x / cellWidth_));
-    const int r = std::min(rows_ - 1, static_cast<int>(y / cellHeight_));
-    return static_cast<long>(r) * columns_ + c;
-}
-
-bool ScreenCells::taken(float x, float y) const {
-    const long c = cellOf(x, y);
-    return c >= 0 && cells_[static_cast<std::size_t>(c)] != 0;
-}
-
 bool ScreenCells::take(float x, float y) {
     const long c = cellOf(x, y);
     if (c < 0 || cells_[static_cast<std::size_t>(c)]) return false;
