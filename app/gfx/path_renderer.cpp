@@ -27,6 +27,9 @@ void main() { fragColour = vec4(uColour, 1.0); }
 
 constexpr int kGlyphVertices = 20;   // 10 line segments per keyframe glyph
 constexpr int kLookVertices = 2;     // one line per key
+// Segments (or keys) built into scratch_ per glBufferSubData: bounds the upload buffer (~200 KB)
+// whatever the path's size, instead of a CPU copy of the whole geometry.
+constexpr std::size_t kUploadChunk = 1024;
 constexpr double kDegrees = 3.14159265358979323846 / 180.0;
 
 void push(std::vector<float>& v, const glm::dvec3& p) {
@@ -113,40 +116,52 @@ void PathRenderer::destroy() {
 }
 
 void PathRenderer::uploadSegments(const campath::CameraPath& path, std::size_t first, std::size_t last) {
-    scratch_.clear();
-    for (std::size_t i = first; i <= last; ++i) {
-        for (int j = 0; j < kPathSamplesPerSegment; ++j)
-            push(scratch_, path.curvePoint(i, static_cast<double>(j) / kPathSamplesPerSegment));
-        if (i + 1 == segmentCount_) push(scratch_, path.curvePoint(i, 1.0));
-    }
-    for (std::size_t v = 0; v * 3 < scratch_.size(); ++v)
-        pathPoints_[first * kPathSamplesPerSegment + v] = glm::vec3(scratch_[3 * v], scratch_[3 * v + 1], scratch_[3 * v + 2]);
-    const GLintptr offset = static_cast<GLintptr>(first * kPathSamplesPerSegment * 3 * sizeof(float));
     glBindBuffer(GL_ARRAY_BUFFER, pathVbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, offset, static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
+    const int S = kPathSamplesPerSegment;
+    for (std::size_t chunk = first; chunk <= last; chunk += kUploadChunk) {
+        const std::size_t end = std::min(last, chunk + kUploadChunk - 1);
+        scratch_.clear();
+        for (std::size_t i = chunk; i <= end; ++i) {
+            for (int j = 0; j < S; ++j) push(scratch_, path.curvePoint(i, static_cast<double>(j) / S));
+            if (i + 1 == segmentCount_) push(scratch_, path.curvePoint(i, 1.0));
+            const float* start = &scratch_[(i - chunk) * S * 3];
+            const float* middle = start + (S / 2) * 3;
+            pathProbes_[2 * i] = glm::vec3(start[0], start[1], start[2]);
+            pathProbes_[2 * i + 1] = glm::vec3(middle[0], middle[1], middle[2]);
+            if (i + 1 == segmentCount_) {
+                const float* e = start + S * 3;
+                pathProbes_[2 * i + 2] = glm::vec3(e[0], e[1], e[2]);
+            }
+        }
+        const GLintptr offset = static_cast<GLintptr>(chunk * S * 3 * sizeof(float));
+        glBufferSubData(GL_ARRAY_BUFFER, offset, static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)),
+                        scratch_.data());
+    }
 }
 
 void PathRenderer::uploadKeys(const campath::CameraPath& path, const campath::Document& document, std::size_t first,
                               std::size_t last) {
     (void)path;
     const std::vector<campath::Keyframe>& keys = document.keyframes.keys();
-    scratch_.clear();
     keyPositions_.resize(keys.size());
-    for (std::size_t i = first; i <= last; ++i) {
-        appendFrustum(scratch_, keys[i].position, keyFrame(keys, i), keys[i].fov, kGlyphDepth);
-        keyPositions_[i] = glm::vec3(keys[i].position);
-    }
-    glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * kGlyphVertices * 3 * sizeof(float)),
-                    static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
+    for (std::size_t i = first; i <= last; ++i) keyPositions_[i] = glm::vec3(keys[i].position);
     glBindBuffer(GL_ARRAY_BUFFER, dotVbo_);
     glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 3 * sizeof(float)),
                     static_cast<GLsizeiptr>((last - first + 1) * 3 * sizeof(float)), &keyPositions_[first].x);
-    scratch_.clear();
-    for (std::size_t i = first; i <= last; ++i) pushLine(scratch_, keys[i].position, keys[i].lookAt);
-    glBindBuffer(GL_ARRAY_BUFFER, lookVbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * kLookVertices * 3 * sizeof(float)),
-                    static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
+    for (std::size_t chunk = first; chunk <= last; chunk += kUploadChunk) {
+        const std::size_t end = std::min(last, chunk + kUploadChunk - 1);
+        scratch_.clear();
+        for (std::size_t i = chunk; i <= end; ++i)
+            appendFrustum(scratch_, keys[i].position, keyFrame(keys, i), keys[i].fov, kGlyphDepth);
+        glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);
+        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(chunk * kGlyphVertices * 3 * sizeof(float)),
+                        static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
+        scratch_.clear();
+        for (std::size_t i = chunk; i <= end; ++i) pushLine(scratch_, keys[i].position, keys[i].lookAt);
+        glBindBuffer(GL_ARRAY_BUFFER, lookVbo_);
+        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(chunk * kLookVertices * 3 * sizeof(float)),
+                        static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
+    }
 }
 
 void PathRenderer::update(const campath::CameraPath& path, const campath::Document& document,
@@ -160,7 +175,7 @@ void PathRenderer::update(const campath::CameraPath& path, const campath::Docume
     if (rebuilt || keys != keyCount_ || segments != segmentCount_) {
         keyCount_ = keys;
         segmentCount_ = segments;
-        pathPoints_.assign(segments * kPathSamplesPerSegment + 1, glm::vec3(0.0f));
+        pathProbes_.assign(2 * segments + 1, glm::vec3(0.0f));
         glBindBuffer(GL_ARRAY_BUFFER, pathVbo_);
         glBufferData(GL_ARRAY_BUFFER,
                      static_cast<GLsizeiptr>((segments * kPathSamplesPerSegment + 1) * 3 * sizeof(float)), nullptr,
@@ -249,12 +264,12 @@ GLsizei PathRenderer::selectPathLines(const glm::mat4& viewProjection, float wid
     const float hx = 0.5f * width, hy = 0.5f * height;  // Projected::pixel is centred
     bool open = false;  // a strip is running
     Projected p[3];
-    if (segmentCount_ > 0) p[2] = projectPoint(viewProjection, pathPoints_[0], width, height);
+    if (segmentCount_ > 0) p[2] = projectPoint(viewProjection, pathProbes_[0], width, height);
     for (std::size_t i = 0; i < segmentCount_; ++i) {
         const std::size_t base = i * S;
         p[0] = p[2];  // segment i starts where segment i - 1 ends (the same sample)
-        p[1] = projectPoint(viewProjection, pathPoints_[base + S / 2], width, height);
-        p[2] = projectPoint(viewProjection, pathPoints_[base + S], width, height);
+        p[1] = projectPoint(viewProjection, pathProbes_[2 * i + 1], width, height);
+        p[2] = projectPoint(viewProjection, pathProbes_[2 * i + 2], width, height);
         if (allOutside(p, 3)) {
             if (open) pathIndices_.push_back(kRestart);
             open = false;

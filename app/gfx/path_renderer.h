@@ -100,8 +100,11 @@ private:
     std::size_t segmentCount_ = 0;
     std::size_t keyCount_ = 0;
     std::uint64_t uploadedRevision_ = 0;  // PathRevision::current() of the geometry in the buffers (0: none)
-    std::vector<float> scratch_;  // reused upload buffer
-    std::vector<glm::vec3> pathPoints_;    // copy of the path buffer, for per-frame level of detail
+    std::vector<float> scratch_;  // reused upload buffer (at most kUploadChunk segments or keys at a time)
+    // The samples of the path buffer that the per-frame level of detail reads: segment i's start
+    // (2i) and middle (2i + 1), and the end of the last segment (2 segmentCount_). The other
+    // samples live only in the GL buffer.
+    std::vector<glm::vec3> pathProbes_;
     std::vector<GLuint> pathIndices_;      // this frame's polyline (line strips with restarts)
     std::vector<glm::vec3> keyPositions_;  // for per-frame glyph culling
     std::uint64_t selectedRevision_ = 0;

@@ -160,39 +160,41 @@ ArcLengthTable::Breakpoint ArcLengthTable::accurateBreakpoint(const HermiteSegme
     return {u, s, speed, speed > 0.0 ? 1.0 / speed : 0.0, std::isfinite(bend) ? bend : 0.0};
 }
 
-void ArcLengthTable::appendAccurate(const Breakpoint& e0, const Breakpoint& e1) {
-    entries_.push_back({e1.u, e1.s});
+void ArcLengthTable::appendAccurate(const Breakpoint& b) {
+    entries_.push_back({b.u, b.s});
+    slopes_.push_back({b.speed, b.inverseSpeed, b.bend});
+}
+
+ArcLengthTable::Guess ArcLengthTable::guessOf(const Entry& e0, const Slope& s0, const Entry& e1, const Slope& s1) {
     const double h = e1.u - e0.u;
     const double ds = e1.s - e0.s;
     Guess g{0.0, {1.0, 0.0, 0.0, 0.0, 0.0}};  // u linear in s
-    if (ds > 0.0 && h > 0.0) {  // else a piece of zero length: never searched into
-        g.inverseDs = 1.0 / ds;
-        // End slopes du/ds = 1/|C'| and curvatures d2u/ds2, normalised to the piece (each
-        // breakpoint's 1/|C'| is computed once, for both pieces that share it).
-        const double inverseH = 1.0 / h;
-        const double mean = ds * inverseH;
-        if (e0.speed > 1e-3 * mean && e1.speed > 1e-3 * mean) {
-            // Quintic Hermite h5 + m0 h1 + m1 h4 + c0 h2 + c1 h3 from 0 to 1 (error O(h^6)):
-            // h1 = x - 6x^3 + 8x^4 - 3x^5, h2 = (x^2 - 3x^3 + 3x^4 - x^5) / 2, h3 = (x^3 - 2x^4 + x^5) / 2,
-            // h4 = -4x^3 + 7x^4 - 3x^5, h5 = 10x^3 - 15x^4 + 6x^5.
-            const double m0 = mean * e0.inverseSpeed, m1 = mean * e1.inverseSpeed;
-            const double c0 = e0.bend * ds * ds * inverseH, c1 = e1.bend * ds * ds * inverseH;
-            g.q[0] = m0;
-            g.q[1] = 0.5 * c0;
-            g.q[2] = 10.0 - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;
-            g.q[3] = -15.0 + 8.0 * m0 + 7.0 * m1 + 1.5 * c0 - c1;
-            g.q[4] = 6.0 - 3.0 * m0 - 3.0 * m1 - 0.5 * c0 + 0.5 * c1;
-        } else {
-            // Near a cusp: the monotone cubic (3x^2 - 2x^3) + m0 (x^3 - 2x^2 + x) + m1 (x^3 - x^2)
-            // with slopes clamped to [0, 3].
-            const double m0 = std::clamp(e0.speed > 0.0 ? mean / e0.speed : 3.0, 0.0, 3.0);
-            const double m1 = std::clamp(e1.speed > 0.0 ? mean / e1.speed : 3.0, 0.0, 3.0);
-            g.q[0] = m0;
-            g.q[1] = 3.0 - 2.0 * m0 - m1;
-            g.q[2] = -2.0 + m0 + m1;
-        }
+    if (!(ds > 0.0 && h > 0.0)) return g;  // a piece of zero length: never searched into
+    g.inverseDs = 1.0 / ds;
+    // End slopes du/ds = 1/|C'| and curvatures d2u/ds2, normalised to the piece.
+    const double inverseH = 1.0 / h;
+    const double mean = ds * inverseH;
+    if (s0.speed > 1e-3 * mean && s1.speed > 1e-3 * mean) {
+        // Quintic Hermite h5 + m0 h1 + m1 h4 + c0 h2 + c1 h3 from 0 to 1 (error O(h^6)):
+        // h1 = x - 6x^3 + 8x^4 - 3x^5, h2 = (x^2 - 3x^3 + 3x^4 - x^5) / 2, h3 = (x^3 - 2x^4 + x^5) / 2,
+        // h4 = -4x^3 + 7x^4 - 3x^5, h5 = 10x^3 - 15x^4 + 6x^5.
+        const double m0 = mean * s0.inverseSpeed, m1 = mean * s1.inverseSpeed;
+        const double c0 = s0.bend * ds * ds * inverseH, c1 = s1.bend * ds * ds * inverseH;
+        g.q[0] = m0;
+        g.q[1] = 0.5 * c0;
+        g.q[2] = 10.0 - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;
+        g.q[3] = -15.0 + 8.0 * m0 + 7.0 * m1 + 1.5 * c0 - c1;
+        g.q[4] = 6.0 - 3.0 * m0 - 3.0 * m1 - 0.5 * c0 + 0.5 * c1;
+        return g;
     }
-    guesses_.push_back(g);
+    // Near a cusp: the monotone cubic (3x^2 - 2x^3) + m0 (x^3 - 2x^2 + x) + m1 (x^3 - x^2)
+    // with slopes clamped to [0, 3].
+    const double m0 = std::clamp(s0.speed > 0.0 ? mean / s0.speed : 3.0, 0.0, 3.0);
+    const double m1 = std::clamp(s1.speed > 0.0 ? mean / s1.speed : 3.0, 0.0, 3.0);
+    g.q[0] = m0;
+    g.q[1] = 3.0 - 2.0 * m0 - m1;
+    g.q[2] = -2.0 + m0 + m1;
+    return g;
 }
 
 ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
@@ -243,24 +245,24 @@ void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& set
     // at their exact size: a vector grown by doubling holds up to twice the pieces it needs
     // (~420 bytes per segment of the 100,000-key test path).
     thread_local std::vector<Entry> scratchEntries;
-    thread_local std::vector<Guess> scratchGuesses;
+    thread_local std::vector<Slope> scratchSlopes;
     std::swap(entries_, scratchEntries);
-    std::swap(guesses_, scratchGuesses);
+    std::swap(slopes_, scratchSlopes);
     build(curve, settings);
     std::swap(entries_, scratchEntries);
-    std::swap(guesses_, scratchGuesses);
+    std::swap(slopes_, scratchSlopes);
     const auto copyExact = [](auto& to, const auto& from) {
         if (to.capacity() == from.size()) to.assign(from.begin(), from.end());
         else to = std::decay_t<decltype(to)>(from.begin(), from.end());
     };
     copyExact(entries_, scratchEntries);
-    copyExact(guesses_, scratchGuesses);
+    copyExact(slopes_, scratchSlopes);
 }
 
 void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& settings) {
     method_ = settings.arcLength;
     entries_.clear();  // keeps its memory for the new entries
-    guesses_.clear();
+    slopes_.clear();
     length_ = 0.0;
     if (curve.isPoint()) {
         entries_.push_back({0.0, 0.0});
@@ -295,9 +297,8 @@ void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& sett
     const double scale = curve.controlPolygonLength();
     const double tolerance = std::max(kRelativeTolerance * scale, 1e-14 * curve.derivativeBound());
     entries_.reserve(kInitialPieces + 2);
-    guesses_.reserve(kInitialPieces + 1);
-    Breakpoint last = accurateBreakpoint(curve, 0.0, 0.0);
-    entries_.push_back({0.0, 0.0});
+    slopes_.reserve(kInitialPieces + 2);
+    appendAccurate(accurateBreakpoint(curve, 0.0, 0.0));
     double s = 0.0;
     struct Piece {
         double lo, hi;
@@ -316,9 +317,7 @@ void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& sett
             const double allowed = tolerance * (piece.hi - piece.lo);
             if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || entries_.size() >= kMaxPieces) {
                 s += q.kronrod;
-                const Breakpoint next = accurateBreakpoint(curve, piece.hi, s);
-                appendAccurate(last, next);
-                last = next;
+                appendAccurate(accurateBreakpoint(curve, piece.hi, s));
                 continue;
             }
             const double mid = 0.5 * (piece.lo + piece.hi);
@@ -367,7 +366,8 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
         return e0.u + (e1.u - e0.u) * ((distance - e0.s) / (e1.s - e0.s));
 
     const double h = e1.u - e0.u;
-    const Guess& guess = guesses_[static_cast<std::size_t>(&e0 - entries_.data())];
+    const std::size_t k = static_cast<std::size_t>(&e0 - entries_.data());
+    const Guess guess = guessOf(e0, slopes_[k], e1, slopes_[k + 1]);
     const double x = (distance - e0.s) * guess.inverseDs;
     // Estrin's scheme, x ((q1 + q2 x) + x^2 ((q3 + q4 x) + x^2 q5)): few dependent steps.
     const double x2 = x * x;

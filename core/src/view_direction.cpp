@@ -100,12 +100,25 @@ ViewCurve::ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm
     const auto tangential = [](const glm::dvec3& d, const glm::dvec3& w) { return w - glm::dot(w, d) * d; };
     const glm::dvec3 x = normalizedOr(start + tangential(start, (end - before) / 6.0), start);
     const glm::dvec3 y = normalizedOr(end - tangential(end, (after - start) / 6.0), end);
-    legs_ = {GreatCircleArc(start, x), GreatCircleArc(x, y), GreatCircleArc(y, end)};
+    legs_ = std::make_unique<const std::array<GreatCircleArc, 3>>(
+        std::array<GreatCircleArc, 3>{GreatCircleArc(start, x), GreatCircleArc(x, y), GreatCircleArc(y, end)});
 }
 
 ViewCurve::ViewCurve(const HermiteSegment& position, const HermiteSegment& lookAt, const glm::dvec3& start,
                      const glm::dvec3& end)
-    : mode_(ViewInterpolation::LookAt), startToEnd_(start, end), curves_{position, lookAt} {}
+    : mode_(ViewInterpolation::LookAt),
+      startToEnd_(start, end),
+      curves_(std::make_unique<const std::array<HermiteSegment, 2>>(std::array<HermiteSegment, 2>{position, lookAt})) {}
+
+ViewCurve::ViewCurve(const ViewCurve& other) : mode_(other.mode_), startToEnd_(other.startToEnd_) {
+    if (other.legs_) legs_ = std::make_unique<const std::array<GreatCircleArc, 3>>(*other.legs_);
+    if (other.curves_) curves_ = std::make_unique<const std::array<HermiteSegment, 2>>(*other.curves_);
+}
+
+ViewCurve& ViewCurve::operator=(const ViewCurve& other) {
+    if (this != &other) *this = ViewCurve(other);
+    return *this;
+}
 
 HermiteSegment ViewCurve::lookAtCurve(const glm::dvec3& before, const glm::dvec3& start, const glm::dvec3& end,
                                       const glm::dvec3& after) {
@@ -113,18 +126,18 @@ HermiteSegment ViewCurve::lookAtCurve(const glm::dvec3& before, const glm::dvec3
 }
 
 glm::dvec3 ViewCurve::at(double u) const {
-    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && curves_.empty()))
+    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && !curves_))
         return startToEnd_.at(u);
     if (mode_ == ViewInterpolation::LookAt) {
         if (u <= 0.0) return startToEnd_.from();
         if (u >= 1.0) return startToEnd_.at(1.0);
-        const glm::dvec3 c = curves_[0].position(u);
-        const glm::dvec3 l = curves_[1].position(u);
+        const glm::dvec3 c = (*curves_)[0].position(u);
+        const glm::dvec3 l = (*curves_)[1].position(u);
         const glm::dvec3 d = l - c;
         const double scale = 1.0 + std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z), std::abs(l.x), std::abs(l.y), std::abs(l.z)});
         const double len = glm::length(d);
         if (len > 1e-12 * scale) return d / len;
-        const glm::dvec3 along = curves_[0].derivative(u);
+        const glm::dvec3 along = (*curves_)[0].derivative(u);
         const double alongLen = glm::length(along);
         if (alongLen > 1e-300) return along / alongLen;
         return startToEnd_.at(u);
@@ -132,14 +145,15 @@ glm::dvec3 ViewCurve::at(double u) const {
     if (u <= 0.0) return startToEnd_.from();
     if (u >= 1.0) return startToEnd_.at(1.0);
     // De Casteljau with slerp: level 1 on precomputed arcs, then two more levels.
-    const glm::dvec3 a = legs_[0].at(u), b = legs_[1].at(u), c = legs_[2].at(u);
+    const std::array<GreatCircleArc, 3>& legs = *legs_;
+    const glm::dvec3 a = legs[0].at(u), b = legs[1].at(u), c = legs[2].at(u);
     const glm::dvec3 ab = slerp(a, b, u), bc = slerp(b, c, u);
     return slerp(ab, bc, u);
 }
 
 bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
     const double maxY = std::sqrt(std::max(0.0, 1.0 - sineLimit * sineLimit));
-    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && curves_.empty()))
+    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && !curves_))
         return startToEnd_.maxAbsY() < maxY;
     if (mode_ == ViewInterpolation::LookAt) {
         constexpr int kSamples = 32;
@@ -156,7 +170,7 @@ bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
     }
     // |D'(u)| <= 3 * (largest control leg angle): between two samples 1/16 apart the direction
     // moves at most that / 16, so a sample farther than half of it from the zone is safe.
-    const double legMax = std::max({legs_[0].angle(), legs_[1].angle(), legs_[2].angle()});
+    const double legMax = std::max({(*legs_)[0].angle(), (*legs_)[1].angle(), (*legs_)[2].angle()});
     const double margin = 3.0 * legMax / 32.0;
     const double limitAngle = std::asin(std::min(1.0, sineLimit));
     for (int k = 0; k <= 16; ++k) {
@@ -168,7 +182,7 @@ bool ViewCurve::staysAwayFromVertical(double sineLimit) const {
 }
 
 glm::dvec3 ViewCurve::transport(const glm::dvec3& v, double u, const glm::dvec3& directionAtU) const {
-    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && curves_.empty()))
+    if (mode_ == ViewInterpolation::Slerp || (mode_ == ViewInterpolation::LookAt && !curves_))
         return startToEnd_.rotate(v, u);
     return rotateMinimal(v, startToEnd_.from(), directionAtU);
 }

@@ -12,7 +12,8 @@ namespace campath {
 // Arc length s(u) of one Hermite segment and its inverse u(s), by one of the methods:
 //  Accurate: adaptive Gauss-Kronrod (7/15) on pieces of u, each piece's error estimate below
 //            1e-13 of the segment's control-polygon length; the inverse is a quintic Hermite
-//            guess (from ds/du and d2s/du2 at the breakpoints) refined by safeguarded Chebyshev
+//            guess (from ds/du and d2s/du2 at the breakpoints, formed when a piece is searched
+//            into: the table keeps only the breakpoints' values, 40 bytes each) refined by safeguarded Chebyshev
 //            steps (Newton plus the second-order term) on a 5-point Gauss-Legendre integral from
 //            the nearer breakpoint.
 //            Robust where |C'| -> 0 (cusps, zero tangents): the iteration falls back to bisection.
@@ -50,29 +51,29 @@ public:
     // table: the hint can then be read before the table object itself).
     struct MemoryHint {
         const char* entries = nullptr;
-        const char* guesses = nullptr;
-        std::uint32_t entryBytes = 0, guessBytes = 0;
+        const char* slopes = nullptr;
+        std::uint32_t entryBytes = 0, slopeBytes = 0;
     };
     MemoryHint memoryHint() const {
-        return {reinterpret_cast<const char*>(entries_.data()), reinterpret_cast<const char*>(guesses_.data()),
+        return {reinterpret_cast<const char*>(entries_.data()), reinterpret_cast<const char*>(slopes_.data()),
                 static_cast<std::uint32_t>(std::min(entries_.size() * sizeof(Entry), kPrefetchBytes)),
-                static_cast<std::uint32_t>(std::min(guesses_.size() * sizeof(Guess), kPrefetchBytes))};
+                static_cast<std::uint32_t>(std::min(slopes_.size() * sizeof(Slope), kPrefetchBytes))};
     }
     // Ask the cache for the memory of a table ahead of parameterAt() (a hint, no effect on
     // results): otherwise each step of the binary search may wait for another cache miss.
     static void prefetch(const MemoryHint& hint) {
         for (std::uint32_t b = 0; b < hint.entryBytes; b += 64) __builtin_prefetch(hint.entries + b);
-        for (std::uint32_t b = 0; b < hint.guessBytes; b += 64) __builtin_prefetch(hint.guesses + b);
+        for (std::uint32_t b = 0; b < hint.slopeBytes; b += 64) __builtin_prefetch(hint.slopes + b);
     }
 
     ArcLengthMethod method() const { return method_; }
-    // Number of stored breakpoints (16 bytes each, plus 48 per piece for Accurate).
+    // Number of stored breakpoints (16 bytes each, plus 24 for Accurate).
     std::size_t entryCount() const { return entries_.size(); }
 
 private:
 
     // Midpoint / Variance: depth-first adaptive subdivision into chords.
-    // assign()'s work, into entries_ and guesses_ as they are (assign gives them scratch memory).
+    // assign()'s work, into entries_ and slopes_ as they are (assign gives them scratch memory).
     void build(const HermiteSegment& curve, const PathSettings& settings);
     void buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings);
 
@@ -89,9 +90,16 @@ private:
         double bend;   // d2u/ds2 = -(C'.C'') / |C'|^4 (0 where speed is ~0)
     };
     static Breakpoint accurateBreakpoint(const HermiteSegment& curve, double u, double s);
-    // Append breakpoint b (after `previous`, the last one appended) and the guess of the piece
-    // between them.
-    void appendAccurate(const Breakpoint& previous, const Breakpoint& b);
+    // Append breakpoint b: its entry and its slope.
+    void appendAccurate(const Breakpoint& b);
+
+    // Accurate: the derivatives of u(s) at breakpoint k (parallel to entries_): what the guess of
+    // the pieces on either side of it is formed from.
+    struct Slope {
+        double speed;         // |C'(u)| = ds/du (>= 0)
+        double inverseSpeed;  // 1 / speed (0 where speed is 0)
+        double bend;          // d2u/ds2 (0 where speed is ~0)
+    };
 
     // Accurate: the inverse's initial guess for the piece [entries_[k], entries_[k + 1]], in the
     // piece's normalised coordinates x = (s - s_k) / (s_k+1 - s_k), u = u_k + h clamp(g(x), 0, 1),
@@ -102,9 +110,12 @@ private:
         double inverseDs;  // 1 / (s_k+1 - s_k)
         double q[5];       // q1 .. q5
     };
+    // The guess of the piece from (e0, s0) to (e1, s1): a few multiplications and two divisions,
+    // the same bits whenever it is formed.
+    static Guess guessOf(const Entry& e0, const Slope& s0, const Entry& e1, const Slope& s1);
 
     std::vector<Entry> entries_;
-    std::vector<Guess> guesses_;  // one per piece (Accurate only)
+    std::vector<Slope> slopes_;  // one per breakpoint (Accurate only)
     double length_ = 0.0;
     double jerk_ = 0.0;  // |d3C/du3| (constant along a cubic), for the inverse's error bound
     ArcLengthMethod method_ = ArcLengthMethod::Accurate;

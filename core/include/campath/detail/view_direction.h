@@ -1,5 +1,6 @@
 #pragma once
-#include <vector>
+#include <array>
+#include <memory>
 
 #include <glm/vec3.hpp>
 
@@ -69,6 +70,11 @@ glm::dvec3 rotateMinimal(const glm::dvec3& v, const glm::dvec3& from, const glm:
 class ViewCurve {
 public:
     ViewCurve() = default;
+    // Copies hold their own copy of the Smooth legs or LookAt curves.
+    ViewCurve(const ViewCurve& other);
+    ViewCurve& operator=(const ViewCurve& other);
+    ViewCurve(ViewCurve&&) noexcept = default;
+    ViewCurve& operator=(ViewCurve&&) noexcept = default;
     // Slerp or Smooth (a LookAt mode passed here behaves as Slerp: use the other constructor).
     ViewCurve(ViewInterpolation mode, const glm::dvec3& before, const glm::dvec3& start,
               const glm::dvec3& end, const glm::dvec3& after);
@@ -86,7 +92,7 @@ public:
     // True for LookAt: lookAtPoint() is defined.
     bool followsPoint() const { return mode_ == ViewInterpolation::LookAt; }
     // LookAt only: the look-at point L(u) (scene units).
-    glm::dvec3 lookAtPoint(double u) const { return curves_[1].position(u); }
+    glm::dvec3 lookAtPoint(double u) const { return (*curves_)[1].position(u); }
 
     // Unit view direction at u in [0, 1].
     glm::dvec3 at(double u) const;
@@ -109,12 +115,11 @@ public:
 private:
     ViewInterpolation mode_ = ViewInterpolation::Slerp;
     GreatCircleArc startToEnd_;          // D_i -> D_{i+1}
-    // Smooth only (empty for Slerp, which keeps a baked segment small): D_i -> X_i, X_i -> Y_i,
-    // Y_i -> D_{i+1}.
-    // (D_i itself is startToEnd_.from().)
-    std::vector<GreatCircleArc> legs_;
-    // LookAt only: the position curve C and the look-at curve L.
-    std::vector<HermiteSegment> curves_;
+    // Smooth only (null for Slerp and LookAt: on the heap, so that a Slerp segment pays 8 bytes
+    // for it): D_i -> X_i, X_i -> Y_i, Y_i -> D_{i+1}. (D_i itself is startToEnd_.from().)
+    std::unique_ptr<const std::array<GreatCircleArc, 3>> legs_;
+    // LookAt only (else null): the position curve C and the look-at curve L.
+    std::unique_ptr<const std::array<HermiteSegment, 2>> curves_;
 };
 
 }  // namespace campath
