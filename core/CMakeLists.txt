@@ -29,6 +29,7 @@ add_library(campath STATIC
   src/document_validation.cpp
   src/frame_sampling.cpp
   src/hermite_segment.cpp
+  src/huge_pages.cpp
   src/keyframe_list.cpp
   src/parallel_for.cpp
   src/path_settings.cpp

@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "campath/detail/huge_pages.h"
 #include "campath/detail/parallel_for.h"
 #include "campath/detail/timing_solve.h"
 #include "campath/bake_budget.h"
@@ -275,10 +276,18 @@ void CameraPath::rebuild(const Document& document) {
     const std::size_t n = keys.size();
     // resize, not assign: a re-bake reuses the segments' arc-length tables and their memory
     // (bakeKey, bakeGeometry, bakeTiming, solveRuns and bakeFrames set every field).
+    // Large arrays on huge pages (a fresh 4 KiB page costs a fault: most of a big bake's time).
+    const std::size_t bakedSegments = n > 1 ? (settings_.closed ? n : n - 1) : 0;
+    reserveHuge(keys_, n);
+    reserveHuge(keyTiming_, n);
+    reserveHuge(lookAts_, n);
+    reserveHuge(segments_, bakedSegments);
+    reserveHuge(segmentTiming_, bakedSegments);
+    reserveHuge(tableHints_, bakedSegments);
     keys_.resize(n);
     keyTiming_.resize(n);
     lookAts_.resize(n);
-    segments_.resize(n > 1 ? (settings_.closed ? n : n - 1) : 0);
+    segments_.resize(bakedSegments);
     segmentTiming_.resize(segments_.size());
     smoothRates_.assign(settings_.viewInterpolation != ViewInterpolation::Slerp ? segments_.size() : 0, SmoothRates{});
     tableHints_.resize(segments_.size());

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campath/atomic_file.h"
+#include "campath/detail/huge_pages.h"
 #include "campath/document_validation.h"
 
 namespace campath {
@@ -583,7 +585,7 @@ private:
             keys.clear();
             // Room for as many keys as the text could hold (a valid keyframe takes at least 64
             // bytes): pages of it that are never written are never resident.
-            keys.reserve(std::min<std::size_t>(textBytes_ / 64, kMaxKeyframes));
+            reserveHuge(keys, std::min<std::size_t>(textBytes_ / 64, kMaxKeyframes));
             keyCount = 0;
             keyReader_.clear();
         } else if (!inKeyframes()) {
@@ -727,7 +729,12 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         // Read while parsing (SceneSax): their diagnostics come after the root's, as they always did.
         result.diagnostics.insert(result.diagnostics.end(), keyDiagnostics.begin(), keyDiagnostics.end());
         keys = std::move(sax.keys);
-        if (keys.capacity() > keys.size()) keys.shrink_to_fit();  // the estimate's or the growth's spare room
+        if (keys.capacity() > keys.size()) {  // the estimate's or the growth's spare room
+            std::vector<Keyframe> exact;
+            reserveHuge(exact, keys.size());
+            exact.assign(std::make_move_iterator(keys.begin()), std::make_move_iterator(keys.end()));
+            keys = std::move(exact);
+        }
     }
     if (hasErrors(result.diagnostics)) return result;
     doc.keyframes = KeyframeList(std::move(keys));
@@ -765,12 +772,14 @@ LoadResult loadSceneFile(const std::string& path) {
     // buffer is not zero-filled first (read() writes every byte that is used).
     std::size_t capacity = std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), kMaxSceneFileBytes) + 1;
     std::unique_ptr<char[]> text(new char[capacity]);
+    adviseHugePages(text.get(), capacity);
     std::size_t got = 0;
     for (;;) {
         if (got == capacity) {
             if (capacity > kMaxSceneFileBytes) break;
             const std::size_t larger = std::min(capacity * 2, kMaxSceneFileBytes + 1);
             std::unique_ptr<char[]> grown(new char[larger]);
+            adviseHugePages(grown.get(), larger);
             std::memcpy(grown.get(), text.get(), got);
             text = std::move(grown);
             capacity = larger;
