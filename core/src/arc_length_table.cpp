@@ -165,7 +165,9 @@ void ArcLengthTable::appendAccurate(const Breakpoint& b) {
     slopes_.push_back({b.speed, b.inverseSpeed, b.bend});
 }
 
-ArcLengthTable::Guess ArcLengthTable::guessOf(const Entry& e0, const Slope& s0, const Entry& e1, const Slope& s1) {
+// Inlined into parameterAt, its only caller (on the hot path of evaluate).
+[[gnu::always_inline]] inline ArcLengthTable::Guess ArcLengthTable::guessOf(const Entry& e0, const Slope& s0,
+                                                                           const Entry& e1, const Slope& s1) {
     const double h = e1.u - e0.u;
     const double ds = e1.s - e0.s;
     Guess g{0.0, {1.0, 0.0, 0.0, 0.0, 0.0}};  // u linear in s
