@@ -113,6 +113,10 @@ if(XVFB_RUN)
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/orbit_pick_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE} ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties("gui: New orbit's Pick in scene: a click on the ground is the saved centre; Esc cancels a pick"
       PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+    add_test(NAME "gui: Edit > Transform selection... 90 degrees: every key rotated about the selection's centre"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/transform_rotate_test.sh $<TARGET_FILE:camera-editor> ${GUI_SCENE})
+    set_tests_properties("gui: Edit > Transform selection... 90 degrees: every key rotated about the selection's centre"
+      PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
     add_test(NAME "gui: File > Import into a new document, Ctrl+Z undoes it in one step"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_test.sh $<TARGET_FILE:camera-editor> ${PROJECT_SOURCE_DIR}/assets/demo.json)
     set_tests_properties("gui: File > Import into a new document, Ctrl+Z undoes it in one step" PROPERTIES TIMEOUT 300 LABELS gui)
