@@ -79,6 +79,58 @@ std::vector<float> depthsOf(const std::vector<glm::vec3>& p, const app::SortView
     return d;
 }
 
+// The set-up the GL cases share: a W x H offscreen GL context, an initialised splat renderer, a
+// scratch folder, the background colour and the reference's test camera with its view and
+// projection (near 0.05, far 2000). start() fails the test case when GL or the renderer cannot
+// start; the destructor releases the renderer and the folder.
+struct GlSplatFixture {
+    const int W, H;
+    std::string error;
+    splattest::GlOffscreen gl;
+    app::SplatRenderer renderer;
+    const fs::path dir = workDir();
+    const glm::dvec3 bg{0.62, 0.71, 0.80};
+    const splatref::Camera cam;
+    const glm::mat4 view, proj;
+    bool started = false;
+
+    GlSplatFixture(int w, int h)
+        : W(w), H(h), gl(w, h, error), cam(splattest::testCamera(w, h)),
+          view(glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up))),
+          proj(glm::perspective(float(cam.fovy), float(w) / float(h), 0.05f, 2000.0f)) {}
+    ~GlSplatFixture() {
+        if (started) renderer.destroy();
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    void start() {
+        REQUIRE_MESSAGE(gl.ok(), error);
+        REQUIRE_MESSAGE(renderer.init(error), error);
+        started = true;
+    }
+    // `raw` written as the PLY `name` (SH degree `degree`), read back by the editor's loader,
+    // uploaded and sorted for `view`.
+    void show(const std::vector<splatref::RawSplat>& raw, int degree, const std::string& name) {
+        const fs::path file = dir / name;
+        splattest::writeSplatPly(file.string(), raw, degree);
+        const app::SceneModel m = loadSplats(file);
+        REQUIRE(renderer.upload(m.points, m.gaussians, error));
+        renderer.sortNow(view);
+    }
+    // One frame drawn over the background (resolution and detail as SplatRenderer::draw takes them).
+    std::vector<unsigned char> frame(float resolution = 1.0f, float detail = 1.0f) {
+        return frameFrom(view, resolution, detail);
+    }
+    // The same from another model-view `v`.
+    std::vector<unsigned char> frameFrom(const glm::mat4& v, float resolution = 1.0f, float detail = 1.0f) {
+        gl.clear(float(bg.r), float(bg.g), float(bg.b));
+        renderer.draw(v, proj, W, H, app::SplatMode::Splats, resolution, detail);
+        return gl.read();
+    }
+    // The background alone, as bytes.
+    std::vector<unsigned char> plain() const { return toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg)); }
+};
+
 }  // namespace
 
 TEST_CASE("sortBackToFront: the splats in front, farthest first, ties in index order (random inputs)") {
@@ -230,14 +282,8 @@ TEST_CASE("3DGS PLY: scale (exp), rotation (normalized, w first), opacity (sigmo
 }
 
 TEST_CASE("GL splats match the CPU reference rasterizer: PSNR >= 40 dB at 320x240") {
-    constexpr int W = 320, H = 240;
-    std::string error;
-    splattest::GlOffscreen gl(W, H, error);
-    REQUIRE_MESSAGE(gl.ok(), error);
-    app::SplatRenderer renderer;
-    REQUIRE_MESSAGE(renderer.init(error), error);
-    const fs::path dir = workDir();
-    const glm::dvec3 bg(0.62, 0.71, 0.80);
+    GlSplatFixture f(320, 240);
+    f.start();
     struct Case {
         const char* name;
         Kind kind;
@@ -254,34 +300,22 @@ TEST_CASE("GL splats match the CPU reference rasterizer: PSNR >= 40 dB at 320x24
         {"partly off screen", Kind::OffScreen, 300, 1},
         {"mixed, SH degree 3", Kind::Mixed, 400, 3},
     };
-    const splatref::Camera cam = splattest::testCamera(W, H);
-    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
-    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
     for (const Case& c : cases) {
         const std::string name = c.name;
         CAPTURE(name);
         const auto raw = splattest::makeScene(c.kind, c.count, c.degree, 1234);
-        const fs::path file = dir / (std::string("scene_") + std::to_string(int(c.kind)) + ".ply");
-        splattest::writeSplatPly(file.string(), raw, c.degree);
-        const app::SceneModel m = loadSplats(file);
-        REQUIRE(renderer.upload(m.points, m.gaussians, error));
-        renderer.sortNow(view);
-        gl.clear(float(bg.r), float(bg.g), float(bg.b));
-        renderer.draw(view, proj, W, H, app::SplatMode::Splats);
-        const std::vector<unsigned char> got = gl.read();
-        const std::vector<unsigned char> want = toBytes(splatref::render(raw, c.degree, cam, bg));
+        f.show(raw, c.degree, std::string("scene_") + std::to_string(int(c.kind)) + ".ply");
+        const std::vector<unsigned char> got = f.frame();
+        const std::vector<unsigned char> want = toBytes(splatref::render(raw, c.degree, f.cam, f.bg));
         const double db = psnr(got, want);
-        MESSAGE(name << ": " << db << " dB, " << renderer.stats().drawn << " of " << raw.size() << " splats sorted in");
+        MESSAGE(name << ": " << db << " dB, " << f.renderer.stats().drawn << " of " << raw.size() << " splats sorted in");
         CHECK(db >= 40.0);
         // Not a blank image: the splats changed many pixels from the background.
-        const std::vector<unsigned char> plain = toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg));
-        CHECK(psnr(got, plain) < 30.0);
-        CHECK_FALSE(renderer.stats().orderStale);
-        maybeWritePng(std::string("gl_") + std::to_string(int(c.kind)), got, W, H);
-        maybeWritePng(std::string("ref_") + std::to_string(int(c.kind)), want, W, H);
+        CHECK(psnr(got, f.plain()) < 30.0);
+        CHECK_FALSE(f.renderer.stats().orderStale);
+        maybeWritePng(std::string("gl_") + std::to_string(int(c.kind)), got, f.W, f.H);
+        maybeWritePng(std::string("ref_") + std::to_string(int(c.kind)), want, f.W, f.H);
     }
-    renderer.destroy();
-    fs::remove_all(dir);
 }
 
 TEST_CASE("GL splats placed by a scaled, turned model matrix (Z up, scale 2.5, translate) match the reference") {
@@ -353,36 +387,19 @@ TEST_CASE("GL splats placed by a scaled, turned model matrix (Z up, scale 2.5, t
 TEST_CASE("reduced resolution (while flying): half-size splats blended over the frame stay close to the reference") {
     // Drawn at 160 x 120 and blended, linearly filtered, over a 320 x 240 background: not the
     // reference's pixels, but close (edges blur), and the background outside the splats untouched.
-    constexpr int W = 320, H = 240;
-    std::string error;
-    splattest::GlOffscreen gl(W, H, error);
-    REQUIRE_MESSAGE(gl.ok(), error);
-    app::SplatRenderer renderer;
-    REQUIRE_MESSAGE(renderer.init(error), error);
-    const fs::path dir = workDir();
-    const glm::dvec3 bg(0.62, 0.71, 0.80);
-    const splatref::Camera cam = splattest::testCamera(W, H);
-    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
-    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    GlSplatFixture f(320, 240);
+    f.start();
     const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 777);
-    const fs::path file = dir / "reduced.ply";
-    splattest::writeSplatPly(file.string(), raw, 3);
-    const app::SceneModel m = loadSplats(file);
-    REQUIRE(renderer.upload(m.points, m.gaussians, error));
-    renderer.sortNow(view);
-    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, cam, bg));
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f);
-    const std::vector<unsigned char> full = gl.read();
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(view, proj, W, H, app::SplatMode::Splats, 0.5f);
-    const std::vector<unsigned char> half = gl.read();
+    f.show(raw, 3, "reduced.ply");
+    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, f.cam, f.bg));
+    const std::vector<unsigned char> full = f.frame(1.0f);
+    const std::vector<unsigned char> half = f.frame(0.5f);
     const double dbFull = psnr(full, want), dbHalf = psnr(half, want);
     MESSAGE("full " << dbFull << " dB, half resolution " << dbHalf << " dB");
     CHECK(dbFull >= 40.0);
     CHECK(dbHalf >= 24.0);
     CHECK(dbHalf < dbFull);  // the reduced path was taken
-    const std::vector<unsigned char> plain = toBytes(std::vector<glm::dvec3>(std::size_t(W) * H, bg));
+    const std::vector<unsigned char> plain = f.plain();
     CHECK(psnr(half, plain) < 30.0);
     // Pixels the splats leave alone keep the background exactly (the low-resolution frame is
     // cleared to transparent); those within ~2 px of a splat's edge take some of its blur, which
@@ -396,31 +413,16 @@ TEST_CASE("reduced resolution (while flying): half-size splats blended over the 
     CHECK(total > 0);
     MESSAGE(same << " of " << total << " background pixels kept exactly");
     CHECK(double(same) >= 0.7 * double(total));
-    maybeWritePng("reduced_half", half, W, H);
-    renderer.destroy();
-    fs::remove_all(dir);
+    maybeWritePng("reduced_half", half, f.W, f.H);
 }
 
 TEST_CASE("detail while flying: draw(..., detail) draws exactly the most important splats, in order") {
     // detail 0.25 of the mixed scene must be the reference's picture of the 100 splats with the
     // largest opacity x area (two largest axes): the subset is right and still sorted.
-    constexpr int W = 320, H = 240;
-    std::string error;
-    splattest::GlOffscreen gl(W, H, error);
-    REQUIRE_MESSAGE(gl.ok(), error);
-    app::SplatRenderer renderer;
-    REQUIRE_MESSAGE(renderer.init(error), error);
-    const fs::path dir = workDir();
-    const glm::dvec3 bg(0.62, 0.71, 0.80);
-    const splatref::Camera cam = splattest::testCamera(W, H);
-    const glm::mat4 view = glm::lookAt(glm::vec3(cam.eye), glm::vec3(cam.target), glm::vec3(cam.up));
-    const glm::mat4 proj = glm::perspective(float(cam.fovy), float(W) / H, 0.05f, 2000.0f);
+    GlSplatFixture f(320, 240);
+    f.start();
     const auto raw = splattest::makeScene(Kind::Mixed, 400, 3, 4242);
-    const fs::path file = dir / "detail.ply";
-    splattest::writeSplatPly(file.string(), raw, 3);
-    const app::SceneModel m = loadSplats(file);
-    REQUIRE(renderer.upload(m.points, m.gaussians, error));
-    renderer.sortNow(view);
+    f.show(raw, 3, "detail.ply");
     const auto importance = [](const splatref::RawSplat& s) {
         glm::dvec3 e = glm::exp(s.logScale);
         std::sort(&e[0], &e[0] + 3);
@@ -429,68 +431,51 @@ TEST_CASE("detail while flying: draw(..., detail) draws exactly the most importa
     std::vector<splatref::RawSplat> byImportance = raw;
     std::stable_sort(byImportance.begin(), byImportance.end(),
                      [&](const splatref::RawSplat& a, const splatref::RawSplat& b) { return importance(a) > importance(b); });
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(view, proj, W, H, app::SplatMode::Splats);
-    const std::vector<unsigned char> all = gl.read();
-    const std::size_t inFront = renderer.stats().drawn;
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f, 1.0f);
-    CHECK(gl.read() == all);  // detail 1 is the full frame
-    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, cam, bg));
+    const std::vector<unsigned char> all = f.frame();
+    const std::size_t inFront = f.renderer.stats().drawn;
+    CHECK(f.frame(1.0f, 1.0f) == all);  // detail 1 is the full frame
+    const std::vector<unsigned char> want = toBytes(splatref::render(raw, 3, f.cam, f.bg));
     double previous = 99.0;
     for (const float detail : {0.5f, 0.25f}) {
         CAPTURE(detail);
         const std::size_t keep = app::splatDetailKeep(raw.size(), detail);
         const std::vector<splatref::RawSplat> top(byImportance.begin(), byImportance.begin() + std::ptrdiff_t(keep));
-        gl.clear(float(bg.r), float(bg.g), float(bg.b));
-        renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f, detail);
-        const std::vector<unsigned char> got = gl.read();
-        CHECK(renderer.stats().drawn <= keep);
-        CHECK(renderer.stats().drawn < inFront);
-        const double dbSubset = psnr(got, toBytes(splatref::render(top, 3, cam, bg)));
+        const std::vector<unsigned char> got = f.frame(1.0f, detail);
+        CHECK(f.renderer.stats().drawn <= keep);
+        CHECK(f.renderer.stats().drawn < inFront);
+        const double dbSubset = psnr(got, toBytes(splatref::render(top, 3, f.cam, f.bg)));
         const double dbAll = psnr(got, want);
-        MESSAGE("detail " << detail << ": " << renderer.stats().drawn << " of " << inFront << " splats, " << dbSubset
+        MESSAGE("detail " << detail << ": " << f.renderer.stats().drawn << " of " << inFront << " splats, " << dbSubset
                           << " dB against the reference of those, " << dbAll << " dB against all");
         CHECK(dbSubset >= 40.0);
         CHECK(dbAll < previous);  // fewer splats, further from the full picture
         previous = dbAll;
         // The first detail frame thinned the full order; once the subset's own worker has sorted
         // it for this view, the same picture from that order.
-        const std::size_t sorts = renderer.stats().sorts;
-        renderer.waitForSort();
-        CHECK(renderer.stats().sorts == sorts + 1);
-        gl.clear(float(bg.r), float(bg.g), float(bg.b));
-        renderer.draw(view, proj, W, H, app::SplatMode::Splats, 1.0f, detail);
-        CHECK(gl.read() == got);
-        maybeWritePng("detail_" + std::to_string(int(detail * 100)), got, W, H);
+        const std::size_t sorts = f.renderer.stats().sorts;
+        f.renderer.waitForSort();
+        CHECK(f.renderer.stats().sorts == sorts + 1);
+        CHECK(f.frame(1.0f, detail) == got);
+        maybeWritePng("detail_" + std::to_string(int(detail * 100)), got, f.W, f.H);
     }
     // Back to all: the whole order again.
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(view, proj, W, H, app::SplatMode::Splats);
-    CHECK(gl.read() == all);
-    CHECK(renderer.stats().drawn == inFront);
+    CHECK(f.frame() == all);
+    CHECK(f.renderer.stats().drawn == inFront);
     // Fly 40 degrees around the target with detail frames (only the subset is sorted meanwhile),
     // then stop: the full frame there is the exact one (it waits for a full order), not one drawn
     // in the order from before the flight.
-    glm::mat4 moved = view;
+    glm::mat4 moved = f.view;
     for (int step = 1; step <= 8; ++step) {
-        const glm::vec3 target(cam.target);
-        moved = glm::lookAt(target + glm::angleAxis(glm::radians(5.0f * step), glm::vec3(cam.up)) * (glm::vec3(cam.eye) - target),
-                            target, glm::vec3(cam.up));
-        gl.clear(float(bg.r), float(bg.g), float(bg.b));
-        renderer.draw(moved, proj, W, H, app::SplatMode::Splats, 1.0f, 0.25f);
-        renderer.waitForSort();
+        const glm::vec3 target(f.cam.target);
+        moved = glm::lookAt(target + glm::angleAxis(glm::radians(5.0f * step), glm::vec3(f.cam.up)) * (glm::vec3(f.cam.eye) - target),
+                            target, glm::vec3(f.cam.up));
+        f.frameFrom(moved, 1.0f, 0.25f);
+        f.renderer.waitForSort();
     }
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(moved, proj, W, H, app::SplatMode::Splats);
-    const std::vector<unsigned char> stopped = gl.read();
-    renderer.sortNow(moved);
-    gl.clear(float(bg.r), float(bg.g), float(bg.b));
-    renderer.draw(moved, proj, W, H, app::SplatMode::Splats);
-    CHECK(stopped == gl.read());
+    const std::vector<unsigned char> stopped = f.frameFrom(moved);
+    f.renderer.sortNow(moved);
+    CHECK(stopped == f.frameFrom(moved));
     CHECK(stopped != all);  // the view did move
-    renderer.destroy();
-    fs::remove_all(dir);
 }
 
 TEST_CASE("SplatLayer::setMovingBudget: moving frames draw at most the budget, a still frame all of them") {

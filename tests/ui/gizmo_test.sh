@@ -18,13 +18,11 @@ cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
 work=$1 editor=$2 here=$3
-log() { echo "gizmo_test: $*"; }
-capture() { ffmpeg -loglevel error -y -f x11grab -draw_mouse 0 -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"; }
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-trap 'kill "$pid" 2>/dev/null || true' EXIT
-wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
-sleep 2
+GUI_TEST_NAME=gizmo_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+capture() { gui_capture "$1" 0; }
+gui_start "$editor" "$work/scene.json"
 xdotool mousemove --window "$wid" 469 278; sleep 0.5   # over the 3D view: it has the keyboard
 xdotool key ctrl+a; sleep 1
 xdotool mousemove --window "$wid" 1270 712; sleep 1    # away: no hover highlight on the gizmo
@@ -42,14 +40,8 @@ sleep 0.5
 capture "$work/dragging.png"
 xdotool mouseup 1; sleep 0.7
 log "dragged the arrow 80 px"
-before=$(stat -c %Y.%s "$work/scene.json")
-xdotool key ctrl+s
-for i in $(seq 1 100); do [ "$(stat -c %Y.%s "$work/scene.json")" != "$before" ] && break; sleep 0.2; done
-sleep 0.5
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
-trap - EXIT
+gui_save "$work/scene.json"
+gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
 timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here"

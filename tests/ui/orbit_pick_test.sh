@@ -20,23 +20,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2
-log() { echo "orbit_pick_test: $*"; }
-capture() {
-  if command -v ffmpeg > /dev/null; then
-    ffmpeg -loglevel error -y -f x11grab -draw_mouse 0 -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"
-  fi
-}
-save() {  # Ctrl+S and wait until the file changed
-  local before; before=$(stat -c %Y.%s.%i "$work/scene.json")
-  sleep 1.1  # a new mtime second
-  xdotool key ctrl+s
-  for i in $(seq 1 100); do
-    [ "$(stat -c %Y.%s.%i "$work/scene.json")" != "$before" ] && break
-    sleep 0.2
-  done
-  sleep 0.5
-}
+work=$1 editor=$2 here=$3
+GUI_TEST_NAME=orbit_pick_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+capture() { gui_capture "$1" 0; }
+save() { gui_save "$work/scene.json"; }
 # The 3D view's rectangle in the default layout (same window size, 1280x720).
 "$editor" --screenshot "$work/layout.png" --frames 3 --look-through "$work/scene.json" | grep '^viewport ' > "$work/viewport.txt"
 log "$(cat "$work/viewport.txt")"
@@ -46,11 +35,7 @@ read -r _ vx vy vw vh < "$work/viewport.txt"
 px=$(python3 -c "print(round($vx + 0.32 * $vw))") py=$(python3 -c "print(round($vy + 0.94 * $vh))")
 qx=$(python3 -c "print(round($vx + 0.96 * $vw))") qy=$py
 echo "$px $py $qx $qy" > "$work/pixel.txt"
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-trap 'kill "$pid" 2>/dev/null || true' EXIT
-wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
-sleep 2
+gui_start "$editor" "$work/scene.json"
 xdotool mousemove --window "$wid" 1270 712; sleep 0.3
 xdotool key ctrl+u; sleep 0.5
 save
@@ -86,14 +71,10 @@ xdotool mousemove --window "$wid" "$qx" "$qy"; sleep 0.5; xdotool click 1; sleep
 xdotool mousemove --window "$wid" 504 406; sleep 0.5; xdotool click 1; sleep 0.8
 save
 log "Look at one point: Pick, Esc, a click in the view, Apply, saved"
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-if kill -0 "$pid" 2>/dev/null; then log "the editor did not quit"; cat "$work/editor.log"; exit 1; fi
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
-trap - EXIT
+gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here"
 if [ -n "$shots" ]; then
   for f in dialog waiting picked lookat lookat_waiting cancelled; do cp "$work/$f.png" "$shots/orbit_pick_$f.png" 2>/dev/null || true; done
 fi

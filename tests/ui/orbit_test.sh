@@ -17,19 +17,12 @@ export XDG_CONFIG_HOME="$work/config"
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2
-log() { echo "orbit_test: $*"; }
-capture() {
-  xdotool mousemove --window "$wid" 1270 712; sleep 1
-  if command -v ffmpeg > /dev/null; then
-    ffmpeg -loglevel error -y -f x11grab -draw_mouse 0 -video_size 1280x720 -i "$DISPLAY" -frames:v 1 "$1"
-  fi
-}
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-trap 'kill "$pid" 2>/dev/null || true' EXIT
-wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
-sleep 2
+work=$1 editor=$2 here=$3
+GUI_TEST_NAME=orbit_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+capture() { xdotool mousemove --window "$wid" 1270 712; sleep 1; gui_capture "$1" 0; }
+gui_start "$editor" "$work/scene.json"
 # The Edit menu (menu bar y 0..21, "Edit" at x ~45); its items 20 px apart from y 37, a separator
 # adds 5: Undo 37, Redo 57, Insert from view 82, Update 102, Insert on the path 122, Insert empty
 # 142, Select all 167 ... Set for selection 327, Transform selection... 347, New orbit... 372,
@@ -42,21 +35,12 @@ xdotool mousemove --window "$wid" 640 360; sleep 0.3
 xdotool key Return; sleep 1
 capture "$work/orbit.png"
 log "pressed Enter"
-before=$(stat -c %Y.%s "$work/scene.json")
-xdotool key ctrl+s
-for i in $(seq 1 100); do
-  [ "$(stat -c %Y.%s "$work/scene.json")" != "$before" ] && break
-  sleep 0.2
-done
-sleep 0.5
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-if kill -0 "$pid" 2>/dev/null; then log "the editor did not quit"; cat "$work/editor.log"; exit 1; fi
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
-trap - EXIT
+gui_save "$work/scene.json"
+gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
+here=$(cd "$(dirname "$0")" && pwd)
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here"
 if [ -n "$shots" ]; then cp "$work"/dialog.png "$work"/orbit.png "$shots"/ 2>/dev/null || true; fi
 "$editor" sample "$work/scene.json" --fps 30 > "$work/sample.csv"
 

@@ -16,13 +16,11 @@ export XDG_CONFIG_HOME="$work/config"
 cat > "$work/drive.sh" <<'DRIVE'
 #!/usr/bin/env bash
 set -euo pipefail
-work=$1 editor=$2
-log() { echo "transform_rotate_test: $*"; }
-"$editor" "$work/scene.json" > "$work/editor.log" 2>&1 &
-pid=$!
-trap 'kill "$pid" 2>/dev/null || true' EXIT
-wid=$(timeout 60 xdotool search --sync --name 'camera-editor' | head -1)
-sleep 2
+work=$1 editor=$2 here=$3
+GUI_TEST_NAME=transform_rotate_test
+source "$here/../support/gui_driver.sh"
+log() { gui_log "$@"; }
+gui_start "$editor" "$work/scene.json"
 xdotool mousemove --window "$wid" 469 278; sleep 0.5; xdotool key ctrl+a; sleep 0.5
 # Edit > Transform selection... (y 347, see orbit_test.sh); the modal is centred: its angle field
 # at 510,354, Apply at 413,458 and Close at 464,458 in the default 1280x720 layout.
@@ -33,22 +31,12 @@ xdotool key ctrl+a; sleep 0.2; xdotool type --delay 80 "90"; sleep 0.3; xdotool 
 xdotool mousemove --window "$wid" 413 458; sleep 0.5; xdotool click 1; sleep 0.8
 xdotool mousemove --window "$wid" 464 458; sleep 0.5; xdotool click 1; sleep 0.8
 log "rotated by 90 degrees"
-before=$(stat -c %Y.%s "$work/scene.json")
-sleep 1.1
-xdotool key ctrl+s
-for i in $(seq 1 100); do
-  [ "$(stat -c %Y.%s "$work/scene.json")" != "$before" ] && break
-  sleep 0.2
-done
-sleep 0.5
-xdotool key ctrl+q
-for i in $(seq 1 150); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
-if kill -0 "$pid" 2>/dev/null; then log "the editor did not quit"; cat "$work/editor.log"; exit 1; fi
-wait "$pid" || { log "the editor exited with an error"; cat "$work/editor.log"; exit 1; }
-trap - EXIT
+gui_save "$work/scene.json"
+gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
-timeout 240 "$(dirname "$0")/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor"
+here=$(cd "$(dirname "$0")" && pwd)
+timeout 240 "$here/../support/with_xvfb.sh" "$work/drive.sh" "$work" "$editor" "$here"
 
 python3 - "$work/original.json" "$work/scene.json" <<'PY'
 import json, math, sys
