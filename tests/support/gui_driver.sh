@@ -6,6 +6,7 @@
 #                               leaves the mouse cursor out
 #   gui_browse PATH             type PATH into the file browser's focused path field, Enter
 #   gui_save FILE               Ctrl+S and wait until FILE was rewritten
+#   gui_wait_file FILE [S]      wait up to S seconds (default 30) until FILE exists; fails if not
 #   gui_quit                    Ctrl+Q and wait for a clean exit (fails on a non-zero status)
 #   gui_drag X0 Y0 X1 Y1 [STEPS] [MODS]  left drag in STEPS moves, with MODS (e.g. shift) held
 gui_log() { echo "${GUI_TEST_NAME:-gui}: $*"; }
@@ -31,6 +32,11 @@ gui_save() {
     sleep 0.2
   done
   sleep 0.5
+}
+gui_wait_file() {
+  local tries=$(( ${2:-30} * 5 ))
+  for _ in $(seq 1 "$tries"); do [ -e "$1" ] && { sleep 0.3; return 0; }; sleep 0.2; done
+  return 1
 }
 gui_quit() {
   xdotool key ctrl+q

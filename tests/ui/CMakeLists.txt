@@ -26,7 +26,7 @@ if(XVFB_RUN)
   if(PYTHON3)  # issue 21: a 3DGS scene in --screenshot (as splats, as points) and in render --scene
     add_test(NAME "gui: a splat scene as splats and as points (screenshot) and in render --scene"
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/splat_view_test.sh $<TARGET_FILE:camera-editor> ${CMAKE_CURRENT_BINARY_DIR}/splat_view)
-    set_tests_properties("gui: a splat scene as splats and as points (screenshot) and in render --scene" PROPERTIES TIMEOUT 300 LABELS gui)
+    set_tests_properties("gui: a splat scene as splats and as points (screenshot) and in render --scene" PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
   endif()
   add_test(NAME "gui: bench 1000 keyframes"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:camera-editor> $<TARGET_FILE:make_scene>

@@ -19,7 +19,7 @@ GUI_TEST_NAME=import_test
 source "$here/../support/gui_driver.sh"
 log() { gui_log "$@"; }
 gui_start "$editor"
-saveAs() { xdotool mousemove 640 400; sleep 0.3; xdotool key ctrl+s; sleep 1.5; gui_browse "$1"; }
+saveAs() { xdotool mousemove 640 400; sleep 0.3; xdotool key ctrl+s; sleep 1.5; gui_browse "$1"; gui_wait_file "$1" || true; }
 xdotool mousemove 20 10 click 1     # File
 sleep 1
 xdotool mousemove 40 168 click 1    # Import... (under New, Open..., Open recent, Open scene..., Save, Save As...)
@@ -30,8 +30,7 @@ saveAs "$work/imported.json"
 cp "$work/imported.json" "$work/first.json"
 xdotool key ctrl+z
 sleep 1
-xdotool key ctrl+s
-sleep 1.5
+gui_save "$work/imported.json"
 gui_quit
 DRIVE
 chmod +x "$work/drive.sh"
