@@ -49,10 +49,21 @@ bool escapeCloses(EditorState& s, bool focused) {
 
 bool enterPressed() { return ImGui::IsKeyPressed(ImGuiKey_Enter) || ImGui::IsKeyPressed(ImGuiKey_KeypadEnter); }
 
-void drawOrbit(EditorState& s, OrbitDialog& d) {
-    ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_Appearing);
+// Begin one of these tool windows (End is the caller's): floating, not modal (the 3D view stays
+// usable for Pick in scene), centred when it appears, and with an opaque background -- the
+// style's window background is transparent for the docked panels (ui/editor_window), so without
+// it the panels under the window show through its fields.
+bool beginToolWindow(const char* name, bool& open, float width) {
+    ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (!ImGui::Begin("New orbit", &d.orbitOpen, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoDocking)) {
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImGui::GetStyleColorVec4(ImGuiCol_PopupBg));
+    const bool shown = ImGui::Begin(name, &open, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoDocking);
+    ImGui::PopStyleColor();
+    return shown;
+}
+
+void drawOrbit(EditorState& s, OrbitDialog& d) {
+    if (!beginToolWindow("New orbit", d.orbitOpen, 420.0f)) {
         ImGui::End();
         return;
     }
@@ -88,9 +99,7 @@ void drawOrbit(EditorState& s, OrbitDialog& d) {
 }
 
 void drawLookAt(EditorState& s, OrbitDialog& d) {
-    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_Appearing);
-    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (!ImGui::Begin("Look at one point", &d.lookAtOpen, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoDocking)) {
+    if (!beginToolWindow("Look at one point", d.lookAtOpen, 380.0f)) {
         ImGui::End();
         return;
     }
