@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "campath/keyframe_list.h"
@@ -60,6 +61,35 @@ std::vector<RulerTick> rulerTicks(double t0, double t1, double width, double min
 long long frameAt(double t, double fps) {
     if (!std::isfinite(t) || !(fps > 0.0)) return 0;
     return std::llround(t * fps);
+}
+
+std::string rulerLabel(double t, double step, double fps) {
+    if (!std::isfinite(t) || !std::isfinite(step) || !(step > 0.0)) return {};
+    // Decimals of the step (0.25 -> 2, 5 -> 0), at most 6: the labels are then exact multiples.
+    int decimals = 0;
+    for (double s = step; decimals < 6 && std::abs(s - std::round(s)) > 1e-9 * std::max(1.0, std::abs(s)); s *= 10.0)
+        ++decimals;
+    const double shown = std::abs(t) < 0.5 * step ? 0.0 : t;
+    char label[64];
+    std::snprintf(label, sizeof label, "%.*fs  f%lld", decimals, shown, frameAt(t, fps));
+    return label;
+}
+
+double rulerLabelPixels(double t0, double t1, double width, double minPixels, double fps, double charPixels,
+                        double gapPixels) {
+    if (!(t1 > t0) || !(width > 0.0) || !std::isfinite(t0) || !std::isfinite(t1)) return minPixels;
+    double pixels = minPixels;
+    // A wider spacing gives a coarser step and shorter or equal labels, so a few passes settle.
+    for (int pass = 0; pass < 4; ++pass) {
+        const double step = rulerStep(t1 - t0, width, pixels);
+        // The longest labels are at the ends of the range (most digits, a minus sign).
+        const std::size_t chars = std::max(rulerLabel(std::floor(t0 / step) * step, step, fps).size(),
+                                           rulerLabel(std::ceil(t1 / step) * step, step, fps).size());
+        const double needed = static_cast<double>(chars) * charPixels + gapPixels;
+        if (step / (t1 - t0) * width >= needed) break;
+        pixels = std::max(pixels, needed);
+    }
+    return pixels;
 }
 
 std::size_t hitKey(const TimelineView& v, double width, const KeyTimes& keyTimes, double x, double radius) {

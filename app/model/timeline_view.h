@@ -56,6 +56,16 @@ double rulerStep(double span, double width, double minPixels);
 std::vector<RulerTick> rulerTicks(double t0, double t1, double width, double minPixels);
 // The frame shown at time t at `fps` frames per second (the export's numbering: frame k at k/fps).
 long long frameAt(double t, double fps);
+// The label of the major tick at time t with major step `step` (seconds, > 0): the time with as
+// many decimals as the step has (no exponent, "-0" shown as "0") and its frame at `fps`, e.g.
+// "12.5s  f375". Non-finite t or step: "".
+std::string rulerLabel(double t, double step, double fps);
+// The least distance (pixels) of major ticks over [t0, t1] on a ruler `width` pixels wide such that
+// no two labels overlap: at least minPixels, and at least the widest label (rulerLabel, at most `charPixels`
+// per character: the width of a digit, the widest character of the editor's font) plus gapPixels. Long timelines (100,000 keys: labels like
+// "100000s  f3000000") get fewer, wider-spaced labels instead of overlapping ones.
+double rulerLabelPixels(double t0, double t1, double width, double minPixels, double fps, double charPixels,
+                        double gapPixels);
 
 // The key whose marker (at arrival time keyTimes[i], non-decreasing) is nearest to x within
 // `radius` pixels, the later one on a tie; npos when none. O(log n) reads of the times.

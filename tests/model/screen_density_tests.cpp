@@ -1,6 +1,7 @@
 // Density thinning of the viewport's overlays (ScreenCells, thinLabels) and the per-edit work of a
 // drag on a long path (diagnostics checked when the drag ends).
 #include <doctest/doctest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <limits>
@@ -193,5 +194,75 @@ TEST_CASE("document edits: a drag on a long path checks the document when it end
         REQUIRE(s.keyProblems.size() == static_cast<std::size_t>(c.keys));
         CHECK(s.keyProblems[5] == app::KeyProblem::Error);
         CHECK(s.keyProblems[6] == app::KeyProblem::Error);
+    }
+}
+
+TEST_CASE("label thinning: drawn labels never overlap each other or a reserved box") {
+    using app::LabelCandidate;
+    const std::size_t none = std::numeric_limits<std::size_t>::max();
+    // Boxes 30 x 10 px to the right of the anchor.
+    const auto label = [](float x, float y, float depth, std::size_t key) {
+        return LabelCandidate{x, y, depth, key, 0.0f, 0.0f, 30.0f, 10.0f};
+    };
+    struct Case {
+        const char* what;
+        std::vector<LabelCandidate> candidates;
+        std::vector<app::LabelBox> reserved;
+        std::size_t keep;
+        std::vector<std::size_t> expected;
+    };
+    const std::vector<Case> cases = {
+        {"neighbouring cells, overlapping boxes: the nearer", {label(38, 5, 2.0f, 0), label(41, 6, 1.0f, 1)}, {}, none, {1}},
+        {"neighbouring cells, boxes apart", {label(5, 5, 2.0f, 0), label(41, 6, 1.0f, 1)}, {}, none, {0, 1}},
+        {"touching boxes are both drawn", {label(5, 5, 2.0f, 0), label(45, 5, 1.0f, 1)}, {}, none, {0, 1}},
+        {"the kept key wins though farther", {label(38, 5, 9.0f, 4), label(41, 6, 1.0f, 1)}, {}, 4, {4}},
+        {"a reserved box drops a label", {label(5, 5, 1.0f, 0), label(45, 25, 1.0f, 1)}, {{0, 0, 60, 12}}, none, {1}},
+        {"but not the kept key", {label(5, 5, 1.0f, 0)}, {{0, 0, 60, 12}}, 0, {0}},
+        {"a box cut by the screen's edge is left out", {label(60, 5, 1.0f, 0), label(5, 55, 1.0f, 1)}, {}, none, {}},
+        {"unless it is the kept key's", {label(60, 5, 1.0f, 0)}, {}, 0, {0}},
+    };
+    std::vector<std::size_t> out;
+    for (const Case& c : cases) {
+        CAPTURE(c.what);
+        app::thinLabels(c.candidates, 80.0f, 60.0f, 40.0f, 20.0f, c.keep, out, c.reserved);
+        CHECK(out == c.expected);
+    }
+    // Property over random dense paths: no two drawn boxes overlap, none covers the reserved box,
+    // the kept key is drawn, and every cell winner left out overlaps a drawn or reserved box.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> x(-20.0f, 660.0f), y(-20.0f, 380.0f), depth(0.1f, 100.0f), wide(8.0f, 60.0f);
+    const app::LabelBox hud{6.0f, 4.0f, 400.0f, 22.0f};
+    const auto boxOf = [](const LabelCandidate& c) { return app::LabelBox{c.x + c.left, c.y + c.top, c.x + c.right, c.y + c.bottom}; };
+    const auto overlap = [](const app::LabelBox& a, const app::LabelBox& b) {
+        return a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+    };
+    for (int round = 0; round < 50; ++round) {
+        std::vector<LabelCandidate> candidates;
+        const int n = 1 + static_cast<int>(rng() % 3000);
+        for (int i = 0; i < n; ++i)
+            candidates.push_back({x(rng), y(rng), depth(rng), static_cast<std::size_t>(i), 5.0f, -17.0f, 5.0f + wide(rng), 0.0f});
+        const std::size_t keep = rng() % static_cast<std::size_t>(n);
+        std::vector<std::size_t> winners, drawn;
+        app::thinLabels(candidates, 640.0f, 360.0f, 40.0f, 20.0f, keep, winners);  // points: the cell winners
+        for (auto& c : candidates) c.bottom = 0.0f, c.top = -17.0f;
+        app::thinLabels(candidates, 640.0f, 360.0f, 40.0f, 20.0f, keep, drawn, {hud});
+        const bool keepOnScreen = std::find(winners.begin(), winners.end(), keep) != winners.end();
+        CHECK((std::find(drawn.begin(), drawn.end(), keep) != drawn.end()) == keepOnScreen);
+        for (std::size_t a = 0; a < drawn.size(); ++a) {
+            const app::LabelBox box = boxOf(candidates[drawn[a]]);
+            if (drawn[a] != keep) {
+                CHECK_FALSE(overlap(box, hud));
+                CHECK((box.left >= 0.0f && box.top >= 0.0f && box.right <= 640.0f && box.bottom <= 360.0f));
+            }
+            for (std::size_t b = a + 1; b < drawn.size(); ++b) CHECK_FALSE(overlap(box, boxOf(candidates[drawn[b]])));
+        }
+        for (std::size_t w : winners) {
+            if (std::find(drawn.begin(), drawn.end(), w) != drawn.end()) continue;
+            const app::LabelBox box = boxOf(candidates[w]);
+            bool blocked = overlap(box, hud) || box.left < 0.0f || box.top < 0.0f || box.right > 640.0f || box.bottom > 360.0f;
+            for (std::size_t d : drawn) blocked = blocked || overlap(boxOf(candidates[w]), boxOf(candidates[d]));
+            CHECK(blocked);
+        }
+        CHECK(std::is_sorted(drawn.begin(), drawn.end()));
     }
 }

@@ -134,3 +134,29 @@ TEST_CASE("timeline: a drag pins both segments of each moved key to the new time
         }
     }
 }
+
+TEST_CASE("timeline: ruler labels name the step's decimals and never overlap") {
+    CHECK(app::rulerLabel(12.5, 0.5, 30.0) == "12.5s  f375");
+    CHECK(app::rulerLabel(20000.0, 5000.0, 30.0) == "20000s  f600000");
+    CHECK(app::rulerLabel(-1e-17, 0.25, 24.0) == "0.00s  f0");
+    CHECK(app::rulerLabel(0.3, 0.1, 30.0) == "0.3s  f9");
+    CHECK(app::rulerLabel(1.0, std::nan(""), 30.0).empty());
+    // Property: over spans from a second to the longest timeline (1e7 s) and ruler widths of a
+    // docked panel, consecutive labels of a monospace font (7 px per character) keep a gap.
+    std::mt19937 random(19);
+    std::uniform_real_distribution<double> exponent(0.0, 7.0), start(-0.2, 1.0), widths(200.0, 2500.0);
+    for (int trial = 0; trial < 500; ++trial) {
+        const double span = std::pow(10.0, exponent(random)), width = widths(random);
+        const double t0 = start(random) * span, t1 = t0 + span;
+        const double pixels = app::rulerLabelPixels(t0, t1, width, 70.0, 30.0, 7.0, 8.0);
+        REQUIRE(pixels >= 70.0);
+        const double step = app::rulerStep(span, width, pixels);
+        double lastEnd = -1e300;
+        for (const app::RulerTick& tick : app::rulerTicks(t0, t1, width, pixels)) {
+            if (!tick.major) continue;
+            const double x = (tick.time - t0) / span * width;
+            CHECK_MESSAGE(x >= lastEnd + 8.0 - 1e-6, "span " << span << " width " << width << " at " << tick.time);
+            lastEnd = x + 7.0 * static_cast<double>(app::rulerLabel(tick.time, step, 30.0).size());
+        }
+    }
+}

@@ -42,16 +42,22 @@ SelectClick clickKind(const ImGuiIO& io) {
     return io.KeyCtrl ? SelectClick::Toggle : io.KeyShift ? SelectClick::Extend : SelectClick::Replace;
 }
 
+// Least distance of labelled ticks for this view: kMinTickPixels, or more where labels are long
+// (a digit is the widest character of a label in the editor's font).
+double tickPixels(const TimelineView& v, float width, double fps) {
+    return rulerLabelPixels(v.t0, v.t1, width, kMinTickPixels, fps, ImGui::CalcTextSize("0").x, 8.0);
+}
+
 void drawRuler(ImDrawList* dl, const TimelineView& v, ImVec2 p0, float width, double fps) {
     dl->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + kRulerHeight), kRulerBackground);
-    for (const RulerTick& tick : rulerTicks(v.t0, v.t1, width, kMinTickPixels)) {
+    const double pixels = tickPixels(v, width, fps);
+    const double step = rulerStep(v.t1 - v.t0, width, pixels);
+    for (const RulerTick& tick : rulerTicks(v.t0, v.t1, width, pixels)) {
         const float x = p0.x + static_cast<float>(timelineX(v, width, tick.time));
         const float h = tick.major ? 9.0f : 4.0f;
         dl->AddLine(ImVec2(x, p0.y + kRulerHeight - h), ImVec2(x, p0.y + kRulerHeight), kTick);
         if (!tick.major) continue;
-        char label[48];
-        std::snprintf(label, sizeof label, "%gs  f%lld", std::abs(tick.time) < 1e-12 ? 0.0 : tick.time, frameAt(tick.time, fps));
-        dl->AddText(ImVec2(x + 3.0f, p0.y + 1.0f), kTick, label);
+        dl->AddText(ImVec2(x + 3.0f, p0.y + 1.0f), kTick, rulerLabel(tick.time, step, fps).c_str());
     }
 }
 
@@ -164,7 +170,7 @@ void drawTimelineContent(EditorState& s, double fps) {
     const ImVec2 p1(p0.x + width, p0.y + height);
     dl->PushClipRect(p0, p1, true);
     dl->AddRectFilled(p0, p1, kBackground);
-    for (const RulerTick& tick : rulerTicks(v.t0, v.t1, width, kMinTickPixels))
+    for (const RulerTick& tick : rulerTicks(v.t0, v.t1, width, tickPixels(v, width, fps)))
         if (tick.major) {
             const float x = p0.x + static_cast<float>(timelineX(v, width, tick.time));
             dl->AddLine(ImVec2(x, p0.y + kRulerHeight), ImVec2(x, p1.y), kGrid);

@@ -422,13 +422,27 @@ void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
     const campath::KeyframeList& keys = s.document.keyframes;
     const ViewportFrame& v = s.viewport;
     const ImVec2 hi(lo.x + size.x, lo.y + size.y);
+    // HUD: its box is kept free of key numbers.
+    char hud[160];
+    if (s.view.lookThroughPathCamera)
+        std::snprintf(hud, sizeof hud, "Path camera  t = %.2f s  (V fly again, O overlays %s)", s.playback.time,
+                      s.view.overlaysInLookThrough ? "on" : "off");
+    else
+        std::snprintf(hud, sizeof hud, "Free camera  %.1f units/s  (RMB look, WASD QE, wheel dolly, Shift+wheel speed)",
+                      s.camera.speed);
+    const ImVec2 hudSize = ImGui::CalcTextSize(hud);
     if (shown.keyframes) {
-        // Numbers, thinned by screen density (one per label cell, the nearest key wins). Long
-        // paths offer every 5th or 10th key (numbers 5, 10, ...), plus the first and current one.
+        // Numbers, thinned by screen density (one per label cell, the nearest key wins; then no two
+        // overlap, nor the HUD). Long paths offer every 5th or 10th key (numbers 5, 10, ...), plus
+        // the first and current one.
         static std::vector<LabelCandidate> candidates;  // reused: no allocation per frame
         static std::vector<std::size_t> chosen;
         candidates.clear();
         const std::size_t step = keys.size() <= 100 ? 1 : keys.size() <= 400 ? 5 : 10;
+        // The text box of a number at (5, -17) from its key: digits of the font's digit width
+        // (the widest), " !" for a key with a problem.
+        const float digit = ImGui::CalcTextSize("0").x, lineHeight = ImGui::GetTextLineHeight();
+        const float problemWidth = ImGui::CalcTextSize(" !").x;
         for (std::size_t i = 0; i < keys.size(); ++i) {
             const bool current = i == keys.current();
             if (!current && (i + 1) % step != 0 && i != 0) continue;
@@ -436,9 +450,14 @@ void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
             if (c.w <= 1e-4f || std::abs(c.x) > c.w || std::abs(c.y) > c.w) continue;
             ImVec2 sp;
             if (!project(v, keys[i].position, sp)) continue;
-            candidates.push_back({sp.x - lo.x, sp.y - lo.y, c.w, i});
+            int digits = 1;
+            for (std::size_t n = i + 1; n >= 10; n /= 10) ++digits;
+            const bool problem = i < s.keyProblems.size() && s.keyProblems[i] != KeyProblem::None;
+            const float textWidth = static_cast<float>(digits) * digit + (problem ? problemWidth : 0.0f);
+            candidates.push_back({sp.x - lo.x, sp.y - lo.y, c.w, i, 5.0f, -17.0f, 5.0f + textWidth, -17.0f + lineHeight});
         }
-        thinLabels(candidates, size.x, size.y, kLabelCellWidth, kLabelCellHeight, keys.current(), chosen);
+        const std::vector<LabelBox> reserved = {{6.0f, 4.0f, 10.0f + hudSize.x, 8.0f + hudSize.y}};
+        thinLabels(candidates, size.x, size.y, kLabelCellWidth, kLabelCellHeight, keys.current(), chosen, reserved);
         char text[32];
         for (std::size_t i : chosen) {
             const bool current = i == keys.current();
@@ -476,14 +495,6 @@ void drawOverlay(EditorState& s, ImVec2 lo, ImVec2 size) {
             dl->AddRect(a, b, IM_COL32(0, 0, 0, 200));
         }
     }
-    // HUD.
-    char hud[160];
-    if (s.view.lookThroughPathCamera)
-        std::snprintf(hud, sizeof hud, "Path camera  t = %.2f s  (V fly again, O overlays %s)", s.playback.time,
-                      s.view.overlaysInLookThrough ? "on" : "off");
-    else
-        std::snprintf(hud, sizeof hud, "Free camera  %.1f units/s  (RMB look, WASD QE, wheel dolly, Shift+wheel speed)",
-                      s.camera.speed);
     dl->AddText(ImVec2(lo.x + 9, lo.y + 7), IM_COL32(0, 0, 0, 150), hud);
     dl->AddText(ImVec2(lo.x + 8, lo.y + 6), IM_COL32(255, 255, 255, 230), hud);
     if (keys.empty()) {
