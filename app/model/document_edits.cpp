@@ -302,10 +302,25 @@ void updateKeyframeFromView(EditorState& s) {
     s.statusMessage = "updated " + keyName(i) + " from the view";
 }
 
+// After an undo or redo that changed the path's duration from `before`: the axes refit when the
+// path's end was in the timeline's view and now runs past it (as after a paste), or when the path
+// now fills less than a quarter of the view that showed all of it (undoing a New orbit of 120 s
+// back to 10 s). A zoomed-in view (the end out of view before) is kept.
+void refitAfterHistoryStep(EditorState& s, double before) {
+    const double after = s.path.duration();
+    if (after == before) return;
+    const TimelineView& v = s.timeline;
+    const bool endWasInView = before <= v.t1;
+    const bool runsPast = after > v.t1;
+    const bool leftMostlyEmpty = v.t0 <= 0.0 && after < 0.25 * (v.t1 - v.t0);
+    if (endWasInView && (runsPast || leftMostlyEmpty)) requestAxesFit(s);
+}
+
 bool undoEdit(EditorState& s) {
     if (s.editBefore) endWidgetEdit(s);
     const std::string label = s.history.undoLabel();
     const std::size_t countBefore = s.document.keyframes.size();
+    const double durationBefore = s.path.duration();
     if (!s.history.undo(s.document)) {
         s.statusMessage = "nothing to undo";
         return false;
@@ -313,6 +328,7 @@ bool undoEdit(EditorState& s) {
     rebuildPath(s);
     // The same keys (a value edit): the selection still means them; else select the current key.
     if (s.document.keyframes.size() != countBefore) selectCurrentOnly(s);
+    refitAfterHistoryStep(s, durationBefore);
     s.statusMessage = "undid \"" + label + "\"";
     return true;
 }
@@ -321,6 +337,7 @@ bool redoEdit(EditorState& s) {
     if (s.editBefore) endWidgetEdit(s);
     const std::string label = s.history.redoLabel();
     const std::size_t countBefore = s.document.keyframes.size();
+    const double durationBefore = s.path.duration();
     if (!s.history.redo(s.document)) {
         s.statusMessage = "nothing to redo";
         return false;
@@ -328,6 +345,7 @@ bool redoEdit(EditorState& s) {
     rebuildPath(s);
     // The same keys (a value edit): the selection still means them; else select the current key.
     if (s.document.keyframes.size() != countBefore) selectCurrentOnly(s);
+    refitAfterHistoryStep(s, durationBefore);
     s.statusMessage = "redid \"" + label + "\"";
     return true;
 }

@@ -276,6 +276,27 @@ TEST_CASE("axes refit: New orbit (every key replaced) refits the timeline and ve
     CHECK(s.velocityView.fitRequested);
     settle();
     CHECK(s.timeline.t1 > 120.0);
+    // Undo of the orbit: back to the short path, which would fill a sliver of the view: refit.
+    REQUIRE(app::undoEdit(s));
+    REQUIRE(s.path.duration() < 0.25 * (s.timeline.t1 - s.timeline.t0));
+    CHECK(s.timeline.fitRequested);
+    CHECK(s.velocityView.fitRequested);
+    settle();
+    // Redo: the orbit runs past the view again: refit.
+    REQUIRE(app::redoEdit(s));
+    CHECK(s.timeline.fitRequested);
+    settle();
+    // Undo and redo of a value edit that keeps the duration: the zoom is kept.
+    s.timeline.t0 = 0.0, s.timeline.t1 = 10.0;
+    campath::Keyframe k = s.document.keyframes[0];
+    k.fov += 5.0;
+    app::setKeyframe(s, 0, k);
+    s.timeline.fitRequested = s.velocityView.fitRequested = false;
+    REQUIRE(app::undoEdit(s));
+    CHECK_FALSE(s.timeline.fitRequested);
+    REQUIRE(app::redoEdit(s));
+    CHECK_FALSE(s.timeline.fitRequested);
+    settle();
     // The same keys and settings again change nothing: no undo step, no refit.
     const std::size_t steps = s.history.undoCount();
     app::replaceKeyframes(s, s.document.keyframes.keys(), s.document.settings, "same");
