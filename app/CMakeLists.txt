@@ -83,6 +83,7 @@ target_compile_options(editor_scene PRIVATE ${CAMERA_EDITOR_WARNINGS})
 add_library(editor_gfx STATIC
   gfx/gl_program.cpp
   gfx/model_renderer.cpp
+  gfx/path_geometry.cpp
   gfx/path_renderer.cpp
   gfx/scene_renderer.cpp
   gfx/screenshot.cpp

@@ -19,18 +19,9 @@ uniform mat4 uViewProjection;
 void main() { gl_Position = uViewProjection * vec4(aPosition, 1.0); }
 )";
 
-const char* kLineFragment = R"(#version 330 core
-uniform vec3 uColour;
-out vec4 fragColour;
-void main() { fragColour = vec4(uColour, 1.0); }
-)";
-
-constexpr int kGlyphVertices = 20;   // 10 line segments per keyframe glyph
-constexpr int kLookVertices = 2;     // one line per key
-// Segments (or keys) built into scratch_ per glBufferSubData: bounds the upload buffer (~200 KB)
-// whatever the path's size, instead of a CPU copy of the whole geometry.
+// Keys packed into scratch_ per glBufferSubData: bounds the upload buffer (64 KB) whatever the
+// path's size, instead of a CPU copy of all records.
 constexpr std::size_t kUploadChunk = 1024;
-constexpr double kDegrees = 3.14159265358979323846 / 180.0;
 
 void push(std::vector<float>& v, const glm::dvec3& p) {
     v.push_back(static_cast<float>(p.x));
@@ -43,57 +34,76 @@ void pushLine(std::vector<float>& v, const glm::dvec3& a, const glm::dvec3& b) {
     push(v, b);
 }
 
-// A camera frustum glyph: apex at the eye, an image rectangle `depth` ahead, a triangle on top.
-void appendFrustum(std::vector<float>& v, const glm::dvec3& eye, const campath::CameraFrame& f, double fovDegrees,
-                   double depth) {
-    const double halfHeight = depth * std::min(std::tan(std::clamp(fovDegrees, 1.0, 170.0) * 0.5 * kDegrees), 1.2);
-    const double halfWidth = halfHeight * 1.5;
-    const glm::dvec3 centre = eye + f.forward * depth;
-    const glm::dvec3 r = f.right * halfWidth, u = f.up * halfHeight;
-    const glm::dvec3 c[4] = {centre - r - u, centre + r - u, centre + r + u, centre - r + u};
-    for (int i = 0; i < 4; ++i) pushLine(v, eye, c[i]);
-    for (int i = 0; i < 4; ++i) pushLine(v, c[i], c[(i + 1) % 4]);
-    const glm::dvec3 tip = centre + f.up * (halfHeight * 1.7);
-    pushLine(v, c[3], tip);
-    pushLine(v, tip, c[2]);
-}
-
-campath::CameraFrame keyFrame(const std::vector<campath::Keyframe>& keys, std::size_t i) {
-    const glm::dvec3 forward = campath::viewDirection(keys, i);
-    glm::dvec3 reference = glm::cross(forward, glm::dvec3(0, 1, 0));
-    if (glm::length(reference) < 1e-6) reference = glm::dvec3(1, 0, 0);
-    return campath::makeFrame(forward, reference, keys[i].roll);
+// Call fn(first, last) for the indices lo..hi of a list of n (n > 0): clamped to [0, n) when
+// !wrap, taken modulo n (at most two runs; all of them once when the range covers n) when wrap.
+template <class Fn>
+void forRange(long long lo, long long hi, std::size_t n, bool wrap, Fn fn) {
+    const long long count = static_cast<long long>(n);
+    if (hi < lo) return;
+    if (!wrap) {
+        lo = std::max(lo, 0LL);
+        hi = std::min(hi, count - 1);
+        if (lo <= hi) fn(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi));
+        return;
+    }
+    if (hi - lo + 1 >= count) {
+        fn(std::size_t{0}, n - 1);
+        return;
+    }
+    lo = ((lo % count) + count) % count;
+    hi = ((hi % count) + count) % count;
+    if (lo <= hi) {
+        fn(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi));
+    } else {
+        fn(static_cast<std::size_t>(lo), n - 1);
+        fn(std::size_t{0}, static_cast<std::size_t>(hi));
+    }
 }
 
 }  // namespace
 
 bool PathRenderer::init(std::string& error) {
-    program_ = buildProgram(kLineVertex, kLineFragment, error);
+    program_ = buildProgram(overlayVertexShader().c_str(), overlayFragmentShader(), error);
     if (!program_) return false;
+    lineProgram_ = buildProgram(kLineVertex, overlayFragmentShader(), error);
+    if (!lineProgram_) return false;
     viewProjectionLoc_ = glGetUniformLocation(program_, "uViewProjection");
     colourLoc_ = glGetUniformLocation(program_, "uColour");
-    GLuint* vaos[] = {&pathVao_, &glyphVao_, &lookVao_, &dynamicVao_};
-    GLuint* vbos[] = {&pathVbo_, &glyphVbo_, &lookVbo_, &dynamicVbo_};
-    for (int i = 0; i < 4; ++i) {
-        glGenVertexArrays(1, vaos[i]);
-        glGenBuffers(1, vbos[i]);
-        glBindVertexArray(*vaos[i]);
-        glBindBuffer(GL_ARRAY_BUFFER, *vbos[i]);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    }
-    glGenVertexArrays(1, &dotVao_);
-    glGenBuffers(1, &dotVbo_);
-    glGenBuffers(1, &dotIbo_);
-    glBindVertexArray(dotVao_);
-    glBindBuffer(GL_ARRAY_BUFFER, dotVbo_);
+    modeLoc_ = glGetUniformLocation(program_, "uMode");
+    keyCountLoc_ = glGetUniformLocation(program_, "uKeyCount");
+    segmentCountLoc_ = glGetUniformLocation(program_, "uSegmentCount");
+    glUseProgram(program_);
+    glUniform1i(glGetUniformLocation(program_, "uKeys"), 0);
+    glUniform1f(glGetUniformLocation(program_, "uGlyphDepth"), static_cast<float>(kGlyphDepth));
+    glUseProgram(0);
+    lineViewProjectionLoc_ = glGetUniformLocation(lineProgram_, "uViewProjection");
+    lineColourLoc_ = glGetUniformLocation(lineProgram_, "uColour");
+    glGenBuffers(1, &keyBuffer_);
+    glBindBuffer(GL_TEXTURE_BUFFER, keyBuffer_);
+    glBufferData(GL_TEXTURE_BUFFER, kBufferBytesPerKey, nullptr, GL_DYNAMIC_DRAW);
+    glGenTextures(1, &keyTexture_);
+    glBindTexture(GL_TEXTURE_BUFFER, keyTexture_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, keyBuffer_);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxKeyTexels_);
+    glGenVertexArrays(1, &keyVao_);
+    glGenVertexArrays(1, &dynamicVao_);
+    glGenBuffers(1, &dynamicVbo_);
+    glBindVertexArray(dynamicVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, dynamicVbo_);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, dotIbo_);
+    glGenVertexArrays(1, &dotVao_);
+    glGenBuffers(1, &dotIbo_);
+    glBindVertexArray(dotVao_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, dotIbo_);  // part of the dot VAO's state
+    glGenVertexArrays(1, &pathVao_);
     glBindVertexArray(pathVao_);
     glGenBuffers(1, &pathIbo_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, pathIbo_);  // part of the path VAO's state
     glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     GLfloat range[2] = {1.0f, 1.0f};
     glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
     maxLineWidth_ = std::max(1.0f, range[1]);
@@ -103,65 +113,37 @@ bool PathRenderer::init(std::string& error) {
 }
 
 void PathRenderer::destroy() {
-    GLuint vaos[] = {pathVao_, glyphVao_, lookVao_, dynamicVao_};
-    GLuint vbos[] = {pathVbo_, glyphVbo_, lookVbo_, dynamicVbo_};
+    GLuint vaos[] = {pathVao_, keyVao_, dynamicVao_, dotVao_};
+    GLuint buffers[] = {keyBuffer_, dynamicVbo_, pathIbo_, dotIbo_};
     glDeleteVertexArrays(4, vaos);
-    glDeleteBuffers(4, vbos);
-    glDeleteBuffers(1, &pathIbo_);
-    glDeleteBuffers(1, &dotVbo_);
-    glDeleteBuffers(1, &dotIbo_);
-    glDeleteVertexArrays(1, &dotVao_);
+    glDeleteBuffers(4, buffers);
+    glDeleteTextures(1, &keyTexture_);
     glDeleteProgram(program_);
-    program_ = 0;
+    glDeleteProgram(lineProgram_);
+    program_ = lineProgram_ = 0;
 }
 
-void PathRenderer::uploadSegments(const campath::CameraPath& path, std::size_t first, std::size_t last) {
-    glBindBuffer(GL_ARRAY_BUFFER, pathVbo_);
-    const int S = kPathSamplesPerSegment;
-    for (std::size_t chunk = first; chunk <= last; chunk += kUploadChunk) {
-        const std::size_t end = std::min(last, chunk + kUploadChunk - 1);
-        scratch_.clear();
-        for (std::size_t i = chunk; i <= end; ++i) {
-            for (int j = 0; j < S; ++j) push(scratch_, path.curvePoint(i, static_cast<double>(j) / S));
-            if (i + 1 == segmentCount_) push(scratch_, path.curvePoint(i, 1.0));
-            const float* start = &scratch_[(i - chunk) * S * 3];
-            const float* middle = start + (S / 2) * 3;
-            pathProbes_[2 * i] = glm::vec3(start[0], start[1], start[2]);
-            pathProbes_[2 * i + 1] = glm::vec3(middle[0], middle[1], middle[2]);
-            if (i + 1 == segmentCount_) {
-                const float* e = start + S * 3;
-                pathProbes_[2 * i + 2] = glm::vec3(e[0], e[1], e[2]);
-            }
-        }
-        const GLintptr offset = static_cast<GLintptr>(chunk * S * 3 * sizeof(float));
-        glBufferSubData(GL_ARRAY_BUFFER, offset, static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)),
-                        scratch_.data());
+void PathRenderer::refreshProbes(const campath::CameraPath& path, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i <= last; ++i) {
+        pathProbes_[2 * i] = glm::vec3(path.curvePoint(i, 0.0));
+        pathProbes_[2 * i + 1] = glm::vec3(path.curvePoint(i, 0.5));
+        if (i + 1 == segmentCount_) pathProbes_[2 * i + 2] = glm::vec3(path.curvePoint(i, 1.0));
     }
 }
 
 void PathRenderer::uploadKeys(const campath::CameraPath& path, const campath::Document& document, std::size_t first,
                               std::size_t last) {
-    (void)path;
     const std::vector<campath::Keyframe>& keys = document.keyframes.keys();
-    keyPositions_.resize(keys.size());
     for (std::size_t i = first; i <= last; ++i) keyPositions_[i] = glm::vec3(keys[i].position);
-    glBindBuffer(GL_ARRAY_BUFFER, dotVbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * 3 * sizeof(float)),
-                    static_cast<GLsizeiptr>((last - first + 1) * 3 * sizeof(float)), &keyPositions_[first].x);
+    glBindBuffer(GL_TEXTURE_BUFFER, keyBuffer_);
     for (std::size_t chunk = first; chunk <= last; chunk += kUploadChunk) {
         const std::size_t end = std::min(last, chunk + kUploadChunk - 1);
-        scratch_.clear();
-        for (std::size_t i = chunk; i <= end; ++i)
-            appendFrustum(scratch_, keys[i].position, keyFrame(keys, i), keys[i].fov, kGlyphDepth);
-        glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);
-        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(chunk * kGlyphVertices * 3 * sizeof(float)),
-                        static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
-        scratch_.clear();
-        for (std::size_t i = chunk; i <= end; ++i) pushLine(scratch_, keys[i].position, keys[i].lookAt);
-        glBindBuffer(GL_ARRAY_BUFFER, lookVbo_);
-        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(chunk * kLookVertices * 3 * sizeof(float)),
-                        static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data());
+        packKeyRecords(path, document, chunk, end, kGlyphDepth, scratch_);
+        const GLsizeiptr bytes = static_cast<GLsizeiptr>(scratch_.size() * sizeof(float));
+        glBufferSubData(GL_TEXTURE_BUFFER, static_cast<GLintptr>(chunk * kBufferBytesPerKey), bytes, scratch_.data());
+        uploadedBytes_ += static_cast<std::size_t>(bytes);
     }
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
 void PathRenderer::update(const campath::CameraPath& path, const campath::Document& document,
@@ -170,48 +152,61 @@ void PathRenderer::update(const campath::CameraPath& path, const campath::Docume
     const std::size_t keys = document.keyframes.size();
     const std::size_t segments = path.segmentCount();
     const bool rebuilt = revision.rebuiltSince(uploadedRevision_);
-    const std::optional<KeyRange> changed = rebuilt ? std::nullopt : revision.keysChangedSince(uploadedRevision_);
+    const bool sameShape = keys == documentKeys_ && segments == documentSegments_;
+    const bool geometry = revision.geometryChangedSince(uploadedRevision_);
+    const std::optional<KeyRange> changed =
+        rebuilt || !geometry ? std::nullopt : revision.keysChangedSince(uploadedRevision_);
     uploadedRevision_ = revision.current();
-    if (rebuilt || keys != keyCount_ || segments != segmentCount_) {
-        keyCount_ = keys;
-        segmentCount_ = segments;
-        pathProbes_.assign(2 * segments + 1, glm::vec3(0.0f));
-        glBindBuffer(GL_ARRAY_BUFFER, pathVbo_);
-        glBufferData(GL_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>((segments * kPathSamplesPerSegment + 1) * 3 * sizeof(float)), nullptr,
-                     GL_DYNAMIC_DRAW);
-        glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>((keys * kGlyphVertices + 1) * 3 * sizeof(float)),
+    if (!rebuilt && sameShape && !geometry) return;  // timing only: the geometry on the GPU holds
+    if (rebuilt || !sameShape) {
+        documentKeys_ = keys;
+        documentSegments_ = segments;
+        // Keys past what the texture buffer holds are not drawn (GL guarantees 65,536 texels;
+        // llvmpipe and desktop drivers hold 2^27 and more, far above the document limit).
+        const std::size_t maxKeys = static_cast<std::size_t>(std::max(maxKeyTexels_, 0)) / kKeyTexels;
+        keyCount_ = std::min(keys, maxKeys);
+        segmentCount_ = keys > maxKeys ? (keyCount_ > 0 ? keyCount_ - 1 : 0) : segments;
+        pathProbes_.assign(segmentCount_ > 0 ? 2 * segmentCount_ + 1 : 0, glm::vec3(0.0f));
+        keyPositions_.assign(keyCount_, glm::vec3(0.0f));
+        glBindBuffer(GL_TEXTURE_BUFFER, keyBuffer_);
+        glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(std::max<std::size_t>(keyCount_, 1) * kBufferBytesPerKey),
                      nullptr, GL_DYNAMIC_DRAW);
-        glBindBuffer(GL_ARRAY_BUFFER, lookVbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>((keys * kLookVertices + 1) * 3 * sizeof(float)),
-                     nullptr, GL_DYNAMIC_DRAW);
-        glBindBuffer(GL_ARRAY_BUFFER, dotVbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>((keys + 1) * 3 * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
-        if (segments > 0) uploadSegments(path, 0, segments - 1);
-        if (keys > 0) uploadKeys(path, document, 0, keys - 1);
-    } else if (changed && keys > 0) {
-        // A key's position feeds the tangents of its neighbours (Catmull-Rom) and the view fallback,
-        // so segments k-2 .. k+1 and glyphs k-1 .. k+1 may change.
-        const std::size_t lastKey = std::min(changed->last, keys - 1);
-        const std::size_t firstKey = std::min(changed->first, lastKey);
-        if (segments > 0) {
-            const std::size_t first = firstKey >= 2 ? firstKey - 2 : 0;
-            const std::size_t last = std::min(lastKey + 1, segments - 1);
-            if (first <= last) uploadSegments(path, first, last);
-        }
-        uploadKeys(path, document, firstKey >= 1 ? firstKey - 1 : 0, std::min(lastKey + 1, keys - 1));
+        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        if (segmentCount_ > 0) refreshProbes(path, 0, segmentCount_ - 1);
+        if (keyCount_ > 0) uploadKeys(path, document, 0, keyCount_ - 1);
+    } else if (changed && keyCount_ > 0) {
+        // A key's position feeds the tangents of its neighbours (Catmull-Rom; the reflected end
+        // tangent reads the three end keys) and their view direction: records k-2 .. k+2, and the
+        // segments that read them. A closed path wraps (its last segment ends at key 0).
+        const bool closed = segments == keys && keyCount_ == keys;
+        const long long lo = static_cast<long long>(changed->first) - 2;
+        const long long hi = static_cast<long long>(std::min(changed->last, keys - 1)) + 2;
+        forRange(lo, hi, keyCount_, closed, [&](std::size_t first, std::size_t last) {
+            uploadKeys(path, document, first, last);
+        });
+        if (segmentCount_ > 0)
+            forRange(lo - 1, hi, segmentCount_, closed, [&](std::size_t first, std::size_t last) {
+                refreshProbes(path, first, last);
+            });
     }
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void PathRenderer::drawLines(GLuint vao, GLenum mode, GLint first, GLsizei count, const float colour[3],
-                             float width) const {
+void PathRenderer::drawOverlay(OverlayMode what, GLenum mode, GLint first, GLsizei count, const float colour[3],
+                               float width) const {
     if (count <= 0) return;
+    glUniform1i(modeLoc_, static_cast<int>(what));
     glUniform3fv(colourLoc_, 1, colour);
     glLineWidth(std::min(width, maxLineWidth_));
-    glBindVertexArray(vao);
+    glBindVertexArray(keyVao_);
     glDrawArrays(mode, first, count);
+}
+
+void PathRenderer::drawDynamic(GLint first, GLsizei count, const float colour[3], float width) const {
+    if (count <= 0) return;
+    glUniform3fv(lineColourLoc_, 1, colour);
+    glLineWidth(std::min(width, maxLineWidth_));
+    glBindVertexArray(dynamicVao_);
+    glDrawArrays(GL_LINES, first, count);
 }
 
 namespace {
@@ -374,6 +369,10 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
     glDepthFunc(GL_LEQUAL);
     glUseProgram(program_);
     glUniformMatrix4fv(viewProjectionLoc_, 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform1i(keyCountLoc_, static_cast<GLint>(keyCount_));
+    glUniform1i(segmentCountLoc_, static_cast<GLint>(segmentCount_));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, keyTexture_);
     const std::size_t keys = std::min(keyCount_, document.keyframes.size());
     const std::size_t current = document.keyframes.current();
 
@@ -381,6 +380,7 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
         glBindVertexArray(pathVao_);
         const GLsizei count = selectPathLines(viewProjection, viewportWidth, viewportHeight, current);
         if (count > 1) {
+            glUniform1i(modeLoc_, static_cast<int>(OverlayMode::Path));
             glUniform3fv(colourLoc_, 1, kPathColour);
             glLineWidth(std::min(2.0f, maxLineWidth_));
             glEnable(GL_PRIMITIVE_RESTART);
@@ -395,12 +395,13 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
             first = current > kLookAtWindow ? current - kLookAtWindow : 0;
             last = std::min(keys - 1, current + kLookAtWindow);
         }
-        drawLines(lookVao_, GL_LINES, static_cast<GLint>(first * kLookVertices),
+        drawOverlay(OverlayMode::LookAt, GL_LINES, static_cast<GLint>(first * kLookVertices),
                   static_cast<GLsizei>((last - first + 1) * kLookVertices), kLookAtColour, 1.0f);
     }
     if (toggles.keyframes) {
         selectGlyphs(viewProjection, viewportWidth, viewportHeight, current);
         if (!dotIndices_.empty()) {
+            glUniform1i(modeLoc_, static_cast<int>(OverlayMode::Dots));
             glUniform3fv(colourLoc_, 1, kKeyColour);
             glPointSize(4.0f);
             glBindVertexArray(dotVao_);
@@ -408,10 +409,11 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
                          dotIndices_.data(), GL_STREAM_DRAW);
             glDrawElements(GL_POINTS, static_cast<GLsizei>(dotIndices_.size()), GL_UNSIGNED_INT, nullptr);
         }
+        glUniform1i(modeLoc_, static_cast<int>(OverlayMode::Glyphs));
         if (!rangeFirst_.empty()) {
             glUniform3fv(colourLoc_, 1, kKeyColour);
             glLineWidth(1.0f);
-            glBindVertexArray(glyphVao_);
+            glBindVertexArray(keyVao_);
             glMultiDrawArrays(GL_LINES, rangeFirst_.data(), rangeCount_.data(), static_cast<GLsizei>(rangeFirst_.size()));
         }
         // The current key is highlighted unless the eye sits in it (its frustum would fill the view:
@@ -430,7 +432,7 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
             }
             glUniform3fv(colourLoc_, 1, kSelectedKeyColour);
             glLineWidth(std::min(2.0f, maxLineWidth_));
-            glBindVertexArray(glyphVao_);
+            glBindVertexArray(keyVao_);
             const auto drawRuns = [&](std::vector<GLint>::const_iterator from, std::vector<GLint>::const_iterator to) {
                 const std::size_t first = static_cast<std::size_t>(from - selectedFirst_.cbegin());
                 if (to > from)
@@ -443,7 +445,7 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
         // The current key: highlighted, visible behind walls, unless the eye sits in it.
         if (current < keys && !eyeInCurrent) {
             glDisable(GL_DEPTH_TEST);
-            drawLines(glyphVao_, GL_LINES, static_cast<GLint>(current * kGlyphVertices), kGlyphVertices,
+            drawOverlay(OverlayMode::Glyphs, GL_LINES, static_cast<GLint>(current * kGlyphVertices), kGlyphVertices,
                       kCurrentKeyColour, 2.5f);
             glEnable(GL_DEPTH_TEST);
         }
@@ -465,17 +467,20 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
         cameraVertices = kGlyphVertices + 2;
     }
     if (!scratch_.empty()) {
+        glUseProgram(lineProgram_);
+        glUniformMatrix4fv(lineViewProjectionLoc_, 1, GL_FALSE, glm::value_ptr(viewProjection));
         glBindBuffer(GL_ARRAY_BUFFER, dynamicVbo_);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scratch_.size() * sizeof(float)), scratch_.data(),
                      GL_STREAM_DRAW);
         glDisable(GL_DEPTH_TEST);
-        drawLines(dynamicVao_, GL_LINES, 0, handleVertices, kTangentColour, 2.0f);
+        drawDynamic(0, handleVertices, kTangentColour, 2.0f);
         glEnable(GL_DEPTH_TEST);
-        drawLines(dynamicVao_, GL_LINES, handleVertices, cameraVertices, kPathCameraColour, 2.0f);
+        drawDynamic(handleVertices, cameraVertices, kPathCameraColour, 2.0f);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
     }
     glLineWidth(1.0f);
     glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
 }  // namespace app

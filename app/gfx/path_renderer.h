@@ -11,6 +11,7 @@
 
 #include "campath/camera_path.h"
 #include "campath/document.h"
+#include "gfx/path_geometry.h"
 #include "model/path_revision.h"
 #include "model/screen_cells.h"
 #include "model/view_toggles.h"
@@ -28,10 +29,10 @@ inline constexpr float kLookAtColour[3] = {0.80f, 0.80f, 0.88f};
 inline constexpr float kTangentColour[3] = {0.2f, 1.0f, 0.45f};
 inline constexpr float kPathCameraColour[3] = {1.0f, 0.2f, 0.85f};
 
-// Curve samples per segment stored for the path polyline. Each frame draws only as many of them as
-// the segment needs on screen (one line per kPathPixelsPerLine pixels of its projected length) and
-// skips segments out of view: software GL pays about a microsecond per line.
-inline constexpr int kPathSamplesPerSegment = 16;
+// The path polyline addresses kPathSamplesPerSegment curve samples per segment (path_geometry.h;
+// the GPU evaluates them). Each frame draws only as many of them as the segment needs on screen (one
+// line per kPathPixelsPerLine pixels of its projected length) and skips segments out of view:
+// software GL pays about a microsecond per line.
 inline constexpr float kPathPixelsPerLine = 10.0f;
 // Paths of more than kAllPathLinesUpTo segments are thinned by screen density: a segment whose
 // samples (its ends, middle and the points halfway between them) fall in kPathCellPixels cells
@@ -54,14 +55,16 @@ inline constexpr std::size_t kLookAtWindow = 40;
 
 // Draws the camera path overlay: the path as a polyline of CameraPath::curvePoint samples, a
 // frustum glyph per key, look-at lines, the current key's highlight and tangent handles, and the
-// path camera. Geometry lives in GPU buffers rebuilt only where the path changed, so a frame costs
-// a few draw calls whatever the number of keys.
+// path camera. The GPU keeps one 64-byte record per key (path_geometry.h) and builds every vertex
+// from it; records are uploaded only where the geometry changed (not after a timing-only edit), so
+// a frame costs a few draw calls whatever the number of keys.
 class PathRenderer {
 public:
     bool init(std::string& error);
     void destroy();
-    // Upload what changed since the revision uploaded last (everything, or the segments and glyphs
-    // around the keys updated since); nothing when `revision` is still that one.
+    // Upload what changed since the revision uploaded last (everything, or the records of the keys
+    // around those updated since); nothing when `revision` is still that one or when only timing
+    // changed since (PathRevision::geometryChangedSince).
     void update(const campath::CameraPath& path, const campath::Document& document, const PathRevision& revision);
     // Draw with depth testing into the bound viewport (its size in pixels), seen from
     // `eye`. `pathCamera`: the pose to draw as the moving camera (nullopt: none). Glyphs outside the
@@ -77,33 +80,52 @@ public:
     // are skipped when drawing.
     void setSelectedKeys(const std::vector<std::size_t>& keys, std::uint64_t revision);
 
+    // Bytes of key records uploaded since init (for tests and benchmarks: a timing-only edit adds 0).
+    std::size_t uploadedBytes() const { return uploadedBytes_; }
+    // Bytes of GL buffer storage the overlay holds per key (the record; the per-frame index lists
+    // are not counted).
+    static constexpr std::size_t kBufferBytesPerKey = kKeyFloats * sizeof(float);
+
     // Size of a keyframe glyph (depth of its frustum, scene units).
     static constexpr double kGlyphDepth = 0.8;
 
 private:
-    void uploadSegments(const campath::CameraPath& path, std::size_t first, std::size_t last);
+    // The CPU-side level-of-detail probes of segments first..last (< segmentCount_).
+    void refreshProbes(const campath::CameraPath& path, std::size_t first, std::size_t last);
     // Choose this frame's polyline vertices (indices into the path buffer) and upload them.
     GLsizei selectPathLines(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight,
                             std::size_t current);
     // Choose this frame's glyphs (runs of vertices of the glyph buffer).
     void selectGlyphs(const glm::mat4& viewProjection, float viewportWidth, float viewportHeight, std::size_t current);
+    // Upload the records of keys first..last (< keyCount_) and their keyPositions_.
     void uploadKeys(const campath::CameraPath& path, const campath::Document& document, std::size_t first,
                     std::size_t last);
-    void drawLines(GLuint vao, GLenum mode, GLint first, GLsizei count, const float colour[3], float width) const;
+    // Draw `count` overlay vertices from `first` in `mode` (the overlay program is in use).
+    void drawOverlay(OverlayMode what, GLenum mode, GLint first, GLsizei count, const float colour[3],
+                     float width) const;
+    // Draw `count` vertices of the per-frame buffer (the line program is in use).
+    void drawDynamic(GLint first, GLsizei count, const float colour[3], float width) const;
 
-    GLuint program_ = 0;
-    GLint viewProjectionLoc_ = -1, colourLoc_ = -1;
-    GLuint pathVao_ = 0, pathVbo_ = 0, pathIbo_ = 0;
-    GLuint glyphVao_ = 0, glyphVbo_ = 0;
-    GLuint lookVao_ = 0, lookVbo_ = 0;
+    GLuint program_ = 0;  // the overlay: attributeless, reads the key records
+    GLint viewProjectionLoc_ = -1, colourLoc_ = -1, modeLoc_ = -1, keyCountLoc_ = -1, segmentCountLoc_ = -1;
+    GLuint lineProgram_ = 0;  // plain positions (the per-frame geometry)
+    GLint lineViewProjectionLoc_ = -1, lineColourLoc_ = -1;
+    GLuint keyBuffer_ = 0, keyTexture_ = 0;  // the key records, as an RGBA32F texture buffer
+    GLint maxKeyTexels_ = 0;                 // GL_MAX_TEXTURE_BUFFER_SIZE
+    GLuint pathVao_ = 0, pathIbo_ = 0;       // no attributes: the VAOs hold the index buffers
+    GLuint keyVao_ = 0;                      // no attributes, no indices (glyphs, look-at lines)
     GLuint dynamicVao_ = 0, dynamicVbo_ = 0;
+    // Keys and segments drawn (the document's, unless more than the texture buffer holds: then the
+    // first keys that fit and the segments between them).
     std::size_t segmentCount_ = 0;
     std::size_t keyCount_ = 0;
+    std::size_t documentKeys_ = 0, documentSegments_ = 0;  // counts of the uploaded path
+    std::size_t uploadedBytes_ = 0;
     std::uint64_t uploadedRevision_ = 0;  // PathRevision::current() of the geometry in the buffers (0: none)
-    std::vector<float> scratch_;  // reused upload buffer (at most kUploadChunk segments or keys at a time)
-    // The samples of the path buffer that the per-frame level of detail reads: segment i's start
-    // (2i) and middle (2i + 1), and the end of the last segment (2 segmentCount_). The other
-    // samples live only in the GL buffer.
+    std::vector<float> scratch_;  // reused upload buffer (at most kUploadChunk keys at a time)
+    // The curve samples the per-frame level of detail reads: segment i's start (2i) and middle
+    // (2i + 1), and the end of the last segment (2 segmentCount_), as floats. The GPU evaluates
+    // all samples from the key records.
     std::vector<glm::vec3> pathProbes_;
     std::vector<GLuint> pathIndices_;      // this frame's polyline (line strips with restarts)
     std::vector<glm::vec3> keyPositions_;  // for per-frame glyph culling
@@ -115,7 +137,7 @@ private:
     std::vector<GLuint> dotIndices_;       // this frame's dots (keys too small for a glyph)
     std::vector<unsigned char> glyphCells_, dotCells_;  // screen occupancy of this frame
     ScreenCells pathCells_;                             // screen cells the path lines cover this frame
-    GLuint dotVao_ = 0, dotVbo_ = 0, dotIbo_ = 0;
+    GLuint dotVao_ = 0, dotIbo_ = 0;
     float maxLineWidth_ = 1.0f;
 };
 

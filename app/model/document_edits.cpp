@@ -143,10 +143,11 @@ void setKeyframe(EditorState& s, std::size_t index, const campath::Keyframe& key
     if (index >= s.document.keyframes.size() || s.document.keyframes[index] == key) return;
     std::optional<campath::Document> before;
     if (!s.editBefore) before = s.document;
+    const KeyChange change = classifyKeyChange(s.document.keyframes[index], key);
     s.document.keyframes.set(index, key);
     if (s.path.keyframeCount() == s.document.keyframes.size() && s.path.settings() == s.document.settings) {
         s.path.updateKeyframe(s.document, index);
-        s.pathRevision.markKey(index);
+        s.pathRevision.markKey(index, change);
     } else {
         s.path.rebuild(s.document);
         s.pathRevision.markAll(s.document.keyframes.size());
@@ -161,11 +162,14 @@ void setKeyframes(EditorState& s, std::span<const std::size_t> indices, std::spa
     const std::size_t count = std::min(indices.size(), keys.size());
     std::optional<campath::Document> before;
     std::vector<std::size_t> changed;
+    std::vector<KeyChange> changes;  // parallel to changed
     changed.reserve(count);
+    changes.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
         const std::size_t k = indices[i];
         if (k >= n || s.document.keyframes[k] == keys[i]) continue;
         if (!s.editBefore && !before) before = s.document;
+        changes.push_back(classifyKeyChange(s.document.keyframes[k], keys[i]));
         s.document.keyframes.set(k, keys[i]);
         changed.push_back(k);
     }
@@ -174,9 +178,9 @@ void setKeyframes(EditorState& s, std::span<const std::size_t> indices, std::spa
     // Each key update re-bakes the (at most 4) segments that read it; past a quarter of the keys
     // one whole re-bake is cheaper.
     if (sameShape && changed.size() * 4 <= n) {
-        for (std::size_t k : changed) {
-            s.path.updateKeyframe(s.document, k);
-            s.pathRevision.markKey(k);
+        for (std::size_t i = 0; i < changed.size(); ++i) {
+            s.path.updateKeyframe(s.document, changed[i]);
+            s.pathRevision.markKey(changed[i], changes[i]);
         }
     } else {
         s.path.rebuild(s.document);

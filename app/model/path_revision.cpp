@@ -4,16 +4,27 @@
 
 namespace app {
 
+KeyChange classifyKeyChange(const campath::Keyframe& before, const campath::Keyframe& after) {
+    if (before == after) return KeyChange::Geometry;
+    campath::Keyframe timed = before;
+    timed.velocity = after.velocity;
+    timed.hold = after.hold;
+    timed.duration = after.duration;
+    return timed == after ? KeyChange::TimingOnly : KeyChange::Geometry;
+}
+
 void PathRevision::markAll(std::size_t keyCount) {
     ++current_;
     rebuilt_ = current_;
+    geometry_ = current_;
     keyRevisions_.assign(keyCount, current_);
     recent_.clear();
     recentFrom_ = current_;
 }
 
-void PathRevision::markKey(std::size_t key) {
+void PathRevision::markKey(std::size_t key, KeyChange change) {
     ++current_;
+    if (change == KeyChange::Geometry) geometry_ = current_;
     if (key >= keyRevisions_.size()) return;
     keyRevisions_[key] = current_;
     if (recent_.size() >= kRecentUpdates) {  // forget the older half

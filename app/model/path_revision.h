@@ -4,6 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include "campath/keyframe.h"
+
 namespace app {
 
 // The keys first..last (first <= last) of the baked path.
@@ -11,6 +13,14 @@ struct KeyRange {
     std::size_t first = 0;
     std::size_t last = 0;
 };
+
+// What an update of one key changed: Geometry (the curve, the key's pose or glyph) or only its
+// timing (velocity, hold, pinned duration: the same curve and glyphs, other speeds).
+enum class KeyChange { Geometry, TimingOnly };
+
+// TimingOnly when `before` and `after` differ in nothing but velocity, hold and duration; else
+// Geometry (also when they are equal).
+KeyChange classifyKeyChange(const campath::Keyframe& before, const campath::Keyframe& after);
 
 // Revision counters of the baked path. Every change of the path (a re-bake, the update of one key)
 // is a new revision and records which keys it touched. Consumers (the path renderer, the velocity
@@ -20,13 +30,16 @@ class PathRevision {
 public:
     // The whole path was re-baked, now with `keyCount` keys: a new revision that changed every key.
     void markAll(std::size_t keyCount);
-    // Key `key` (< the key count of the last markAll) was updated: a new revision.
-    void markKey(std::size_t key);
+    // Key `key` (< the key count of the last markAll) was updated, changing `change`: a new revision.
+    void markKey(std::size_t key, KeyChange change = KeyChange::Geometry);
 
     // The newest revision (>= 1, so a consumer that starts at 0 sees a change).
     std::uint64_t current() const { return current_; }
     // True when the whole path was re-baked after revision `seen`.
     bool rebuiltSince(std::uint64_t seen) const { return rebuilt_ > seen; }
+    // True when a re-bake or a Geometry key update came after revision `seen` (false: since then
+    // only timing changed, the curve and the keys' poses are those of revision `seen`).
+    bool geometryChangedSince(std::uint64_t seen) const { return geometry_ > seen; }
     // The smallest range holding every key updated after revision `seen`; nullopt when none was.
     // Use when !rebuiltSince(seen). O(updates since `seen`) while those are among the last
     // kRecentUpdates (a consumer that looks every frame), else O(keys).
@@ -38,6 +51,7 @@ public:
 private:
     std::uint64_t current_ = 1;
     std::uint64_t rebuilt_ = 1;                // revision of the last markAll
+    std::uint64_t geometry_ = 1;               // revision of the last markAll or Geometry markKey
     std::vector<std::uint64_t> keyRevisions_;  // per key: revision of its last change
     struct Update {
         std::uint64_t revision;
