@@ -29,3 +29,16 @@ if(XVFB_FOR_SPLATS)
   set_tests_properties("gfx: splat_bench smoke run (5,000 splats, 3 frames)" PROPERTIES TIMEOUT 300 LABELS "gfx;bench"
     PASS_REGULAR_EXPRESSION "5000 splats at 320x180, 3 frames flying")
 endif()
+
+# The path overlay's GPU geometry (app/gfx/path_geometry): vertex-shader samples, glyphs and look-at
+# lines read back by transform feedback against the CPU curve and glyphs; incremental key uploads.
+add_executable(path_geometry_tests path_geometry_tests.cpp)
+target_link_libraries(path_geometry_tests PRIVATE editor_gfx glfw doctest::doctest)
+target_compile_options(path_geometry_tests PRIVATE -Wall -Wextra)
+if(XVFB_FOR_SPLATS)
+  add_test(NAME "gfx: path overlay geometry on the GPU (GL under Xvfb)"
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:path_geometry_tests>)
+  set_tests_properties("gfx: path overlay geometry on the GPU (GL under Xvfb)" PROPERTIES TIMEOUT 300 LABELS gfx)
+else()
+  add_skipped_test("gfx: path overlay geometry on the GPU (GL under Xvfb)" "Xvfb not found (apt-get install xvfb)")
+endif()

@@ -137,6 +137,62 @@ TEST_CASE("edits: one widget edit with many changes is one undo step") {
     CHECK(s.document == original);
 }
 
+TEST_CASE("path revision: a key update is TimingOnly exactly when only velocity, hold or duration changed") {
+    const Keyframe base = documentWith(3).keyframes[1];
+    struct Case {
+        const char* what;
+        void (*change)(Keyframe&);
+        app::KeyChange expected;
+    };
+    const Case cases[] = {
+        {"nothing", [](Keyframe&) {}, app::KeyChange::Geometry},
+        {"velocity", [](Keyframe& k) { k.velocity += 0.5; }, app::KeyChange::TimingOnly},
+        {"hold", [](Keyframe& k) { k.hold = 2.0; }, app::KeyChange::TimingOnly},
+        {"duration", [](Keyframe& k) { k.duration = 3.0; }, app::KeyChange::TimingOnly},
+        {"velocity and hold", [](Keyframe& k) { k.velocity += 1.0; k.hold = 1.0; }, app::KeyChange::TimingOnly},
+        {"position", [](Keyframe& k) { k.position.x += 1.0; }, app::KeyChange::Geometry},
+        {"lookAt", [](Keyframe& k) { k.lookAt.y += 1.0; }, app::KeyChange::Geometry},
+        {"tangent length", [](Keyframe& k) { k.tangentLength += 1.0; }, app::KeyChange::Geometry},
+        {"fov", [](Keyframe& k) { k.fov += 5.0; }, app::KeyChange::Geometry},
+        {"roll", [](Keyframe& k) { k.roll += 5.0; }, app::KeyChange::Geometry},
+        {"velocity and position", [](Keyframe& k) { k.velocity += 1.0; k.position.z += 1.0; }, app::KeyChange::Geometry},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.what);
+        Keyframe after = base;
+        c.change(after);
+        CHECK(app::classifyKeyChange(base, after) == c.expected);
+    }
+}
+
+TEST_CASE("path revision: after a velocity edit the geometry is unchanged, after a position edit it changed") {
+    app::EditorState s;
+    app::replaceDocument(s, documentWith(12), "");  // 2 of 12 keys: updated one by one, not re-baked
+    const std::uint64_t seen = s.pathRevision.current();
+    CHECK_FALSE(s.pathRevision.geometryChangedSince(seen));
+    Keyframe k = s.document.keyframes[2];
+    k.velocity += 1.0;
+    app::setKeyframe(s, 2, k);
+    CHECK(s.pathRevision.current() > seen);
+    CHECK_FALSE(s.pathRevision.geometryChangedSince(seen));
+    REQUIRE(s.pathRevision.keysChangedSince(seen));  // the timing consumers still see key 2
+    CHECK(s.pathRevision.keysChangedSince(seen)->first == 2);
+    std::vector<std::size_t> indices = {1, 3};
+    std::vector<Keyframe> keys = {s.document.keyframes[1], s.document.keyframes[3]};
+    keys[0].hold = 1.0;
+    keys[1].velocity += 2.0;
+    app::setKeyframes(s, indices, keys);
+    CHECK_FALSE(s.pathRevision.geometryChangedSince(seen));
+    keys[1].position.y += 1.0;
+    app::setKeyframes(s, indices, keys);
+    CHECK(s.pathRevision.geometryChangedSince(seen));
+    const std::uint64_t moved = s.pathRevision.current();
+    k = s.document.keyframes[4];
+    k.position.x += 1.0;
+    app::setKeyframe(s, 4, k);
+    CHECK(s.pathRevision.geometryChangedSince(moved));
+}
+
 TEST_CASE("path revision: each consumer sees the keys changed since the revision it last used") {
     app::PathRevision r;
     CHECK(r.rebuiltSince(0));
