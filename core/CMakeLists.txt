@@ -18,6 +18,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(campath STATIC
+  src/arc_length_pool.cpp
   src/arc_length_table.cpp
   src/atomic_file.cpp
   src/bake_budget.cpp

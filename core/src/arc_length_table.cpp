@@ -149,25 +149,36 @@ double chordVariance(const HermiteSegment& c, double lo, double hi, const glm::d
     return sum * half;
 }
 
-}  // namespace
-
-ArcLengthTable::Breakpoint ArcLengthTable::accurateBreakpoint(const HermiteSegment& curve, double u, double s) {
+// The derivatives of u(s) at a breakpoint at u: what the guesses of the pieces on either side of
+// it are formed from. Computed on every search into a piece by this one function (the same bits
+// each time; the table stores none of them).
+struct Slope {
+    double speed;         // |C'(u)| = ds/du (>= 0)
+    double inverseSpeed;  // 1 / speed (0 where speed is 0)
+    double bend;          // d2u/ds2 = -(C'.C'') / |C'|^4 (0 where speed is 0 or the quotient is not finite)
+};
+[[gnu::always_inline]] inline Slope slopeAt(const HermiteSegment& curve, double u) {
     const glm::dvec3 d1 = curve.derivative(u);
     const double speed2 = glm::dot(d1, d1);
     const double speed = std::sqrt(speed2);
     // d2u/ds2 = -s''/s'^3 with s'' = (C'.C'')/|C'|; meaningless (and unused) near a cusp.
     const double bend = speed2 > 0.0 ? -glm::dot(d1, curve.secondDerivative(u)) / (speed2 * speed2) : 0.0;
-    return {u, s, speed, speed > 0.0 ? 1.0 / speed : 0.0, std::isfinite(bend) ? bend : 0.0};
+    return {speed, speed > 0.0 ? 1.0 / speed : 0.0, std::isfinite(bend) ? bend : 0.0};
 }
 
-void ArcLengthTable::appendAccurate(const Breakpoint& b) {
-    entries_.push_back({b.u, b.s});
-    slopes_.push_back({b.speed, b.inverseSpeed, b.bend});
-}
-
-// Inlined into parameterAt, its only caller (on the hot path of evaluate).
-[[gnu::always_inline]] inline ArcLengthTable::Guess ArcLengthTable::guessOf(const Entry& e0, const Slope& s0,
-                                                                           const Entry& e1, const Slope& s1) {
+// Accurate: the inverse's initial guess for the piece [e0, e1], in the piece's normalised
+// coordinates x = (s - s0) / (s1 - s0), u = u0 + h clamp(g(x), 0, 1),
+// g(x) = q1 x + q2 x^2 + ... + q5 x^5: the quintic Hermite with the end slopes and second
+// derivatives of u(s), or near a cusp (an end speed ~0) a monotone cubic (q4 = q5 = 0). In power
+// form so that evaluation needs a short chain of multiplications.
+struct Guess {
+    double inverseDs;  // 1 / (s1 - s0)
+    double q[5];       // q1 .. q5
+};
+// The guess of the piece from (e0, s0) to (e1, s1): a few multiplications and two divisions,
+// the same bits whenever it is formed. Inlined into parameterAt (on the hot path of evaluate).
+[[gnu::always_inline]] inline Guess guessOf(const ArcLengthEntry& e0, const Slope& s0, const ArcLengthEntry& e1,
+                                            const Slope& s1) {
     const double h = e1.u - e0.u;
     const double ds = e1.s - e0.s;
     Guess g{0.0, {1.0, 0.0, 0.0, 0.0, 0.0}};  // u linear in s
@@ -199,16 +210,10 @@ void ArcLengthTable::appendAccurate(const Breakpoint& b) {
     return g;
 }
 
-ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
-    : ArcLengthTable(curve, [&] {
-          PathSettings s;
-          s.arcLength = method;
-          s.arcLengthSamples = tableSamples;
-          return s;
-      }()) {}
-
-void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings) {
-    const bool byMidpoint = method_ == ArcLengthMethod::Midpoint;
+// Midpoint / Variance: depth-first adaptive subdivision into chords, appended to out (empty);
+// returns the chord sum.
+double buildAdaptiveChords(const HermiteSegment& curve, const PathSettings& settings, std::vector<ArcLengthEntry>& out) {
+    const bool byMidpoint = settings.arcLength == ArcLengthMethod::Midpoint;
     const double tolerance = byMidpoint ? settings.midpointTolerance : settings.varianceTolerance;
     struct Piece {
         double lo, hi;
@@ -218,14 +223,14 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
     std::array<Piece, kMaxChordDepth + 2> stack{};
     int top = 0;
     stack[top++] = {0.0, 1.0, curve.position(0.0), curve.position(1.0), 0};
-    entries_.push_back({0.0, 0.0});
+    out.push_back({0.0, 0.0});
     double s = 0.0;
     while (top > 0) {
         const Piece p = stack[--top];
         const double mid = 0.5 * (p.lo + p.hi);
         const glm::dvec3 m = curve.position(mid);
         bool split = p.depth < kMinChordDepth;
-        if (!split && p.depth < kMaxChordDepth && entries_.size() < kMaxPieces) {
+        if (!split && p.depth < kMaxChordDepth && out.size() < kMaxPieces) {
             const double error = byMidpoint ? distanceToChord(m, p.a, p.b) : chordVariance(curve, p.lo, p.hi, p.a, p.b);
             split = error > tolerance;
         }
@@ -235,72 +240,54 @@ void ArcLengthTable::buildAdaptiveChords(const HermiteSegment& curve, const Path
             continue;
         }
         s += glm::length(p.b - p.a);
-        entries_.push_back({p.hi, s});
+        out.push_back({p.hi, s});
     }
-    length_ = s;
+    return s;
 }
 
-ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings) { assign(curve, settings); }
+}  // namespace
 
-void ArcLengthTable::assign(const HermiteSegment& curve, const PathSettings& settings) {
-    // Built in this thread's scratch arrays (they grow while the pieces are split), then copied
-    // at their exact size: a vector grown by doubling holds up to twice the pieces it needs
-    // (~420 bytes per segment of the 100,000-key test path).
-    thread_local std::vector<Entry> scratchEntries;
-    thread_local std::vector<Slope> scratchSlopes;
-    std::swap(entries_, scratchEntries);
-    std::swap(slopes_, scratchSlopes);
-    build(curve, settings);
-    std::swap(entries_, scratchEntries);
-    std::swap(slopes_, scratchSlopes);
-    const auto copyExact = [](auto& to, const auto& from) {
-        if (to.capacity() == from.size()) to.assign(from.begin(), from.end());
-        else to = std::decay_t<decltype(to)>(from.begin(), from.end());
-    };
-    copyExact(entries_, scratchEntries);
-    copyExact(slopes_, scratchSlopes);
-}
+static_assert(kMaxPieces + 2 <= ArcLengthTable::kMaxEntries);
 
-void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& settings) {
-    method_ = settings.arcLength;
-    entries_.clear();  // keeps its memory for the new entries
-    slopes_.clear();
-    length_ = 0.0;
+ArcLengthMeasure ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& settings,
+                                       std::vector<ArcLengthEntry>& out) {
+    const ArcLengthMethod method = settings.arcLength;
+    out.clear();  // keeps its memory for the new entries
+    ArcLengthMeasure measure;
     if (curve.isPoint()) {
-        entries_.push_back({0.0, 0.0});
-        entries_.push_back({1.0, 0.0});
-        return;
+        out.push_back({0.0, 0.0});
+        out.push_back({1.0, 0.0});
+        return measure;
     }
-    if (method_ == ArcLengthMethod::Midpoint || method_ == ArcLengthMethod::Variance) {
-        buildAdaptiveChords(curve, settings);
-        return;
+    if (method == ArcLengthMethod::Midpoint || method == ArcLengthMethod::Variance) {
+        measure.length = buildAdaptiveChords(curve, settings, out);
+        return measure;
     }
-    if (method_ == ArcLengthMethod::Table || method_ == ArcLengthMethod::TableLerp) {
+    if (method == ArcLengthMethod::Table || method == ArcLengthMethod::TableLerp) {
         const int n = std::clamp(settings.arcLengthSamples, 1, kMaxArcLengthSamples);
-        entries_.reserve(static_cast<std::size_t>(n) + 1);
+        out.reserve(static_cast<std::size_t>(n) + 1);
         glm::dvec3 prev = curve.position(0.0);
         double s = 0.0;
-        entries_.push_back({0.0, 0.0});
+        out.push_back({0.0, 0.0});
         for (int k = 1; k <= n; ++k) {
             const double u = k == n ? 1.0 : static_cast<double>(k) / n;
             const glm::dvec3 p = curve.position(u);
             s += glm::length(p - prev);
             prev = p;
-            entries_.push_back({u, s});
+            out.push_back({u, s});
         }
-        length_ = s;
-        return;
+        measure.length = s;
+        return measure;
     }
 
     // Accurate: adaptive Gauss-Kronrod, depth-first so the pieces come out in order of u.
     // Absolute tolerance for the whole segment: relative to its size, but never below the
     // rounding noise of |C'| (far from the origin a tiny segment's C' is mostly noise).
-    jerk_ = curve.thirdDerivativeNorm();
+    measure.jerk = curve.thirdDerivativeNorm();
     const double scale = curve.controlPolygonLength();
     const double tolerance = std::max(kRelativeTolerance * scale, 1e-14 * curve.derivativeBound());
-    entries_.reserve(kInitialPieces + 2);
-    slopes_.reserve(kInitialPieces + 2);
-    appendAccurate(accurateBreakpoint(curve, 0.0, 0.0));
+    out.reserve(kInitialPieces + 2);
+    out.push_back({0.0, 0.0});
     double s = 0.0;
     struct Piece {
         double lo, hi;
@@ -317,9 +304,9 @@ void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& sett
             const Piece piece = stack[--top];
             const QuadratureResult q = piece.depth == 0 ? initial[p] : gaussKronrod15(curve, piece.lo, piece.hi);
             const double allowed = tolerance * (piece.hi - piece.lo);
-            if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || entries_.size() >= kMaxPieces) {
+            if (std::abs(q.kronrod - q.gauss) <= allowed || piece.depth >= kMaxDepth || out.size() >= kMaxPieces) {
                 s += q.kronrod;
-                appendAccurate(accurateBreakpoint(curve, piece.hi, s));
+                out.push_back({piece.hi, s});
                 continue;
             }
             const double mid = 0.5 * (piece.lo + piece.hi);
@@ -327,49 +314,76 @@ void ArcLengthTable::build(const HermiteSegment& curve, const PathSettings& sett
             stack[top++] = {piece.lo, mid, piece.depth + 1};  // left half first
         }
     }
-    length_ = s;
+    measure.length = s;
+    return measure;
 }
 
-double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {
-    u = std::clamp(u, 0.0, 1.0);
-    if (length_ == 0.0) return 0.0;
-    if (method_ != ArcLengthMethod::Accurate) {
-        // Chord sum to the entry before u plus the chord to C(u).
-        const auto it = std::upper_bound(entries_.begin(), entries_.end(), u,
-                                         [](double x, const Entry& e) { return x < e.u; });
-        const Entry& e = *(it - 1);
-        return e.s + glm::length(curve.position(u) - curve.position(e.u));
-    }
-    const auto it = std::upper_bound(entries_.begin(), entries_.end(), u,
-                                     [](double x, const Entry& e) { return x < e.u; });
-    if (it == entries_.end()) return length_;
-    const Entry& e = *(it - 1);
-    return e.s + gauss7(curve, e.u, u);
+ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, ArcLengthMethod method, int tableSamples)
+    : ArcLengthTable(curve, [&] {
+          PathSettings s;
+          s.arcLength = method;
+          s.arcLengthSamples = tableSamples;
+          return s;
+      }()) {}
+
+ArcLengthTable::ArcLengthTable(const HermiteSegment& curve, const PathSettings& settings) : method_(settings.arcLength) {
+    // Built in this thread's scratch array (it grows while the pieces are split), then copied at
+    // its exact size.
+    thread_local std::vector<ArcLengthEntry> scratch;
+    measure_ = build(curve, settings, scratch);
+    entries_.assign(scratch.begin(), scratch.end());
 }
 
 double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance) const {
-    if (!(distance > 0.0) || length_ == 0.0) return 0.0;
-    if (distance >= length_) return 1.0;
-    // The piece [e0, e1]: e0 the last entry with s <= distance (entries_[0].s == 0 < distance <
-    // length_ == entries_.back().s), by a branch-free binary search.
-    const Entry* base = entries_.data();
-    for (std::size_t len = entries_.size(); len > 1;) {
+    if (entries_.size() < 2) return 0.0;
+    return parameterAt(curve, method_, entries_.data(), entries_.size(), measure_, distance);
+}
+
+double ArcLengthTable::distanceAt(const HermiteSegment& curve, double u) const {
+    if (entries_.size() < 2) return 0.0;
+    return distanceAt(curve, method_, entries_.data(), entries_.size(), measure_, u);
+}
+
+double ArcLengthTable::distanceAt(const HermiteSegment& curve, ArcLengthMethod method, const ArcLengthEntry* entries,
+                                  std::size_t count, const ArcLengthMeasure& measure, double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    if (measure.length == 0.0) return 0.0;
+    const ArcLengthEntry* end = entries + count;
+    const ArcLengthEntry* it = std::upper_bound(entries, end, u, [](double x, const ArcLengthEntry& e) { return x < e.u; });
+    if (method != ArcLengthMethod::Accurate) {
+        // Chord sum to the entry before u plus the chord to C(u).
+        const ArcLengthEntry& e = *(it - 1);
+        return e.s + glm::length(curve.position(u) - curve.position(e.u));
+    }
+    if (it == end) return measure.length;
+    const ArcLengthEntry& e = *(it - 1);
+    return e.s + gauss7(curve, e.u, u);
+}
+
+double ArcLengthTable::parameterAt(const HermiteSegment& curve, ArcLengthMethod method, const ArcLengthEntry* entries,
+                                   std::size_t count, const ArcLengthMeasure& measure, double distance) {
+    const double length = measure.length;
+    if (!(distance > 0.0) || length == 0.0) return 0.0;
+    if (distance >= length) return 1.0;
+    // The piece [e0, e1]: e0 the last entry with s <= distance (entries[0].s == 0 < distance <
+    // length == entries[count - 1].s), by a branch-free binary search.
+    const ArcLengthEntry* base = entries;
+    for (std::size_t len = count; len > 1;) {
         const std::size_t half = len / 2;
         base = base[half].s <= distance ? base + half : base;
         len -= half;
     }
-    assert(base + 1 < entries_.data() + entries_.size());
-    const Entry& e0 = base[0];
-    const Entry& e1 = base[1];
+    assert(base + 1 < entries + count);
+    const ArcLengthEntry& e0 = base[0];
+    const ArcLengthEntry& e1 = base[1];
 
-    if (method_ == ArcLengthMethod::Table)  // nearest entry, as in the thesis
+    if (method == ArcLengthMethod::Table)  // nearest entry, as in the thesis
         return (distance - e0.s) <= (e1.s - distance) ? e0.u : e1.u;
-    if (method_ != ArcLengthMethod::Accurate)  // linear along the chord
+    if (method != ArcLengthMethod::Accurate)  // linear along the chord
         return e0.u + (e1.u - e0.u) * ((distance - e0.s) / (e1.s - e0.s));
 
     const double h = e1.u - e0.u;
-    const std::size_t k = static_cast<std::size_t>(&e0 - entries_.data());
-    const Guess guess = guessOf(e0, slopes_[k], e1, slopes_[k + 1]);
+    const Guess guess = guessOf(e0, slopeAt(curve, e0.u), e1, slopeAt(curve, e1.u));
     const double x = (distance - e0.s) * guess.inverseDs;
     // Estrin's scheme, x ((q1 + q2 x) + x^2 ((q3 + q4 x) + x^2 q5)): few dependent steps.
     const double x2 = x * x;
@@ -382,7 +396,8 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
     double lo = e0.u, hi = e1.u;
     // Far inside the contract's 1e-9 L: the error must also be smooth in distance, or 1 kHz finite
     // differences of positions show it as speed error (1e-10 L measured 1e-5 relative there).
-    const double tolerance = 1e-12 * length_;
+    const double tolerance = 1e-12 * length;
+    const double jerk = measure.jerk;
     for (int iter = 0; iter < 100; ++iter) {
         // The partial integral from the nearer end of the piece.
         const bool fromStart = (u - e0.u) <= (e1.u - u);
@@ -403,7 +418,7 @@ double ArcLengthTable::parameterAt(const HermiteSegment& curve, double distance)
             // and |s'''| <= |C''|^2 / |C'| + |d3C/du3|, doubled for the terms of higher order
             // (the step is small wherever the bound can pass).
             const double absStep = std::abs(step);
-            errorBound = 2.0 * ((2.0 / 3.0) * bend2 * inverseSpeed + jerk_ * (1.0 / 6.0)) * absStep * absStep * absStep;
+            errorBound = 2.0 * ((2.0 / 3.0) * bend2 * inverseSpeed + jerk * (1.0 / 6.0)) * absStep * absStep * absStep;
         }
         if (std::abs(f) <= tolerance) {
             // u is within the tolerance: one more step shrinks the remaining error, unless |C'| ~ 0

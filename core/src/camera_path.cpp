@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <numbers>
 #include <string>
 
@@ -25,6 +26,17 @@ constexpr double kAmbiguousTurnDegrees = 179.0;
 // Below 2x this many segments a rebuild bakes in one thread (a thread costs ~50 us; 1,000
 // segments take ~0.7 ms).
 constexpr std::size_t kMinSegmentsPerThread = 2000;
+
+// About how many breakpoints an arc-length table of `settings` has (sizes the bake's blocks; the
+// 100,000-key test path averages 13 with Accurate).
+std::size_t expectedTableEntries(const PathSettings& settings) {
+    switch (settings.arcLength) {
+    case ArcLengthMethod::Accurate: return 13;
+    case ArcLengthMethod::Table:
+    case ArcLengthMethod::TableLerp: return static_cast<std::size_t>(std::clamp(settings.arcLengthSamples, 1, kMaxArcLengthSamples)) + 1;
+    default: return 16;
+    }
+}
 
 // Segments slower than this count as never arriving (keeps every sum of durations finite).
 constexpr double kMaxSegmentDuration = 1e12;  // seconds, ~31,700 years
@@ -84,14 +96,16 @@ void CameraPath::bakeKey(const std::vector<Keyframe>& keys, std::size_t local, s
     if (i < segments_.size()) segmentTiming_[i].pinned = k.duration.value_or(0.0);
 }
 
-void CameraPath::bakeGeometry(std::size_t i) {
+void CameraPath::bakeGeometry(std::size_t i, ArcLengthPool::Writer* writer) {
     const std::size_t n = keys_.size();
     const BakedKey& k0 = keys_[i];
     const BakedKey& k1 = keys_[nextKey(i)];
     BakedSegment& s = segments_[i];
     s.curve = HermiteSegment(k0.position, k1.position, k0.tangent, k1.tangent);
-    s.arc.assign(s.curve, settings_);
-    tableHints_[i] = s.arc.memoryHint();
+    thread_local std::vector<ArcLengthEntry> table;  // this thread's scratch, grown once
+    s.arc = ArcLengthTable::build(s.curve, settings_, table);
+    if (writer) tables_.setSlot(i, writer->store(table));
+    else tables_.assign(i, table);
     const glm::dvec3& before = settings_.closed ? keys_[(i + n - 1) % n].direction : i == 0 ? k0.direction : keys_[i - 1].direction;
     const glm::dvec3& after = settings_.closed ? keys_[(i + 2) % n].direction : i + 2 < n ? keys_[i + 2].direction : k1.direction;
     if (settings_.viewInterpolation == ViewInterpolation::LookAt) {
@@ -110,7 +124,7 @@ void CameraPath::bakeTiming(std::size_t i) {
     BakedSegment& s = segments_[i];
     s.ramp = SpeedRamp(k0.velocity, k1.velocity, settings_.easeFraction, settings_.speedProfile);
     const double mean = s.ramp.meanSpeed();
-    const double duration = (s.arc.length() > 0.0 && mean > 0.0) ? s.arc.length() / mean : 0.0;
+    const double duration = (s.arc.length > 0.0 && mean > 0.0) ? s.arc.length / mean : 0.0;
     s.neverArrives = mean <= 0.0 || !(duration <= kMaxSegmentDuration);
     s.duration = s.neverArrives ? 0.0 : duration;
     s.inverseDuration = s.duration > 0.0 ? 1.0 / s.duration : 0.0;
@@ -178,7 +192,7 @@ void CameraPath::solveRuns(std::size_t first, std::size_t last) {
             run.stop.push_back(k.hold > 0.0 || k.userVelocity == 0.0);
             if (r < m) {
                 const std::size_t j = (j0 + r) % count;
-                const double length = segments_[j].arc.length();
+                const double length = segments_[j].arc.length;
                 if (!(length > 0.0) && zeroLength == m) zeroLength = r;
                 run.meanSpeed.push_back(length / segmentTiming_[j].pinned);
             }
@@ -227,7 +241,7 @@ void CameraPath::bakeAllTiming() {
             const BakedKey& k0 = keys_[j];
             const BakedKey& k1 = keys_[nextKey(j)];
             const MeanSpeedCoefficients c = meanSpeedCoefficients(k0.velocity == 0.0, k1.velocity == 0.0, settings_.easeFraction);
-            parts[j].length = segments_[j].arc.length();
+            parts[j].length = segments_[j].arc.length;
             (fixed[j] ? parts[j].a : parts[j].b) += c.c0 * k0.velocity;
             (fixed[nextKey(j)] ? parts[j].a : parts[j].b) += c.c1 * k1.velocity;
         }
@@ -277,8 +291,8 @@ void CameraPath::rebuild(const Document& document) {
     }
     const std::vector<Keyframe> keys = sanitizedKeys(document.keyframes.keys(), 0, document.keyframes.size());
     const std::size_t n = keys.size();
-    // resize, not assign: a re-bake reuses the segments' arc-length tables and their memory
-    // (bakeKey, bakeGeometry, bakeTiming, solveRuns and bakeFrames set every field).
+    // resize, not assign: bakeKey, bakeGeometry, bakeTiming, solveRuns and bakeFrames set every
+    // field (and a re-bake reuses the arrays' memory); the arc-length tables go to new blocks.
     // Large arrays on huge pages (a fresh 4 KiB page costs a fault: most of a big bake's time).
     const std::size_t bakedSegments = n > 1 ? (settings_.closed ? n : n - 1) : 0;
     reserveHuge(keys_, n);
@@ -286,20 +300,32 @@ void CameraPath::rebuild(const Document& document) {
     reserveHuge(lookAts_, n);
     reserveHuge(segments_, bakedSegments);
     reserveHuge(segmentTiming_, bakedSegments);
-    reserveHuge(tableHints_, bakedSegments);
     keys_.resize(n);
     keyTiming_.resize(n);
     lookAts_.resize(n);
     segments_.resize(bakedSegments);
     segmentTiming_.resize(segments_.size());
     smoothRates_.assign(settings_.viewInterpolation != ViewInterpolation::Slerp ? segments_.size() : 0, SmoothRates{});
-    tableHints_.resize(segments_.size());
+    tables_.reset(segments_.size());
     for (std::size_t i = 0; i < n; ++i) bakeKey(keys, i, i, settings_.closed);
     // Each segment's geometry reads only the baked keys and writes only its own segment: split
     // over threads (the same result as one loop). Frames carry the previous segment's exit.
-    parallelFor(segments_.size(), kMinSegmentsPerThread, [this](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) bakeGeometry(i);
+    // Each thread's tables go to a writer of its own; the pool adopts them in order after.
+    struct Part {
+        std::size_t begin, end;
+        ArcLengthPool::Writer writer;
+    };
+    std::vector<Part> parts;
+    std::mutex partsMutex;
+    const std::size_t expectedEntries = expectedTableEntries(settings_);
+    parallelFor(segments_.size(), kMinSegmentsPerThread, [&](std::size_t begin, std::size_t end) {
+        ArcLengthPool::Writer writer((end - begin) * expectedEntries);
+        for (std::size_t i = begin; i < end; ++i) bakeGeometry(i, &writer);
+        const std::lock_guard<std::mutex> lock(partsMutex);
+        parts.push_back({begin, end, std::move(writer)});
     });
+    std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.begin < b.begin; });
+    for (Part& part : parts) tables_.adopt(std::move(part.writer), part.begin, part.end);
     for (std::size_t i = 0; i < segments_.size(); ++i) bakeFrames(i);
     bakeAllTiming();
 }
@@ -383,7 +409,7 @@ SegmentInfo CameraPath::segment(std::size_t i) const {
     assert(i < segments_.size());
     const BakedSegment& s = segments_[i];
     SegmentInfo info;
-    info.length = s.arc.length();
+    info.length = s.arc.length;
     info.duration = s.duration;
     info.hold = s.lead;
     info.startTime = times_.startTime(i) + s.lead;
@@ -417,12 +443,15 @@ CameraPath::Place CameraPath::locate(double t, bool withParameter) const {
     place.segment = where.segment;
     place.sign = where.flipsBefore ? -1.0 : 1.0;
     const BakedSegment& s = segments_[where.segment];
-    if (withParameter) ArcLengthTable::prefetch(tableHints_[where.segment]);
+    const ArcLengthPool::Slot& table = tables_.slot(where.segment);
+    if (withParameter) tables_.prefetch(table);
     if (!(s.duration > 0.0)) return place;
     // Before the motion (the hold of the segment's first key) tau clamps to 0, after it (the last
     // key's hold) to 1.
     place.tau = std::clamp((t - where.start - s.lead) * s.inverseDuration, 0.0, 1.0);
-    if (withParameter) place.u = s.arc.parameterAt(s.curve, s.duration * s.ramp.distanceAt(place.tau));
+    if (withParameter)
+        place.u = ArcLengthTable::parameterAt(s.curve, settings_.arcLength, tables_.entries(table), table.count, s.arc,
+                                              s.duration * s.ramp.distanceAt(place.tau));
     return place;
 }
 

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "campath/detail/arc_length_pool.h"
 #include "campath/detail/arc_length_table.h"
 #include "campath/camera_frame.h"
 #include "campath/diagnostic.h"
@@ -126,7 +127,7 @@ private:
     };
     struct BakedSegment {
         HermiteSegment curve;
-        ArcLengthTable arc;
+        ArcLengthMeasure arc;  // length and jerk of the arc-length table (its breakpoints: tables_.slot(i))
         SpeedRamp ramp;
         ViewCurve view;
         FrameTrack frames;  // right vector along the segment, relative to its entry sign
@@ -160,8 +161,10 @@ private:
     void bakeKey(const std::vector<Keyframe>& keys, std::size_t local, std::size_t i, bool wrap = false);
     // The key after key i along the path (0 after the last key of a closed path).
     std::size_t nextKey(std::size_t i) const { return i + 1 < keys_.size() ? i + 1 : 0; }
-    // Curve, arc length and view of segment i (not its timing or frames).
-    void bakeGeometry(std::size_t i);
+    // Curve, arc length and view of segment i (not its timing or frames). The arc-length table
+    // goes to `writer` (a full bake's thread; the slot is set, adopt() follows) or, without one,
+    // replaces the segment's table in tables_ (an edit).
+    void bakeGeometry(std::size_t i, ArcLengthPool::Writer* writer = nullptr);
     // Ramp, duration and holds of segment i from its keys' solved velocities.
     void bakeTiming(std::size_t i);
     // Velocities of the keys of the runs of pinned segments within [first, last) (whole runs:
@@ -193,9 +196,10 @@ private:
     std::vector<BakedSegment> segments_;
     std::vector<SegmentTiming> segmentTiming_;  // parallel to segments_
     std::vector<SmoothRates> smoothRates_;       // parallel to segments_ in smooth and lookAt modes, else empty
-    // segments_[i].arc.memoryHint(), kept apart (16 KB for 1,000 segments, stays in cache): locate()
-    // prefetches the table before the segment's own cache lines have arrived.
-    std::vector<ArcLengthTable::MemoryHint> tableHints_;
+    // The segments' arc-length tables (slot i: segment i's), in a few blocks. The slots are kept
+    // apart from segments_ (16 KB for 1,000 segments, stays in cache): locate() prefetches the
+    // table before the segment's own cache lines have arrived.
+    ArcLengthPool tables_;
     SegmentTimeIndex times_;
 };
 
