@@ -1,6 +1,7 @@
 add_executable(core_tests
   main.cpp
   test_arc_length.cpp
+  test_arc_length_pool.cpp
   test_camera_frame.cpp
   test_camera_path.cpp
   test_crash_safe_save.cpp
