@@ -100,11 +100,11 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"file\": \"%s\", \"keys\": %zu, \"segments\": %zu, \"load_cpu_s\": %.3f, \"load_wall_s\": %.3f, "
         "\"bake_cpu_s\": %.3f, \"bake_wall_s\": %.3f, \"document_bytes_per_key\": %.0f, \"path_bytes_per_key\": %.0f, "
-        "\"sizeof\": {\"Keyframe\": %zu, \"HermiteSegment\": %zu, \"ArcLengthTable\": %zu, \"ViewCurve\": %zu, "
+        "\"sizeof\": {\"Keyframe\": %zu, \"HermiteSegment\": %zu, \"ArcLengthMeasure\": %zu, \"ArcLengthPool::Slot\": %zu, \"ViewCurve\": %zu, "
         "\"FrameTrack\": %zu, \"SpeedRamp\": %zu, \"CameraPath\": %zu}, \"peak_rss_mib\": %.1f}\n",
         file.c_str(), keys, segments, loadCpu, loadWall, bakeCpu, bakeWall, static_cast<double>(documentBytes) * perKey,
         static_cast<double>(pathBytes) * perKey, sizeof(campath::Keyframe), sizeof(campath::HermiteSegment),
-        sizeof(campath::ArcLengthTable), sizeof(campath::ViewCurve), sizeof(campath::FrameTrack),
+        sizeof(campath::ArcLengthMeasure), sizeof(campath::ArcLengthPool::Slot), sizeof(campath::ViewCurve), sizeof(campath::FrameTrack),
         sizeof(campath::SpeedRamp), sizeof(campath::CameraPath), static_cast<double>(peakRssKiB()) / 1024.0);
     return 0;
 }
