@@ -1,14 +1,18 @@
 // ArcLengthPool (issue 19, memory per key): the tables of a path in shared blocks. Each test
 // compares what the pool holds against the tables built on their own.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <random>
 #include <vector>
 
 #include <doctest/doctest.h>
+#include <glm/geometric.hpp>
 
 #include "campath/detail/arc_length_pool.h"
 #include "campath/detail/arc_length_table.h"
+#include "campath/camera_path.h"
+#include "test_support.h"
 
 using campath::ArcLengthEntry;
 using campath::ArcLengthMeasure;
@@ -162,5 +166,37 @@ TEST_CASE("arc-length pool: edits in place, moves to the edit block, compaction,
         }
         CHECK(maxHeld > 65536);  // compaction was reached
         for (std::size_t i = 0; i < kSlots; ++i) CHECK(holds(copy, i, copied[i]));
+    }
+}
+
+TEST_CASE("arc-length pool in a path: edits that grow and shrink tables (moves to the edit block) match a full bake") {
+    std::mt19937_64 rng(1919);
+    std::uniform_real_distribution<double> shift(-4.0, 4.0);
+    for (const ArcLengthMethod method : {ArcLengthMethod::Accurate, ArcLengthMethod::Midpoint}) {
+        CAPTURE(static_cast<int>(method));
+        PathSettings s;
+        s.arcLength = method;
+        campath::Document doc = testing::randomDocument(rng, 40, s);
+        campath::CameraPath incremental(doc);
+        for (int edit = 0; edit < 400; ++edit) {
+            const std::size_t k = 3 + rng() % (doc.keyframes.size() - 6);
+            campath::Keyframe changed = doc.keyframes[k];
+            // Long tangents make loops (more pieces: the table moves), short ones shrink it again.
+            changed.tangentLength = edit % 2 == 0 ? 20.0 + 20.0 * std::abs(shift(rng)) : 0.05;
+            changed.position += glm::dvec3(shift(rng), shift(rng), shift(rng));
+            doc.keyframes.set(k, changed);
+            incremental.updateKeyframe(doc, k);
+        }
+        const campath::CameraPath full(doc);
+        REQUIRE(full.segmentCount() == incremental.segmentCount());
+        for (std::size_t i = 0; i < full.segmentCount(); ++i) CHECK(full.segment(i).length == incremental.segment(i).length);
+        // A copy evaluates as its original.
+        const campath::CameraPath copy = incremental;
+        for (int j = 0; j <= 400; ++j) {
+            const double t = full.duration() * j / 400;
+            const campath::CameraPose a = full.evaluate(t), b = incremental.evaluate(t);
+            CHECK(glm::length(a.position - b.position) < 1e-9);
+            CHECK(copy.evaluate(t).position == b.position);
+        }
     }
 }
