@@ -36,6 +36,7 @@ add_library(editor_model STATIC
   model/orbit_edits.cpp
   model/key_markers.cpp
   model/key_times.cpp
+  model/loaded_document.cpp
   model/prefix_sums.cpp
   model/timed_keys.cpp
   model/label_thinning.cpp

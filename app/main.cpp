@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <future>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "ui/dialogs/file_actions.h"
 #include "ui/dock_layout.h"
 #include "model/frame_stats.h"
+#include "model/loaded_document.h"
 #include "ui/panels/scene_panel.h"
 #include "model/user_scene.h"
 #include "ui/dialogs/render_dialog.h"
@@ -118,12 +120,19 @@ bool initWindow(Editor& e, const app::EditorOptions& options) {
     return true;
 }
 
-// Open the options' file (or start untitled), place the free camera and start autosaving. False
-// when a screenshot or benchmark run cannot open its file.
-bool loadDocument(Editor& e, const app::EditorOptions& options) {
+// The options' file read and baked on a worker thread (started before the window opens, so the
+// two overlap); no future without a file. The worker owns what it builds until loadDocument takes it.
+std::future<app::LoadedDocument> startLoading(const app::EditorOptions& options) {
+    if (options.file.empty()) return {};
+    return std::async(std::launch::async, app::loadAndBake, options.file);
+}
+
+// Open the options' file (`opening`, from startLoading: waited for here) or start untitled, place
+// the free camera and start autosaving. False when a screenshot or benchmark run cannot open its file.
+bool loadDocument(Editor& e, const app::EditorOptions& options, std::future<app::LoadedDocument>& opening) {
     app::EditorState& state = e.state;
     app::replaceDocument(state, campath::Document{}, "");
-    if (!options.file.empty() && !app::openFileNow(state, e.ui.files, options.file) && state.automated) {
+    if (opening.valid() && !app::openLoadedFile(state, e.ui.files, opening.get()) && state.automated) {
         std::cerr << "camera-editor: " << e.ui.files.errorMessage << "\n";
         return false;
     }
@@ -273,9 +282,10 @@ void shutdown(Editor& e, const app::EditorOptions& options, const FrameTimes& ti
 int main(int argc, char** argv) {
     app::EditorOptions options;
     if (const std::optional<int> exitCode = parseOptions({argv + 1, argv + argc}, options)) return *exitCode;
+    std::future<app::LoadedDocument> opening = startLoading(options);
     Editor editor;
     if (!initWindow(editor, options)) return 1;
-    if (!loadDocument(editor, options)) {
+    if (!loadDocument(editor, options, opening)) {
         editor.renderer.destroy();
         editor.window.close();
         return 1;

@@ -1,7 +1,9 @@
 #include "model/document_edits.h"
 
 #include <algorithm>
+#include <cassert>
 #include <functional>
+#include <optional>
 #include <utility>
 
 #include "campath/document_check.h"
@@ -52,6 +54,14 @@ void refreshDiagnostics(EditorState& s) {
     }
 }
 
+// After s.path was baked anew from s.document (rebuildPath, or a path baked elsewhere): the
+// selection fits the keys, every key is new to the renderer, the diagnostics are fresh.
+void pathReplaced(EditorState& s) {
+    s.selection.clampTo(s.document.keyframes.size());
+    s.pathRevision.markAll(s.document.keyframes.size());
+    refreshDiagnostics(s);
+}
+
 std::string keyName(std::size_t i) { return "key " + std::to_string(i + 1); }
 
 // After an edit that changes the key count or order: only the current key is selected.
@@ -80,7 +90,12 @@ void noteChange(EditorState& s, const std::optional<campath::Document>& before) 
 
 }  // namespace
 
-void replaceDocument(EditorState& s, campath::Document document, const std::string& filePath) {
+namespace {
+
+// The shared part of both replaceDocument overloads: `baked` is the path of `document`, or
+// nullopt to bake it here.
+void installDocument(EditorState& s, campath::Document document, std::optional<campath::CameraPath> baked,
+                     const std::string& filePath) {
     s.document = std::move(document);
     s.filePath = filePath;
     watchFile(s.disk, filePath);
@@ -91,8 +106,25 @@ void replaceDocument(EditorState& s, campath::Document document, const std::stri
     s.handleDrag = {};
     s.playback.time = 0.0;
     s.playback.playing = false;
-    rebuildPath(s);
+    if (baked) {
+        // An invariant of the caller (loadAndBake bakes exactly this document), not user input.
+        assert(baked->keyframeCount() == s.document.keyframes.size());
+        s.path = std::move(*baked);
+        pathReplaced(s);
+    } else {
+        rebuildPath(s);
+    }
     selectCurrentOnly(s);
+}
+
+}  // namespace
+
+void replaceDocument(EditorState& s, campath::Document document, const std::string& filePath) {
+    installDocument(s, std::move(document), std::nullopt, filePath);
+}
+
+void replaceDocument(EditorState& s, campath::Document document, campath::CameraPath baked, const std::string& filePath) {
+    installDocument(s, std::move(document), std::move(baked), filePath);
 }
 
 void restoreDocument(EditorState& s, campath::Document document, const std::string& filePath) {
@@ -116,10 +148,8 @@ void importDocument(EditorState& s, campath::Document document) {
 }
 
 void rebuildPath(EditorState& s) {
-    s.selection.clampTo(s.document.keyframes.size());
     s.path.rebuild(s.document);
-    s.pathRevision.markAll(s.document.keyframes.size());
-    refreshDiagnostics(s);
+    pathReplaced(s);
 }
 
 void beginWidgetEdit(EditorState& s) {

@@ -19,6 +19,11 @@ namespace app {
 // Replace the document (New, Open): rebakes, clears the undo history, marks it saved as `filePath`
 // and watches that file for changes by other programs (state.disk).
 void replaceDocument(EditorState& state, campath::Document document, const std::string& filePath);
+// replaceDocument with the path already baked from `document` (`baked` is CameraPath(document),
+// e.g. baked on a worker by model/loaded_document.h's loadAndBake): taken as the state's path
+// instead of baking again; everything else (diagnostics, revision, history) as replaceDocument.
+void replaceDocument(EditorState& state, campath::Document document, campath::CameraPath baked,
+                     const std::string& filePath);
 // Replace the document by a recovered copy of unsaved changes of `filePath` (empty: untitled): as
 // replaceDocument, but it counts as unsaved until saved.
 void restoreDocument(EditorState& state, campath::Document document, const std::string& filePath);

@@ -1,7 +1,7 @@
 # The editor's GUI-free model (app/model): unit tests and the reliability properties (undo, recovery).
 add_executable(editor_model_tests editor_model_tests.cpp recovery_tests.cpp hostile_model_tests.cpp curves_tests.cpp
   selection_tests.cpp screen_density_tests.cpp orbit_tests.cpp selection_edits_tests.cpp timeline_view_tests.cpp
-  transform_tests.cpp point_pick_tests.cpp frame_index_tests.cpp)
+  transform_tests.cpp point_pick_tests.cpp frame_index_tests.cpp loaded_document_tests.cpp)
 target_link_libraries(editor_model_tests PRIVATE editor_model doctest::doctest)
 target_include_directories(editor_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_options(editor_model_tests PRIVATE -Wall -Wextra)

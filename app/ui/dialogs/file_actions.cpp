@@ -108,15 +108,18 @@ bool saveDocument(EditorState& s, FileUi& f) {
 
 void requestSaveAs(const EditorState& s, FileUi& f) { openFileBrowser(f.browser, FileBrowser::Purpose::SaveAs, s.filePath); }
 
-bool openFileNow(EditorState& s, FileUi& f, const std::string& path) {
-    campath::LoadResult loaded = campath::loadSceneFile(path);
+bool openFileNow(EditorState& s, FileUi& f, const std::string& path) { return openLoadedFile(s, f, loadAndBake(path)); }
+
+bool openLoadedFile(EditorState& s, FileUi& f, LoadedDocument read) {
+    const std::string& path = read.file;
+    campath::LoadResult& loaded = read.loaded;
     if (const campath::Diagnostic* e = campath::firstError(loaded.diagnostics); e || !loaded.document) {
         showFileError(f, "Could not open " + path,
                   (e ? e->text() : std::string("unknown error")) + "\n\nThe open document was not changed.");
         return false;
     }
-    // Moved, not copied: the keys are held once while the path bakes.
-    replaceDocument(s, std::move(*loaded.document), absolutePath(path));
+    // Moved, not copied, with the path loadAndBake baked: the keys are held once, baked once.
+    replaceDocument(s, std::move(*loaded.document), std::move(read.path), absolutePath(path));
     // Temporaries of a save killed midway (".NAME.tmp-PID-XXXXXX" of a process that is gone).
     const std::filesystem::path opened(s.filePath);
     campath::removeStaleTemporaries(opened.parent_path().string(), opened.filename().string());

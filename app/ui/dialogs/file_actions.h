@@ -2,6 +2,7 @@
 #include <string>
 
 #include "model/editor_state.h"
+#include "model/loaded_document.h"
 #include "ui/dialogs/file_browser.h"
 
 namespace app {
@@ -55,6 +56,9 @@ bool importFileNow(EditorState& state, FileUi& files, const std::string& path);
 // Open `path` now (no prompt): on failure the core's message is shown in a modal and the open
 // document stays as it was. True when opened.
 bool openFileNow(EditorState& state, FileUi& files, const std::string& path);
+// openFileNow of a file already read and baked (model/loaded_document.h's loadAndBake, e.g. on a
+// worker thread at start-up): the same messages, checks and state afterwards, without baking again.
+bool openLoadedFile(EditorState& state, FileUi& files, LoadedDocument read);
 // Show `message` under `title` in the error modal (from the next frame on).
 void showFileError(FileUi& files, const std::string& title, const std::string& message);
 
