@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campath/atomic_file.h"
+#include "campath/detail/fast_json.h"
 #include "campath/detail/huge_pages.h"
 #include "campath/document_validation.h"
 
@@ -658,6 +659,15 @@ private:
     std::vector<Frame> frames_;
 };
 
+// One streaming parse: the SceneSax and the diagnostics its readers fill (not movable: the
+// readers refer to the lists).
+struct SaxRun {
+    explicit SaxRun(std::size_t textBytes) : sax(duplicateReader, keyReader, textBytes) {}
+    Diagnostics duplicates, keyDiagnostics;
+    Reader duplicateReader{duplicates}, keyReader{keyDiagnostics};
+    SceneSax sax;
+};
+
 }  // namespace
 
 LoadResult parseScene(std::string_view text, std::string_view sourceName) {
@@ -674,36 +684,41 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
             Diagnostic::atFile(Code::UnsupportedEncoding, source, "UTF-16 is not supported, save as UTF-8"));
         return result;
     }
-    Diagnostics duplicates, keyDiagnostics;
-    Reader duplicateReader(duplicates), keyReader(keyDiagnostics);
-    SceneSax sax(duplicateReader, keyReader, text.size());
     const auto tooDeep = [&] {
         result.diagnostics.push_back(Diagnostic::atFile(
             Code::NestingTooDeep, source, "JSON is nested deeper than " + std::to_string(kMaxJsonNesting) + " levels; refused"));
         return result;
     };
-    try {
-        json::sax_parse(text.begin(), text.end(), &sax);
-    } catch (const json::parse_error& e) {
-        // The parse stops at the first container too deep (SceneSax::start), so nothing after it
-        // is seen; a syntax error before that point is reported as such.
-        if (sax.tooDeep) return tooDeep();
-        result.diagnostics.push_back(
-            atPosition(source, lineAndColumn(text, e.byte), "malformed JSON: " + parseErrorReason(e.what())));
-        return result;
-    } catch (const json::exception& e) {
-        // Number overflow ("1e999") is reported without a position: find the literal instead.
-        const std::string what = e.what();
-        const std::size_t q0 = what.find('\''), q1 = what.rfind('\'');
-        const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
-        const std::size_t at = literal.empty() ? std::string_view::npos : text.find(literal);
-        result.diagnostics.push_back(atPosition(source, lineAndColumn(text, at == std::string_view::npos ? 1 : at + 1),
-                                                literal.empty() ? "malformed JSON: " + parseErrorReason(what)
-                                                                : "number out of range: " + literal + " (not a finite double)"));
-        return result;
+    // The text's events through the fast scanner (detail/fast_json.h); anything it leaves to
+    // nlohmann (a syntax error, a \u escape, a number out of range, a nesting too deep) starts over
+    // with a fresh SceneSax and nlohmann's parser, whose events and messages are the reference.
+    auto run = std::make_unique<SaxRun>(text.size());
+    if (detail::fastJsonSax(text, run->sax) == detail::FastJson::NotHandled) {
+        run = std::make_unique<SaxRun>(text.size());
+        try {
+            json::sax_parse(text.begin(), text.end(), &run->sax);
+        } catch (const json::parse_error& e) {
+            // The parse stops at the first container too deep (SceneSax::start), so nothing after it
+            // is seen; a syntax error before that point is reported as such.
+            if (run->sax.tooDeep) return tooDeep();
+            result.diagnostics.push_back(
+                atPosition(source, lineAndColumn(text, e.byte), "malformed JSON: " + parseErrorReason(e.what())));
+            return result;
+        } catch (const json::exception& e) {
+            // Number overflow ("1e999") is reported without a position: find the literal instead.
+            const std::string what = e.what();
+            const std::size_t q0 = what.find('\''), q1 = what.rfind('\'');
+            const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
+            const std::size_t at = literal.empty() ? std::string_view::npos : text.find(literal);
+            result.diagnostics.push_back(atPosition(source, lineAndColumn(text, at == std::string_view::npos ? 1 : at + 1),
+                                                    literal.empty() ? "malformed JSON: " + parseErrorReason(what)
+                                                                    : "number out of range: " + literal + " (not a finite double)"));
+            return result;
+        }
     }
+    SceneSax& sax = run->sax;
     if (sax.tooDeep) return tooDeep();
-    result.diagnostics.insert(result.diagnostics.end(), duplicates.begin(), duplicates.end());
+    result.diagnostics.insert(result.diagnostics.end(), run->duplicates.begin(), run->duplicates.end());
     const json& root = sax.root;
     if (!root.is_object()) {
         r.error(Where{}, Code::WrongType, std::string("the scene must be a JSON object, not ") + Reader::typeName(root));
@@ -728,7 +743,7 @@ LoadResult parseScene(std::string_view text, std::string_view sourceName) {
         r.error(keyframes, Code::TooMany, "has " + std::to_string(sax.keyCount) + " entries; at most 1000000 are accepted");
     } else {
         // Read while parsing (SceneSax): their diagnostics come after the root's, as they always did.
-        result.diagnostics.insert(result.diagnostics.end(), keyDiagnostics.begin(), keyDiagnostics.end());
+        result.diagnostics.insert(result.diagnostics.end(), run->keyDiagnostics.begin(), run->keyDiagnostics.end());
         keys = std::move(sax.keys);
         if (keys.capacity() > keys.size()) {  // the estimate's or the growth's spare room
             std::vector<Keyframe> exact;

@@ -5,6 +5,7 @@ add_executable(core_tests
   test_camera_path.cpp
   test_crash_safe_save.cpp
   test_end_tangents.cpp
+  test_fast_json.cpp
   test_hostile_input.cpp
   test_huge_pages.cpp
   test_keyframe_list.cpp
