@@ -66,12 +66,21 @@ void dockSpace(bool& reset) {
     ImGui::End();
 }
 
+// True when `window` floats (alone, or in a dock node of its own that is not part of the dock
+// space), as the last frame had it. Not DockIsActive: ImGui clears that for a window alone in a
+// node of the dock space, and such a panel's opaque background (drawn over the cleared frame in
+// the same colour) cost llvmpipe ~350,000 blended pixels per frame at 1280x720 (README).
+bool floatingWindow(const ImGuiWindow* window) {
+    if (!window) return false;  // first frame: the default layout docks it
+    if (!window->DockNode) return true;
+    return !ImGui::DockNodeGetRootNode(window->DockNode)->IsDockSpace();
+}
+
 // Begin a dockable panel window (End is the caller's). Docked, it draws no background (the frame
 // is cleared to kPanelBackground); floating, it may be over the 3D view and gets an opaque one.
 // False when its content is not shown (collapsed, or a tab behind another).
 bool beginPanel(const char* name, bool& open, ImGuiWindowFlags flags = 0) {
-    const ImGuiWindow* window = ImGui::FindWindowByName(name);
-    const bool floating = window && !window->DockIsActive;  // as the last frame had it
+    const bool floating = floatingWindow(ImGui::FindWindowByName(name));
     if (floating)
         ImGui::PushStyleColor(ImGuiCol_WindowBg,
                               ImVec4(kPanelBackground[0], kPanelBackground[1], kPanelBackground[2], kPanelBackground[3]));
