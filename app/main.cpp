@@ -110,7 +110,11 @@ bool initWindow(Editor& e, const app::EditorOptions& options) {
         e.window.close();
         return false;
     }
-    e.state.viewport.framebuffer = e.renderer.framebuffer();
+    // The viewport window's draw callback draws the 3D view straight into the window (the Editor
+    // is never moved: the pointers stay valid).
+    e.state.viewport.draw = [&e](const app::PixelRect& view, const app::PixelRect& clip) {
+        e.renderer.draw(e.state, view, clip);
+    };
     e.renderer.setSimplifyWhileMoving(!options.fullDetail && options.screenshotPath.empty());
     e.renderer.setExactSplatOrder(!options.screenshotPath.empty());  // deterministic screenshots
     // The docking layout of the last run; none (first start) or automated: the default layout.
@@ -145,25 +149,23 @@ bool loadDocument(Editor& e, const app::EditorOptions& options) {
     return true;
 }
 
-// Build and draw one editor frame into the back buffer: the GUI, then the 3D view into its
-// framebuffer (this frame's camera and size, which the GUI just set), then the GUI over the
-// cleared back buffer (the viewport window's draw callback copies the 3D view in). `seconds` is the wall time the editor's
-// clock advances by.
+// Build and draw one editor frame into the back buffer: the GUI, this frame's uploads for the 3D
+// view (its camera and size the GUI just set), then the GUI over the cleared back buffer; the
+// viewport window's draw callback draws the 3D view into its rectangle on the way (no copy).
+// `seconds` is the wall time the editor's clock advances by.
 void drawFrame(Editor& e, double seconds) {
     e.window.beginFrame();
     app::buildEditorFrame(e.state, e.ui, seconds);
     ImGui::Render();
-    int fbWidth = 0, fbHeight = 0, winWidth = 0, winHeight = 0;
+    e.renderer.prepare(e.state);
+    if (!e.renderer.splatError().empty()) e.state.statusMessage = e.renderer.splatError();
+    int fbWidth = 0, fbHeight = 0;
     e.window.framebufferSize(fbWidth, fbHeight);
-    e.window.windowSize(winWidth, winHeight);
-    if (!e.renderer.render(e.state, winWidth > 0 ? float(fbWidth) / winWidth : 1.0f,
-                           winHeight > 0 ? float(fbHeight) / winHeight : 1.0f))
-        e.state.statusMessage = "The 3D view cannot be drawn: its OpenGL framebuffer is incomplete.";
-    else if (!e.renderer.splatError().empty())
-        e.state.statusMessage = e.renderer.splatError();
     glViewport(0, 0, fbWidth, fbHeight);
     glClearColor(app::kPanelBackground[0], app::kPanelBackground[1], app::kPanelBackground[2], 1.0f);
-    // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in software GL).
+    // With the stencil: one plain fill per buffer (depth alone keeps stencil bits, slower in
+    // software GL). The depth and stencil the 3D view starts from (ViewportRenderer::draw).
+    glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     e.window.renderGui();
 }

@@ -719,6 +719,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         GLint outer[4] = {0, 0, width, height}, outerFbo = 0;
         const bool reduced = resolution > 0.0f && resolution < 1.0f;
         bool copyDepth = false;
+        bool scissored = false;  // the caller's scissor test was on
         if (reduced) {
             glGetIntegerv(GL_VIEWPORT, outer);
             glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &outerFbo);
@@ -731,14 +732,17 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
             }
             // A depth blit needs the same format on both sides: only from a depth-24 stencil-8
             // attachment (the viewport's and render's); else nothing hides the splats.
+            // (The window's own framebuffer, 0, names its buffers GL_DEPTH and GL_STENCIL.)
             GLint depthBits = 0, stencilBits = 0;
-            if (outerFbo != 0) {
-                glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                                      GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
-                glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                                      GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
-            }
+            glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, outerFbo != 0 ? GL_DEPTH_ATTACHMENT : GL_DEPTH,
+                                                  GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+            glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, outerFbo != 0 ? GL_STENCIL_ATTACHMENT : GL_STENCIL,
+                                                  GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencilBits);
             copyDepth = depthBits == 24 && stencilBits == 8;
+            // The caller's scissor is in its framebuffer's pixels: off for the reduced image's
+            // clear and draws, back on for the composite.
+            scissored = glIsEnabled(GL_SCISSOR_TEST) == GL_TRUE;
+            glDisable(GL_SCISSOR_TEST);
             glBindFramebuffer(GL_FRAMEBUFFER, lowFbo_);
             glViewport(0, 0, lw, lh);
             GLfloat clear[4] = {0, 0, 0, 0};
@@ -812,6 +816,7 @@ void SplatRenderer::draw(const glm::mat4& view, const glm::mat4& projection, int
         if (reduced) {
             glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(outerFbo));
             glViewport(outer[0], outer[1], outer[2], outer[3]);
+            if (scissored) glEnable(GL_SCISSOR_TEST);
             const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST);
             glDisable(GL_DEPTH_TEST);
             glDepthMask(GL_FALSE);

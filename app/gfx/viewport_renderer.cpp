@@ -12,13 +12,6 @@ bool ViewportRenderer::init(const DemoScene& scene, std::string& error) {
     splats_.setWriteDepth(true);      // the path hides behind solid splat surfaces
     splats_.setMovingResolution(0.5f);  // half width and height while the camera moves (docs/splats.md)
     splats_.setMovingBudget(kMovingSplats);  // and the most important splats only
-    glGenFramebuffers(1, &framebuffer_);
-    glGenTextures(1, &colour_);
-    glGenRenderbuffers(1, &depthStencil_);
-    if (!framebuffer_ || !colour_ || !depthStencil_) {
-        error = "cannot create the viewport's framebuffer";
-        return false;
-    }
     return true;
 }
 
@@ -27,67 +20,44 @@ void ViewportRenderer::destroy() {
     model_.destroy();
     path_.destroy();
     splats_.destroy();
-    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-    if (colour_) glDeleteTextures(1, &colour_);
-    if (depthStencil_) glDeleteRenderbuffers(1, &depthStencil_);
-    framebuffer_ = colour_ = depthStencil_ = 0;
-    width_ = height_ = 0;
-    complete_ = false;
 }
 
-bool ViewportRenderer::resize(int width, int height) {
-    width_ = width;
-    height_ = height;
-    glBindTexture(GL_TEXTURE_2D, colour_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    // Shown 1:1 (the texture has the window's pixel size): nearest is exact and the cheapest
-    // sampling for software GL.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindRenderbuffer(GL_RENDERBUFFER, depthStencil_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depthStencil_);
-    complete_ = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return complete_;
-}
-
-bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
-    drewSimplified_ = false;
+void ViewportRenderer::prepare(const EditorState& s) {
+    drewSimplified_ = false;  // until draw() draws the simplified version this frame
     path_.update(s.path, s.document, s.pathRevision);
     model_.upload(s.userScene.model, s.userScene.revision);  // on the main thread, once per load
     // A 3DGS scene as splats (View > Splats as points off): the splat layer draws it, not the
     // model renderer's points.
     const SceneModel* model = userSceneActive(s) ? s.userScene.model.get() : nullptr;
-    const bool asSplats = model && model->splats && !s.config.splatsAsPoints;
+    asSplats_ = model && model->splats && !s.config.splatsAsPoints;
     splatError_.clear();
-    if (!splats_.sync(asSplats ? model : nullptr, splatError_)) splatError_ = "splats not drawn: " + splatError_;
+    if (!splats_.sync(asSplats_ ? model : nullptr, splatError_)) splatError_ = "splats not drawn: " + splatError_;
+}
+
+void ViewportRenderer::draw(const EditorState& s, const PixelRect& view, const PixelRect& clip) {
     const ViewportFrame& v = s.viewport;
-    if (!v.visible || !framebuffer_) return true;
-    const int w = std::max(1, static_cast<int>(std::lround(v.size.x * sx)));
-    const int h = std::max(1, static_cast<int>(std::lround(v.size.y * sy)));
-    if ((w != width_ || h != height_) && !resize(w, h)) return false;
-    if (!complete_) return false;
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glViewport(0, 0, w, h);
-    glDisable(GL_SCISSOR_TEST);
-    // One plain fill per buffer (depth alone keeps stencil bits, slower in software GL); the sky
-    // pass then covers what the scene leaves uncovered.
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (!v.visible || view.width <= 0 || view.height <= 0 || clip.width <= 0 || clip.height <= 0) return;
+    const int w = view.width, h = view.height;
+    glViewport(view.x, view.y, w, h);
+    // The scissor only when the window clips the image (rare: off the screen's edge); the
+    // viewport already bounds every triangle.
+    const bool clipped = clip.x > view.x || clip.y > view.y || clip.x + clip.width < view.x + w ||
+                         clip.y + clip.height < view.y + h;
+    if (clipped) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(clip.x, clip.y, clip.width, clip.height);
+    } else {
+        glDisable(GL_SCISSOR_TEST);
+    }
     glDisable(GL_BLEND);
+    glDisable(GL_STENCIL_TEST);
+    glDepthMask(GL_TRUE);
     if (userSceneActive(s)) {
         scene_.draw(v.viewProjection, glm::vec3(v.eye), false, sceneGround(s));
         const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
         const bool moving = motion_.simplified(v.viewProjection, now);
         drewSimplified_ = simplifyWhileMoving_ && model_.hasSimplified() && moving;
-        if (!asSplats || splats_.empty())
+        if (!asSplats_ || splats_.empty())
             model_.draw(v.viewProjection, glm::mat4(userScenePlacement(s)), s.userScene.pointSize, drewSimplified_);
     } else {
         scene_.draw(v.viewProjection, glm::vec3(v.eye));
@@ -95,7 +65,7 @@ bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     scene_.drawSky();  // before the overlay, which draws some lines without writing depth
     // Splats after the sky (they blend over it and write no depth of their own but where solid),
     // depth-tested against the ground; the overlay after them (hidden behind solid splats).
-    if (asSplats)
+    if (asSplats_)
         splats_.draw(v.view * glm::mat4(userScenePlacement(s)), v.projection, w, h, SplatMode::Splats, exactSplatOrder_);
     const ViewToggles shown = shownOverlays(s.view);  // none while looking through, unless asked for
     std::optional<campath::CameraPose> pathCamera;
@@ -104,8 +74,8 @@ bool ViewportRenderer::render(const EditorState& s, float sx, float sy) {
     path_.setSelectedKeys(s.selection.indices(), s.selection.revision());
     path_.draw(v.viewProjection, static_cast<float>(w), static_cast<float>(h), v.eye, shown, s.path, s.document, pathCamera);
     glDisable(GL_DEPTH_TEST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return true;
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace app

@@ -1,11 +1,21 @@
 #pragma once
-#include <cstdint>
+#include <functional>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace app {
+
+// A rectangle of the window's framebuffer in GL pixels (origin bottom left); empty when width or
+// height <= 0.
+struct PixelRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+// Draws the 3D view into the bound framebuffer at `view` (the whole image), touching only the
+// pixels inside `clip`; the depth and stencil of `view` are the frame's clear values.
+using DrawView = std::function<void(const PixelRect& view, const PixelRect& clip)>;
 
 // The 3D view of the current frame: where the viewport is and how it projects. Written by the
 // viewport panel while the GUI is built, read by the 3D renderer after it.
@@ -28,9 +38,10 @@ struct ViewportFrame {
     // The mouse is over the 3D view or its window has the focus (last frame): letter keys (view
     // toggles, W/A/S/D) act only then.
     bool hasKeyboard = false;
-    // GL name of the framebuffer the 3D view is drawn into (gfx/viewport_renderer; 0: none yet).
-    // The viewport window copies it to the screen; the model only passes the number on.
-    std::uint32_t framebuffer = 0;
+    // Draws the 3D view straight into the window's framebuffer (gfx/viewport_renderer, set by
+    // main; empty: none). Called by the viewport window's draw callback while the GUI is drawn,
+    // so the windows over the viewport stay over it; the model only passes it on.
+    DrawView draw;
 };
 
 }  // namespace app

@@ -64,6 +64,10 @@ bool EditorWindow::open(EditorState& state, int width, int height, bool vsync, s
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    // The 3D view is drawn straight into the window: the depth-stencil format of the splats'
+    // reduced-resolution pass (gfx/splat_renderer copies depth both ways).
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 8);
     window_ = glfwCreateWindow(width, height, "camera-editor", nullptr, nullptr);
     if (!window_) {
         error = "cannot create a window with OpenGL 3.3 core";

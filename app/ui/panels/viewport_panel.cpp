@@ -380,37 +380,34 @@ void drawGizmo(EditorState& s, ImVec2 lo, ImVec2 size) {
     dragTransform(s, t);
 }
 
-// Draw callback (ImGui's OpenGL3 backend, default framebuffer bound): copy the 3D view's
-// framebuffer (ViewportFrame::framebuffer, sized by gfx/viewport_renderer) to the viewport's
-// rectangle. A blit, not a textured quad (ImGui::Image): software GL (llvmpipe) samples a
-// 938x410 texture in about 4 ms of one core, copies it in less. The backend sets no scissor for a
-// callback (the last command's is left): the copy is clipped to the command's clip rectangle
-// here.
-void blitViewport(const ImDrawList*, const ImDrawCmd* cmd) {
+// Draw callback (ImGui's OpenGL3 backend, default framebuffer bound): draw the 3D view
+// (ViewportFrame::draw) straight into the viewport's rectangle, clipped to the command's clip
+// rectangle (the window's). Drawn here, between the lists under the viewport window and those over
+// it, so floating windows and popups stay on top; a render-state reset follows it in the list
+// (the backend's state for its next commands).
+void drawViewportImage(const ImDrawList*, const ImDrawCmd* cmd) {
     const ViewportFrame& v = *static_cast<const ViewportFrame*>(cmd->UserCallbackData);
     const ImDrawData* data = ImGui::GetDrawData();
-    if (!v.visible || !v.framebuffer || !data) return;
+    if (!v.visible || !v.draw || !data) return;
     const ImVec2 scale = data->FramebufferScale;
     const int framebufferHeight = static_cast<int>(data->DisplaySize.y * scale.y);
-    // The same size as ViewportRenderer::render gives the framebuffer.
-    const int w = std::max(1, static_cast<int>(std::lround(v.size.x * scale.x)));
-    const int h = std::max(1, static_cast<int>(std::lround(v.size.y * scale.y)));
-    const int x = static_cast<int>(std::lround((v.origin.x - data->DisplayPos.x) * scale.x));
-    const int y = framebufferHeight - static_cast<int>(std::lround((v.origin.y - data->DisplayPos.y) * scale.y)) - h;
-    // Only what the command's clip rectangle (the window's) lets through; without a scissor,
-    // which would turn the copy into a textured draw in Mesa.
+    PixelRect view;
+    view.width = std::max(1, static_cast<int>(std::lround(v.size.x * scale.x)));
+    view.height = std::max(1, static_cast<int>(std::lround(v.size.y * scale.y)));
+    view.x = static_cast<int>(std::lround((v.origin.x - data->DisplayPos.x) * scale.x));
+    view.y = framebufferHeight - static_cast<int>(std::lround((v.origin.y - data->DisplayPos.y) * scale.y)) - view.height;
     const ImVec4 c = cmd->ClipRect;
     const int cx0 = static_cast<int>(std::floor((c.x - data->DisplayPos.x) * scale.x));
     const int cx1 = static_cast<int>(std::ceil((c.z - data->DisplayPos.x) * scale.x));
     const int cy0 = framebufferHeight - static_cast<int>(std::ceil((c.w - data->DisplayPos.y) * scale.y));
     const int cy1 = framebufferHeight - static_cast<int>(std::floor((c.y - data->DisplayPos.y) * scale.y));
-    const int x0 = std::max(x, cx0), x1 = std::min(x + w, cx1), y0 = std::max(y, cy0), y1 = std::min(y + h, cy1);
-    if (x1 <= x0 || y1 <= y0) return;
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, v.framebuffer);
-    glBlitFramebuffer(x0 - x, y0 - y, x1 - x, y1 - y, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glEnable(GL_SCISSOR_TEST);  // the backend's state for its next commands
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    PixelRect clip;
+    clip.x = std::max(view.x, cx0);
+    clip.y = std::max(view.y, cy0);
+    clip.width = std::min(view.x + view.width, cx1) - clip.x;
+    clip.height = std::min(view.y + view.height, cy1) - clip.y;
+    if (clip.width <= 0 || clip.height <= 0) return;
+    v.draw(view, clip);
 }
 
 ImU32 colourU32(const float c[3], float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], alpha)); }
@@ -543,9 +540,12 @@ void drawViewportContent(EditorState& s, double seconds) {
                                    ImGuiButtonFlags_MouseButtonMiddle);
     handleMouse(s);
     updateViewportCamera(s, pos, size);  // the mouse may have moved the camera
-    // The 3D view is drawn into its framebuffer after the GUI is built (gfx/viewport_renderer) and
-    // copied under the overlay by a draw callback: this frame's view.
-    if (s.viewport.framebuffer != 0) ImGui::GetWindowDrawList()->AddCallback(blitViewport, &s.viewport);
+    // The 3D view is drawn under the overlay by a draw callback, with this frame's view, once the
+    // GUI is built (gfx/viewport_renderer); the backend then sets its own state again.
+    if (s.viewport.draw) {
+        ImGui::GetWindowDrawList()->AddCallback(drawViewportImage, &s.viewport);
+        ImGui::GetWindowDrawList()->AddCallback(ImGui::GetPlatformIO().DrawCallback_ResetRenderState, nullptr);
+    }
     drawOverlay(s, pos, size);
     drawGizmo(s, pos, size);
 }

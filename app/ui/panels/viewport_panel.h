@@ -6,7 +6,7 @@
 namespace app {
 
 // The 3D viewport's content, drawn into the current window's whole content region: the 3D image
-// (state.viewport.framebuffer, copied in by a draw callback), fly navigation (right mouse look, W/A/S/D/Q/E, Shift, wheel speed),
+// (state.viewport.draw, called by a draw callback), fly navigation (right mouse look, W/A/S/D/Q/E, Shift, wheel speed),
 // orbit (middle drag or Alt+left drag), glyph picking, tangent-handle dragging, and the 2D
 // overlay (key numbers, HUD). Fills state.viewport with this frame's camera and rectangle for the
 // 3D renderer. `seconds` is the wall time of the last frame.
