@@ -65,6 +65,27 @@ Box drawnBox(const ImDrawList& list, const Box& within) {
     return drawn;
 }
 
+// Pixels `list`'s triangles cover (overlaps counted again, clipping ignored) and its triangles.
+struct DrawWork {
+    double pixels = 0.0;
+    int triangles = 0;
+};
+
+DrawWork drawWork(const ImDrawList& list) {
+    DrawWork work;
+    for (const ImDrawCmd& c : list.CmdBuffer) {
+        if (c.UserCallback) continue;
+        for (unsigned int e = 0; e + 2 < c.ElemCount; e += 3) {
+            ImVec2 p[3];
+            for (unsigned int k = 0; k < 3; ++k)
+                p[k] = list.VtxBuffer[static_cast<int>(c.VtxOffset + list.IdxBuffer[static_cast<int>(c.IdxOffset + e + k)])].pos;
+            work.pixels += 0.5 * std::abs((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y));
+            ++work.triangles;
+        }
+    }
+    return work;
+}
+
 // True when a triangle (or callback) of `list` may touch a pixel of `box`.
 bool drawsInto(const ImDrawList& list, const Box& box) {
     for (const ImDrawCmd& c : list.CmdBuffer) {
@@ -235,6 +256,13 @@ void GuiRenderer::render(ImDrawData* data) {
             const int x1 = std::clamp(static_cast<int>(std::ceil((drawn.max.x - display.min.x) * scale.x)), 0, framebufferWidth);
             const int y1 = std::clamp(static_cast<int>(std::ceil((drawn.max.y - display.min.y) * scale.y)), 0, framebufferHeight);
             if (x1 <= x0 || y1 <= y0) continue;
+            // Copying costs per pixel of the rectangle, drawing per triangle and per pixel
+            // covered: a list of a few wide strips far apart (the dock space's title bars, 1280 x
+            // 455 pixels around ~80,000 drawn ones) is cheaper drawn.
+            const DrawWork work = drawWork(*list);
+            const double copyNs = kCopyNsPerPixel * (x1 - x0) * (y1 - y0);
+            const double drawNs = kDrawNsPerTriangle * work.triangles + kDrawNsPerPixel * work.pixels * scale.x * scale.y;
+            if (copyNs >= drawNs) continue;
             kept.x = x0;
             kept.y = y0;
             kept.width = x1 - x0;

@@ -19,7 +19,8 @@ namespace app {
 // pixels.) A list that changes is drawn
 // directly; once it stays the same for a frame, its rectangle is copied to a texture right after
 // it is drawn, and copied back from there while it stays so. A continuous edit therefore costs
-// what it did before plus comparing the lists.
+// what it did before plus comparing the lists. A list whose rectangle is much bigger than what it
+// draws (wide strips far apart) is drawn, not kept: copying would cost more.
 class GuiRenderer {
 public:
     // Draw `data` into the default framebuffer.
@@ -31,6 +32,13 @@ public:
 
     // Lists with fewer triangles than this are always drawn (a blit is not cheaper for them).
     static constexpr int kMinKeptTriangles = 200;
+    // What llvmpipe spends (one core, 2.45 GHz EPYC, measured in session 9 with per-phase timers
+    // and perf) to copy one pixel of a kept rectangle, and to draw one ImGui triangle and one
+    // pixel it covers (textured, blended). A list is kept only when copying its rectangle is
+    // cheaper than drawing it. > 0.
+    static constexpr double kCopyNsPerPixel = 2.7;
+    static constexpr double kDrawNsPerTriangle = 1000.0;
+    static constexpr double kDrawNsPerPixel = 6.0;
 
 private:
     // One window's draw list as last drawn, and its pixels when kept.
