@@ -226,3 +226,61 @@ TEST_CASE("a changing texture shown by ImGui::Image, not a callback, is kept wit
     CHECK(framesWrong > 0);
     CHECK(run.copied[3] == 3);  // the panel, its child and the scene window
 }
+
+namespace {
+
+// One window (no background, no decoration) of 150 squares of `side` pixels: in two rows along
+// its top and bottom edges, far apart (`spread`), or packed in a block.
+void buildSquares(float side, bool spread) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(10, 10));
+    ImGui::SetNextWindowSize(ImVec2(620, 340));
+    ImGui::Begin("Squares", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoDecoration);
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    for (int i = 0; i < 150; ++i) {
+        const float x = spread ? 12.0f + static_cast<float>(i % 75) * 8.0f : 20.0f + static_cast<float>(i % 15) * side;
+        const float y = spread ? (i < 75 ? 14.0f : 340.0f) : 20.0f + static_cast<float>(i / 15) * side;
+        list->AddRectFilled(ImVec2(x, y), ImVec2(x + side, y + side), IM_COL32(200, 120 + i % 100, 60, 255));
+    }
+    ImGui::End();
+    ImGui::Render();
+}
+
+// Lists copied per frame over 8 frames of buildSquares(side, spread); every frame must have the
+// backend's pixels.
+std::vector<int> squaresCopied(float side, bool spread) {
+    app::GuiRenderer renderer;
+    std::vector<int> copied;
+    for (int frame = 0; frame < 8; ++frame) {
+        buildSquares(side, spread);
+        clearFrame();
+        renderer.render(ImGui::GetDrawData());
+        const std::vector<unsigned char> kept = readFrame();
+        copied.push_back(renderer.listsCopied());
+        clearFrame();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        CHECK(kept == readFrame());
+    }
+    renderer.destroy();
+    return copied;
+}
+
+}  // namespace
+
+TEST_CASE("an unchanged list is copied only when copying its rectangle is cheaper than drawing it") {
+    GuiContext context;
+    // 300 triangles either way (over kMinKeptTriangles). Packed 20-pixel squares: a 300 x 200
+    // rectangle, 60,000 pixels drawn: drawn in the first frames, taken once unchanged, then copied
+    // (from frame 2 on: the window's place and size are fixed).
+    const std::vector<int> packed = squaresCopied(20.0f, false);
+    CHECK(packed == std::vector<int>{0, 0, 1, 1, 1, 1, 1, 1});
+    // 4-pixel squares in two rows 326 pixels apart: a ~600 x 330 rectangle for 2,400 drawn
+    // pixels: drawing is cheaper, never copied.
+    const std::vector<int> spread = squaresCopied(4.0f, true);
+    CHECK(spread == std::vector<int>(8, 0));
+    // The cost model's terms, so that the cases above stay on their sides of it.
+    static_assert(app::GuiRenderer::kCopyNsPerPixel > 0.0 && app::GuiRenderer::kDrawNsPerPixel > app::GuiRenderer::kCopyNsPerPixel);
+}
