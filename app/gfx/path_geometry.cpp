@@ -12,16 +12,6 @@ namespace {
 
 constexpr double kDegrees = 3.14159265358979323846 / 180.0;
 
-void push(std::vector<float>& v, const glm::dvec3& p) {
-    v.push_back(static_cast<float>(p.x));
-    v.push_back(static_cast<float>(p.y));
-    v.push_back(static_cast<float>(p.z));
-}
-
-void pushLine(std::vector<float>& v, const glm::dvec3& a, const glm::dvec3& b) {
-    push(v, a);
-    push(v, b);
-}
 
 void put(float* texel, const glm::dvec3& v, double w) {
     texel[0] = static_cast<float>(v.x);
@@ -31,6 +21,14 @@ void put(float* texel, const glm::dvec3& v, double w) {
 }
 
 }  // namespace
+
+void appendLine(std::vector<float>& out, const glm::dvec3& a, const glm::dvec3& b) {
+    for (const glm::dvec3& p : {a, b}) {
+        out.push_back(static_cast<float>(p.x));
+        out.push_back(static_cast<float>(p.y));
+        out.push_back(static_cast<float>(p.z));
+    }
+}
 
 campath::CameraFrame glyphFrame(const std::vector<campath::Keyframe>& keys, std::size_t i) {
     const glm::dvec3 forward = campath::viewDirection(keys, i);
@@ -50,11 +48,11 @@ void appendFrustum(std::vector<float>& v, const glm::dvec3& eye, const campath::
     const glm::dvec3 centre = eye + f.forward * depth;
     const glm::dvec3 r = f.right * halfWidth, u = f.up * halfHeight;
     const glm::dvec3 c[4] = {centre - r - u, centre + r - u, centre + r + u, centre - r + u};
-    for (int i = 0; i < 4; ++i) pushLine(v, eye, c[i]);
-    for (int i = 0; i < 4; ++i) pushLine(v, c[i], c[(i + 1) % 4]);
+    for (int i = 0; i < 4; ++i) appendLine(v, eye, c[i]);
+    for (int i = 0; i < 4; ++i) appendLine(v, c[i], c[(i + 1) % 4]);
     const glm::dvec3 tip = centre + f.up * (halfHeight * 1.7);
-    pushLine(v, c[3], tip);
-    pushLine(v, tip, c[2]);
+    appendLine(v, c[3], tip);
+    appendLine(v, tip, c[2]);
 }
 
 void packKeyRecords(const campath::CameraPath& path, const campath::Document& document, std::size_t first,

@@ -43,6 +43,9 @@ campath::CameraFrame glyphFrame(const std::vector<campath::Keyframe>& keys, std:
 // to [1, 170]; at most 1.2 depth); its half width is 1.5 times that.
 double glyphHalfHeight(double fovDegrees, double depth);
 
+// Append the line a-b to `out` as two float xyz points (6 floats; GL_LINES vertices).
+void appendLine(std::vector<float>& out, const glm::dvec3& a, const glm::dvec3& b);
+
 // Append the 20 vertices (10 lines, 3 floats each) of a camera frustum glyph: apex at the eye, an
 // image rectangle `depth` ahead, a triangle on top. The CPU twin of the shader's glyph (used for the
 // moving path camera, and by the tests as the reference).

@@ -23,17 +23,6 @@ void main() { gl_Position = uViewProjection * vec4(aPosition, 1.0); }
 // path's size, instead of a CPU copy of all records.
 constexpr std::size_t kUploadChunk = 1024;
 
-void push(std::vector<float>& v, const glm::dvec3& p) {
-    v.push_back(static_cast<float>(p.x));
-    v.push_back(static_cast<float>(p.y));
-    v.push_back(static_cast<float>(p.z));
-}
-
-void pushLine(std::vector<float>& v, const glm::dvec3& a, const glm::dvec3& b) {
-    push(v, a);
-    push(v, b);
-}
-
 // Call fn(first, last) for the indices lo..hi of a list of n (n > 0): clamped to [0, n) when
 // !wrap, taken modulo n (at most two runs; all of them once when the range covers n) when wrap.
 template <class Fn>
@@ -457,13 +446,13 @@ void PathRenderer::draw(const glm::mat4& viewProjection, float viewportWidth, fl
     if (toggles.tangentHandles && current < keys && current < path.keyframeCount()) {
         const glm::dvec3 p = document.keyframes[current].position;
         const glm::dvec3 t = path.keyTangent(current) / 3.0;  // Bezier control points P -+ T/3
-        pushLine(scratch_, p - t, p + t);
+        appendLine(scratch_, p - t, p + t);
         handleVertices = 2;
     }
     GLsizei cameraVertices = 0;
     if (pathCamera && glm::length(pathCamera->position - eye) > kGlyphDepth * 3.0) {
         appendFrustum(scratch_, pathCamera->position, pathCamera->frame, pathCamera->fov, kGlyphDepth * 2.0);
-        pushLine(scratch_, pathCamera->position, pathCamera->lookAt);
+        appendLine(scratch_, pathCamera->position, pathCamera->lookAt);
         cameraVertices = kGlyphVertices + 2;
     }
     if (!scratch_.empty()) {
