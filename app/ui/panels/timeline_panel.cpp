@@ -57,7 +57,10 @@ void drawRuler(ImDrawList* dl, const TimelineView& v, ImVec2 p0, float width, do
         const float h = tick.major ? 9.0f : 4.0f;
         dl->AddLine(ImVec2(x, p0.y + kRulerHeight - h), ImVec2(x, p0.y + kRulerHeight), kTick);
         if (!tick.major) continue;
-        dl->AddText(ImVec2(x + 3.0f, p0.y + 1.0f), kTick, rulerLabel(tick.time, step, fps).c_str());
+        // A label that would run past the ruler's right end is left out (not cut to "40s  f1").
+        const std::string label = rulerLabel(tick.time, step, fps);
+        if (x + 3.0f + ImGui::CalcTextSize(label.c_str()).x > p0.x + width) continue;
+        dl->AddText(ImVec2(x + 3.0f, p0.y + 1.0f), kTick, label.c_str());
     }
 }
 
